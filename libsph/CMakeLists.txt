@@ -1,0 +1,28 @@
+# libsph: the fluid. Knows nothing of CGAL or files; talks to walls through sph/wall_coupling.hpp.
+add_library(pfsph_sph
+  src/kernels.cpp
+  src/material.cpp
+  src/particles.cpp
+  src/cell_grid.cpp
+  src/neighbor_list.cpp
+  src/lattice.cpp
+  src/density_summation.cpp
+  src/wall_boundary_adami.cpp
+  src/momentum_equation.cpp
+  src/time_step.cpp
+  src/solver.cpp
+  src/diagnostics.cpp
+)
+add_library(pfsph::sph ALIAS pfsph_sph)
+set_target_properties(pfsph_sph PROPERTIES EXPORT_NAME sph OUTPUT_NAME pfsph_sph)
+target_include_directories(pfsph_sph PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_features(pfsph_sph PUBLIC cxx_std_20)
+target_link_libraries(pfsph_sph PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
+pfsph_project_options(pfsph_sph)
+
+install(TARGETS pfsph_sph EXPORT pfsphTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/sph DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

@@ -1,0 +1,45 @@
+#pragma once
+//! The weakly compressible SPH equations, one function per stage of a force evaluation. The solver
+//! calls them in this order; each reads what the earlier ones wrote.
+#include <span>
+#include <vector>
+
+#include "sph/domain.hpp"
+#include "sph/kernels.hpp"
+#include "sph/material.hpp"
+#include "sph/neighbor_list.hpp"
+#include "sph/particles.hpp"
+#include "sph/wall_neighbourhood.hpp"
+
+namespace sph {
+
+//! Everything the stages share, by reference.
+struct FluidState {
+  const Kernel& kernel;
+  const Domain& domain;
+  const MaterialTable& materials;
+  const std::vector<Real>& restDensity;  //!< per phase: ρ0 × lattice kernel sum
+  FluidParticles& fluid;
+  const NeighborList& fluidNeighbours;   //!< fluid–fluid, without self
+  std::span<WallNeighbourhood> walls;
+  Vec3 gravity;
+  Real eta2;                              //!< η² of the viscous term, (0.1 h)²
+};
+
+//! 1. Density by summation with a per-phase reference density (seed eq. 4), walls included:
+//!    ρ_i = ρref_i [ Σ_j (m_j / ρref_j) W_ij + Σ_w V_w W_iw ]  (j over fluid, self included).
+void sumDensity(FluidState& s);
+
+//! 2. Tait pressure of every fluid particle (seed eq. 8).
+void computePressure(FluidState& s);
+
+//! 3. Wall pressure and no-slip velocity extrapolated from the fluid (Adami, Hu & Adams 2012):
+//!    p_w = [Σ_f p_f W_wf + (g − a_w) · Σ_f ρ_f r_wf W_wf] / Σ_f W_wf,   u_w* = 2u_w − Σ_f u_f W_wf / Σ_f W_wf.
+//!    The pressure is clipped at zero when every phase borders vacuum (free-surface scenes).
+void extrapolateWallValues(FluidState& s);
+
+//! 4. Accelerations of the owned fluid particles (pressure, viscosity, gravity) and the equal and
+//!    opposite force on each wall particle.
+void computeAccelerations(FluidState& s);
+
+}  // namespace sph

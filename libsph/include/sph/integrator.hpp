@@ -1,0 +1,50 @@
+#pragma once
+//! The second-order predictor–corrector of the seed, in the form of Monaghan (1989):
+//!
+//!   predict   x* = x⁰ + Δt/2 u⁰,        u* = u⁰ + Δt/2 a(previous)
+//!   evaluate  a½ = a(x*, u*, t + Δt/2)     (density summed, forces computed at the half step)
+//!   correct   u½ = u⁰ + Δt/2 a½,        x½ = x⁰ + Δt/2 u½
+//!   update    u¹ = 2u½ − u⁰ = u⁰ + Δt a½,  x¹ = 2x½ − x⁰ = x⁰ + Δt u½
+//!
+//! One force evaluation per step; a½ is kept as the predictor's acceleration of the next step, so
+//! a restart must store it. Second order in Δt (tests/sph/integrator_test.cpp measures it).
+#include <span>
+#include <vector>
+
+#include "sph/types.hpp"
+
+namespace sph {
+
+class PredictorCorrector {
+ public:
+  //! Advances x and u by dt. `a` holds the acceleration from the previous evaluation on entry;
+  //! `evaluate(tHalf)` must refresh `a` from the predicted state in x and u.
+  template <class Evaluate>
+  void step(std::span<Vec3> x, std::span<Vec3> u, std::span<const Vec3> a, Real t, Real dt, Evaluate&& evaluate);
+
+ private:
+  std::vector<Vec3> x0_, u0_;
+};
+
+template <class Evaluate>
+void PredictorCorrector::step(std::span<Vec3> x, std::span<Vec3> u, std::span<const Vec3> a, Real t, Real dt,
+                              Evaluate&& evaluate) {
+  const std::size_t n = x.size();
+  x0_.assign(x.begin(), x.end());
+  u0_.assign(u.begin(), u.end());
+  const Real half = Real(0.5) * dt;
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    x[i] = x0_[i] + half * u0_[i];
+    u[i] = u0_[i] + half * a[i];
+  }
+  evaluate(t + half);
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec3 uHalf = u0_[i] + half * a[i];
+    x[i] = x0_[i] + dt * uHalf;
+    u[i] = u0_[i] + dt * a[i];
+  }
+}
+
+}  // namespace sph

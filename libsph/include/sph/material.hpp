@@ -1,0 +1,51 @@
+#pragma once
+//! Fluid phases and the Tait equation of state (seed eq. 8).
+#include <string>
+#include <vector>
+
+#include "sph/types.hpp"
+
+namespace sph {
+
+//! Physical properties of one fluid phase. Every fluid particle carries the index of its phase.
+struct Material {
+  std::string name = "water";
+  Real referenceDensity = 1000;   //!< ρ0 [kg/m³]
+  Real dynamicViscosity = 1e-3;   //!< μ [Pa s]
+  Real soundSpeed = 20;           //!< c0 [m/s], numerical: ≥ 10 × the largest expected speed
+  Real taitExponent = 7;          //!< γ
+  Real backgroundPressure = 0;    //!< added to the Tait pressure [Pa] (multiphase scenes may need it)
+  //! Clip the pressure at zero: the free-surface treatment for a liquid that borders vacuum (no gas
+  //! particles). Summation density is truncated at a free surface and would otherwise give a large
+  //! spurious tension there (see docs/ARCHITECTURE.md, "Free surface").
+  bool clipNegativePressure = true;
+
+  Real kinematicViscosity() const { return dynamicViscosity / referenceDensity; }
+  //! Tait stiffness B = c0² ρ0 / γ.
+  Real taitStiffness() const { return soundSpeed * soundSpeed * referenceDensity / taitExponent; }
+};
+
+//! Phases of a run, indexed by the particle's phase number.
+class MaterialTable {
+ public:
+  MaterialTable() = default;
+  explicit MaterialTable(std::vector<Material> phases);
+  int add(const Material& m);
+  const Material& operator[](int phase) const { return phases_[static_cast<std::size_t>(phase)]; }
+  int size() const { return static_cast<int>(phases_.size()); }
+  Real maxSoundSpeed() const;
+  Real maxKinematicViscosity() const;
+
+ private:
+  std::vector<Material> phases_;
+};
+
+//! Throws std::invalid_argument naming the phase and the field when a value is impossible.
+void validate(const Material& m);
+
+//! Tait pressure p = B[(ρ/ρrest)^γ − 1] + p_b, optionally clipped at zero. ρrest is the summation
+//! density of the phase at rest on the particle lattice (ρ0 × the lattice kernel sum), so a
+//! particle at rest on the lattice has zero gauge pressure.
+Real taitPressure(const Material& m, Real density, Real restDensity);
+
+}  // namespace sph

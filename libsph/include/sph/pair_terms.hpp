@@ -1,0 +1,27 @@
+#pragma once
+//! The pair terms of the momentum equation, shared by the fluid–fluid and fluid–wall loops so that
+//! action and reaction are computed from one expression.
+#include "sph/types.hpp"
+
+namespace sph {
+
+//! Pressure acceleration of i due to j (seed eq. 5): −m_j (p_i + p_j)/(ρ_i ρ_j) ∇_i W_ij.
+//! For a wall particle, m_j/ρ_j is its volume and ρ_j cancels: pass massOverDensityJ = V_w.
+inline Vec3 pressureAcceleration(Real massOverDensityJ, Real pi, Real pj, Real rhoi, const Vec3& gradW) {
+  return (-massOverDensityJ * (pi + pj) / rhoi) * gradW;
+}
+
+//! Viscous acceleration of i due to j: the Morris, Fox & Zhu (1997) form with the seed's harmonic
+//! mean of the two viscosities (Cleary 1998),
+//!   m_j 4 μ_i μ_j / ((μ_i + μ_j) ρ_i ρ_j) (r_ij · ∇_i W_ij) / (r_ij² + η²) (u_i − u_j).
+//! Seed eq. (6) as printed divides by (ρ_i + ρ_j) and is not an acceleration (Pa/m); this is the
+//! form that reduces to Morris 1997 for one phase. massOverDensityJ = m_j/ρ_j (V_w for a wall).
+inline Vec3 viscousAcceleration(Real massOverDensityJ, Real mui, Real muj, Real rhoi, const Vec3& rij,
+                                const Vec3& gradW, Real eta2, const Vec3& uij) {
+  const Real muSum = mui + muj;
+  if (muSum <= 0) return Vec3::Zero();
+  const Real coefficient = massOverDensityJ * 4 * mui * muj / (muSum * rhoi) * rij.dot(gradW) / (rij.squaredNorm() + eta2);
+  return coefficient * uij;
+}
+
+}  // namespace sph

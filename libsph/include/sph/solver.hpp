@@ -1,0 +1,101 @@
+#pragma once
+//! The fluid solver: owns the fluid particles, finds neighbours, evaluates the WCSPH equations and
+//! advances them with the predictor–corrector, together with any walls coupled to it.
+#include <limits>
+#include <memory>
+#include <vector>
+
+#include "sph/cell_grid.hpp"
+#include "sph/domain.hpp"
+#include "sph/fluid_equations.hpp"
+#include "sph/integrator.hpp"
+#include "sph/kernels.hpp"
+#include "sph/material.hpp"
+#include "sph/neighbor_list.hpp"
+#include "sph/particles.hpp"
+#include "sph/time_step.hpp"
+#include "sph/wall_coupling.hpp"
+#include "sph/wall_neighbourhood.hpp"
+
+namespace sph {
+
+//! Linear velocity damping a −= u/τ for t < until: a documented settling phase that brings a
+//! scene to rest (hydrostatic start, static drops) before the physical run is measured.
+struct SettlingDamping {
+  Real until = 0;
+  Real timescale = 1;
+};
+
+struct SolverSettings {
+  int dimension = 3;
+  Real particleSpacing = 0.01;          //!< dx [m]: lattice spacing of fluid and wall particles
+  KernelType kernel = KernelType::WendlandC2;
+  //! h/dx; the support is 2h. 1.5 (support 3 dx) by measurement: at 1.3 the Morris viscous term is
+  //! 4 % low and the pressure gradient 3 % low on the lattice (docs/ARCHITECTURE.md, "Conventions").
+  Real smoothingLengthRatio = 1.5;
+  Vec3 gravity = Vec3(0, 0, -9.81);
+  TimeStepCoefficients timeStep;
+  Real maxTimeStep = std::numeric_limits<Real>::infinity();
+  Real viscosityEtaRatio = 0.1;         //!< η/h in the viscous term
+  int reorderInterval = 25;             //!< steps between spatial reorderings (0 = never)
+  SettlingDamping damping;
+};
+
+class Solver {
+ public:
+  Solver(const SolverSettings& settings, MaterialTable materials, Domain domain);
+
+  FluidParticles& fluid() { return fluid_; }
+  const FluidParticles& fluid() const { return fluid_; }
+  const MaterialTable& materials() const { return materials_; }
+  const SolverSettings& settings() const { return settings_; }
+  const Domain& domain() const { return domain_; }
+  const Kernel& kernel() const { return kernel_; }
+  //! Summation density at rest on the lattice for each phase: ρ0 × latticeKernelSum.
+  const std::vector<Real>& restDensity() const { return restDensity_; }
+
+  //! Couples a wall (not owned; must outlive the solver).
+  void addWall(WallCoupling& wall);
+  const std::vector<WallNeighbourhood>& walls() const { return walls_; }
+
+  //! Evaluates density, pressure and accelerations at the current state without advancing. The
+  //! first step calls it if it was not called: it provides the predictor's first acceleration.
+  void evaluate();
+  //! Recomputes density and pressure (fluid and wall) at the current positions for output, leaving
+  //! the accelerations alone so that the trajectory does not depend on the output cadence.
+  void updateOutputFields();
+  //! One predictor–corrector step of length dt (the adaptive choice if dt <= 0). Returns dt used.
+  Real step(Real dt = 0);
+  //! The adaptive time step for the current state.
+  TimeStepChoice chooseTimeStep() const;
+
+  Real time() const { return time_; }
+  long long stepCount() const { return steps_; }
+  //! Sets the clock (restart, or a scene that starts at t0).
+  void setTime(Real t, long long steps) {
+    time_ = t;
+    steps_ = steps;
+  }
+
+ private:
+  void evaluateAt(Real time);
+  FluidState makeState();
+  void updateNeighbourhoods();
+  void reorder();
+
+  SolverSettings settings_;
+  MaterialTable materials_;
+  Domain domain_;
+  Kernel kernel_;
+  std::vector<Real> restDensity_;
+  FluidParticles fluid_;
+  CellGrid fluidGrid_;
+  NeighborList fluidNeighbours_;
+  std::vector<WallNeighbourhood> walls_;
+  PredictorCorrector integrator_;
+  Real time_ = 0;
+  long long steps_ = 0;
+  bool evaluated_ = false;
+};
+
+}  // namespace sph

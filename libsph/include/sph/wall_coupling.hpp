@@ -1,0 +1,48 @@
+#pragma once
+//! The coupling interface between the fluid (libsph) and walls (libwall, or a test's own wall).
+//!
+//! The fluid sees a wall only as a set of wall particles — position, velocity, acceleration, volume,
+//! outward normal and surface id — and hands back the force the fluid exerts on each of them. It
+//! never learns how the wall moves; the wall never learns which fluid model runs.
+//!
+//! Order inside one time step t -> t + dt (docs/ARCHITECTURE.md, "One time step"):
+//!   1. advanceToHalfStep(t, dt): the wall takes its state at t + dt/2;
+//!   2. the fluid reads wallParticles() and evaluates its forces there;
+//!   3. completeStep(t, dt, forces): the wall receives the force on each wall particle at t + dt/2
+//!      and takes its state at t + dt.
+#include <span>
+
+#include "sph/types.hpp"
+
+namespace sph {
+
+//! Read-only view of a wall's particles; valid until the wall next moves.
+struct WallParticlesView {
+  std::span<const Vec3> position;      //!< [m]
+  std::span<const Vec3> velocity;      //!< [m/s]
+  std::span<const Vec3> acceleration;  //!< [m/s²], enters the wall-pressure extrapolation
+  std::span<const Vec3> normal;        //!< unit, pointing out of the solid into the fluid
+  std::span<const Real> volume;        //!< [m³] (m² in 2D)
+  std::span<const int> surface;        //!< surface id (one wettability per surface, later issues)
+
+  std::size_t size() const { return position.size(); }
+};
+
+class WallCoupling {
+ public:
+  virtual ~WallCoupling() = default;
+
+  virtual WallParticlesView wallParticles() const = 0;
+  //! True if the particles moved since the last call of this function (the fluid then rebins them).
+  virtual bool consumeMovedFlag() = 0;
+
+  //! Step 1 above; a fixed wall does nothing.
+  virtual void advanceToHalfStep(Real time, Real dt) = 0;
+  //! Step 3 above. `force` has one entry per wall particle: the force [N] the fluid exerts on it
+  //! (pressure and viscous), equal and opposite to the reaction the fluid received.
+  virtual void completeStep(Real time, Real dt, std::span<const Vec3> force) = 0;
+  //! Forces from an evaluation that is not part of a step (the start-up evaluation at t0).
+  virtual void receiveForces(std::span<const Vec3> force) = 0;
+};
+
+}  // namespace sph

@@ -1,0 +1,43 @@
+#include "sph/fluid_equations.hpp"
+
+namespace sph {
+
+void sumDensity(FluidState& s) {
+  auto& f = s.fluid;
+  const Index n = f.size();
+  const Kernel kernel = s.kernel;
+  const Real selfWeight = kernel.value(0);
+  std::vector<Real> referenceOf(static_cast<std::size_t>(s.materials.size()));
+  for (int ph = 0; ph < s.materials.size(); ++ph) referenceOf[ph] = s.materials[ph].referenceDensity;
+
+#pragma omp parallel for schedule(static)
+  for (Index i = 0; i < n; ++i) {
+    const Vec3 xi = f.position[i];
+    // Σ_j m_j/ρref_j W_ij: each neighbour counts with its own phase's reference volume (eq. 4), so a
+    // light phase next to a heavy one does not see the heavy one's mass (eq. 3 would).
+    Real volumeSum = selfWeight * f.mass[i] / referenceOf[f.phase[i]];
+    for (const Index j : s.fluidNeighbours.of(i)) {
+      const Real r = s.domain.displacement(xi, f.position[j]).norm();
+      volumeSum += kernel.value(r) * f.mass[j] / referenceOf[f.phase[j]];
+    }
+    for (const auto& w : s.walls) {
+      for (const Index k : w.fluidToWall.of(i)) {
+        const Real r = s.domain.displacement(xi, w.view.position[k]).norm();
+        volumeSum += kernel.value(r) * w.view.volume[k];
+      }
+    }
+    f.density[i] = referenceOf[f.phase[i]] * volumeSum;
+  }
+}
+
+void computePressure(FluidState& s) {
+  auto& f = s.fluid;
+  const Index n = f.size();
+#pragma omp parallel for schedule(static)
+  for (Index i = 0; i < n; ++i) {
+    const int ph = f.phase[i];
+    f.pressure[i] = taitPressure(s.materials[ph], f.density[i], s.restDensity[ph]);
+  }
+}
+
+}  // namespace sph

@@ -1,0 +1,44 @@
+// Generalised wall boundary condition of Adami, Hu & Adams, J. Comput. Phys. 231 (2012) 7057.
+#include "sph/fluid_equations.hpp"
+
+#include <algorithm>
+
+namespace sph {
+
+void extrapolateWallValues(FluidState& s) {
+  const auto& f = s.fluid;
+  const Kernel kernel = s.kernel;
+  bool clip = s.materials.size() > 0;
+  for (int ph = 0; ph < s.materials.size(); ++ph) clip = clip && s.materials[ph].clipNegativePressure;
+
+  for (auto& w : s.walls) {
+    const Index nw = static_cast<Index>(w.view.size());
+    w.pressure.assign(static_cast<std::size_t>(nw), 0);
+    w.velocity.resize(static_cast<std::size_t>(nw));
+#pragma omp parallel for schedule(static)
+    for (Index k = 0; k < nw; ++k) {
+      const Vec3 xw = w.view.position[k];
+      Real weightSum = 0, pressureSum = 0;
+      Vec3 densityMoment = Vec3::Zero(), velocitySum = Vec3::Zero();
+      for (const Index j : w.wallToFluid.of(k)) {
+        const Vec3 rwf = s.domain.displacement(xw, f.position[j]);
+        const Real W = kernel.value(rwf.norm());
+        weightSum += W;
+        pressureSum += f.pressure[j] * W;
+        densityMoment += (f.density[j] * W) * rwf;
+        velocitySum += W * f.velocity[j];
+      }
+      if (weightSum > 0) {
+        // (g − a_w): the wall's own acceleration enters as an inertial body force on the fluid.
+        Real p = (pressureSum + (s.gravity - w.view.acceleration[k]).dot(densityMoment)) / weightSum;
+        w.pressure[k] = clip ? std::max(p, Real(0)) : p;
+        w.velocity[k] = 2 * w.view.velocity[k] - velocitySum / weightSum;
+      } else {
+        w.pressure[k] = 0;
+        w.velocity[k] = w.view.velocity[k];
+      }
+    }
+  }
+}
+
+}  // namespace sph

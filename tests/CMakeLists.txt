@@ -1,0 +1,49 @@
+find_package(GTest 1.12 REQUIRED)
+include(GoogleTest)
+
+# pfsph_add_test(NAME name LABEL label SOURCES ... [LIBS ...] [TIMEOUT seconds])
+#   Labels: unit (fast, also run under the sanitizers), physics (default suite: validation cases
+#   that take seconds), validation (long runs, `ctest -L validation`, not in the default suite).
+function(pfsph_add_test)
+  cmake_parse_arguments(T "" "NAME;LABEL;TIMEOUT" "SOURCES;LIBS" ${ARGN})
+  add_executable(${T_NAME} ${T_SOURCES})
+  target_link_libraries(${T_NAME} PRIVATE pfsph::sph pfsph::wall GTest::gtest_main ${T_LIBS})
+  target_include_directories(${T_NAME} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+  pfsph_project_options(${T_NAME})
+  if(NOT T_TIMEOUT)
+    set(T_TIMEOUT 300)
+  endif()
+  gtest_discover_tests(${T_NAME} PROPERTIES LABELS ${T_LABEL} TIMEOUT ${T_TIMEOUT}
+                       DISCOVERY_TIMEOUT 60)
+endfunction()
+
+pfsph_add_test(NAME sph_unit_tests LABEL unit SOURCES
+  sph/kernel_test.cpp
+  sph/neighbor_search_test.cpp
+  sph/equations_test.cpp
+  sph/integrator_test.cpp
+  sph/time_step_test.cpp
+  sph/particles_test.cpp
+  sph/conservation_test.cpp
+)
+pfsph_add_test(NAME wall_unit_tests LABEL unit SOURCES
+  wall/primitives_test.cpp
+)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/validation/hydrostatic_test.cpp)
+pfsph_add_test(NAME physics_tests LABEL physics TIMEOUT 900 SOURCES
+  validation/hydrostatic_test.cpp
+  validation/poiseuille_test.cpp
+)
+endif()
+if(PFSPH_BUILD_APPS)
+  pfsph_add_test(NAME io_tests LABEL unit SOURCES io/snapshot_test.cpp LIBS pfsph_io)
+endif()
+
+# An outside CMake project finds the installed package and links pfsph::sph.
+add_test(NAME install_consumer
+  COMMAND ${CMAKE_COMMAND}
+    -DPFSPH_BUILD_DIR=${CMAKE_BINARY_DIR}
+    -DCONSUMER_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/install/consumer
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_check
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/install/check_consumer.cmake)
+set_tests_properties(install_consumer PROPERTIES LABELS install TIMEOUT 600)

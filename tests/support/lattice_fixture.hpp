@@ -1,0 +1,40 @@
+#pragma once
+// Test helper: fluid particles on a lattice with neighbour lists, ready for the equation stages.
+#include <vector>
+
+#include "sph/fluid_equations.hpp"
+#include "sph/lattice.hpp"
+#include "sph/solver.hpp"
+
+namespace testsupport {
+
+using namespace sph;
+
+struct LatticeFluid {
+  LatticeFluid(int dim, Real dx, const Vec3& lower, const Vec3& upper, const Domain& dom, const Material& water,
+               KernelType type = KernelType::WendlandC2, Real hOverDx = SolverSettings{}.smoothingLengthRatio)
+      : kernel(type, dim, hOverDx * dx), domain(dom), materials({water}) {
+    restDensity = {water.referenceDensity * latticeKernelSum(kernel, dx)};
+    const Real m = latticeParticleMass(water.referenceDensity, dx, dim);
+    GlobalId id = 0;
+    for (const auto& p : latticePoints(lower, upper, dx, dim)) fluid.add(p, Vec3::Zero(), m, 0, id++);
+    grid.build(fluid.position, kernel.supportRadius(), domain, dim);
+    neighbours.build(grid, fluid.position, fluid.position, true);
+  }
+
+  FluidState state(const Vec3& gravity = Vec3::Zero()) {
+    const Real eta = 0.1 * kernel.smoothingLength();
+    return FluidState{kernel, domain, materials, restDensity, fluid, neighbours, walls, gravity, eta * eta};
+  }
+
+  Kernel kernel;
+  Domain domain;
+  MaterialTable materials;
+  std::vector<Real> restDensity;
+  FluidParticles fluid;
+  CellGrid grid;
+  NeighborList neighbours;
+  std::vector<WallNeighbourhood> walls;
+};
+
+}  // namespace testsupport
