@@ -8,6 +8,7 @@ add_library(pfsph_sph
   src/lattice.cpp
   src/density_summation.cpp
   src/wall_boundary_adami.cpp
+  src/free_surface.cpp
   src/momentum_equation.cpp
   src/time_step.cpp
   src/solver.cpp

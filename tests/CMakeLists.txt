@@ -29,12 +29,13 @@ pfsph_add_test(NAME sph_unit_tests LABEL unit SOURCES
 pfsph_add_test(NAME wall_unit_tests LABEL unit SOURCES
   wall/primitives_test.cpp
 )
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/validation/hydrostatic_test.cpp)
 pfsph_add_test(NAME physics_tests LABEL physics TIMEOUT 900 SOURCES
   validation/hydrostatic_test.cpp
   validation/poiseuille_test.cpp
 )
-endif()
+pfsph_add_test(NAME validation_tests LABEL validation TIMEOUT 3600 SOURCES
+  validation/hydrostatic_3d_test.cpp
+)
 if(PFSPH_BUILD_APPS)
   pfsph_add_test(NAME io_tests LABEL unit SOURCES io/snapshot_test.cpp LIBS pfsph_io)
 endif()

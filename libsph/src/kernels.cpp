@@ -30,6 +30,25 @@ Real latticeKernelSum(const Kernel& kernel, Real dx) {
   return sum * std::pow(dx, kernel.dimension());
 }
 
+LatticeOperatorScales latticeOperatorScales(const Kernel& kernel, Real dx, Real eta) {
+  const int n = static_cast<int>(std::ceil(kernel.supportRadius() / dx));
+  const int d = kernel.dimension();
+  const int nz = d == 3 ? n : 0;
+  Real gradientMoment = 0, laplacianMoment = 0;
+  for (int i = -n; i <= n; ++i)
+    for (int j = -n; j <= n; ++j)
+      for (int k = -nz; k <= nz; ++k) {
+        const Real r = dx * std::sqrt(Real(i * i + j * j + k * k));
+        if (r == 0) continue;
+        const Real dW = kernel.derivative(r);
+        gradientMoment -= r * dW;
+        laplacianMoment -= r * r * r * dW / (r * r + eta * eta);
+      }
+  const Real cell = std::pow(dx, d);
+  const Real S = latticeKernelSum(kernel, dx);
+  return {gradientMoment * cell / d / (S * S), laplacianMoment * cell / d / (S * S)};
+}
+
 KernelType kernelTypeFromName(const std::string& name) {
   if (name == "wendland_c2") return KernelType::WendlandC2;
   if (name == "cubic_spline") return KernelType::CubicSpline;

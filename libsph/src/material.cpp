@@ -37,6 +37,8 @@ void validate(const Material& m) {
   if (!(m.soundSpeed > 0) || !std::isfinite(m.soundSpeed)) fail("sound speed", "must be positive");
   if (!(m.taitExponent >= 1) || !std::isfinite(m.taitExponent)) fail("Tait exponent", "must be at least 1");
   if (!std::isfinite(m.backgroundPressure)) fail("background pressure", "must be finite");
+  if (!(m.artificialViscosity >= 0) || !std::isfinite(m.artificialViscosity))
+    fail("artificial viscosity", "must be non-negative");
 }
 
 Real taitPressure(const Material& m, Real density, Real restDensity) {
@@ -50,7 +52,13 @@ Real taitPressure(const Material& m, Real density, Real restDensity) {
     powered = std::pow(ratio, m.taitExponent);
   }
   const Real p = m.taitStiffness() * (powered - 1) + m.backgroundPressure;
-  return m.clipNegativePressure ? std::max(p, Real(0)) : p;
+  return m.bordersVacuum ? std::max(p, Real(0)) : p;
+}
+
+Real taitDensity(const Material& m, Real pressure, Real restDensity) {
+  // Below −B the Tait law has no density (it would need a negative one): floor at a near-vacuum.
+  const Real ratio = std::max((pressure - m.backgroundPressure) / m.taitStiffness() + 1, Real(1e-6));
+  return restDensity * (m.taitExponent == 1 ? ratio : std::pow(ratio, 1 / m.taitExponent));
 }
 
 }  // namespace sph

@@ -10,10 +10,17 @@ inline Vec3 wallPairAcceleration(const FluidState& s, const Kernel& kernel, cons
   const auto& f = s.fluid;
   const Vec3 rik = s.domain.displacement(f.position[i], w.view.position[k]);
   const Vec3 gradW = kernel.derivativeOverR(rik.norm()) * rik;
-  const Real Vk = w.view.volume[k];
-  // The wall particle carries fluid i's own viscosity (its phase's no-slip partner).
-  return pressureAcceleration(Vk, f.pressure[i], w.pressure[k], f.density[i], gradW) +
-         viscousAcceleration(Vk, mui, mui, f.density[i], rik, gradW, s.eta2, f.velocity[i] - w.velocity[k]);
+  const int phases = s.materials.size();
+  const Real Vk = w.volumeForPhase[static_cast<std::size_t>(k) * phases + f.phase[i]];
+  const Vec3 uik = f.velocity[i] - w.velocity[k];
+  const Material& m = s.materials[f.phase[i]];
+  // The wall particle carries fluid i's own properties: mass ρref V_w, its EOS density, viscosity.
+  const Real wallMass = m.referenceDensity * w.view.volume[k];
+  const Real wallDensity = wallMass / Vk;
+  return pressureAcceleration(Vk, f.pressure[i], w.pressure[k], f.density[i], gradW) / s.pressureScale +
+         viscousAcceleration(Vk, mui, mui, f.density[i], rik, gradW, s.eta2, uik) / s.viscousScale +
+         artificialViscosityAcceleration(wallMass, m.artificialViscosity, m.soundSpeed, kernel.smoothingLength(),
+                                         0.5 * (f.density[i] + wallDensity), rik, uik, gradW, s.eta2);
 }
 }  // namespace
 
@@ -21,21 +28,34 @@ void computeAccelerations(FluidState& s) {
   auto& f = s.fluid;
   const Index n = f.ownedCount();
   const Kernel kernel = s.kernel;
-  std::vector<Real> viscosityOf(static_cast<std::size_t>(s.materials.size()));
-  for (int ph = 0; ph < s.materials.size(); ++ph) viscosityOf[ph] = s.materials[ph].dynamicViscosity;
+  const int phases = s.materials.size();
+  std::vector<Real> viscosityOf(phases), soundSpeedOf(phases), alphaOf(phases);
+  for (int ph = 0; ph < phases; ++ph) {
+    viscosityOf[ph] = s.materials[ph].dynamicViscosity;
+    soundSpeedOf[ph] = s.materials[ph].soundSpeed;
+    alphaOf[ph] = s.materials[ph].artificialViscosity;
+  }
+  const Real h = kernel.smoothingLength();
 
 #pragma omp parallel for schedule(static)
   for (Index i = 0; i < n; ++i) {
     const Vec3 xi = f.position[i], ui = f.velocity[i];
-    const Real pi = f.pressure[i], rhoi = f.density[i], mui = viscosityOf[f.phase[i]];
-    Vec3 a = s.gravity;
+    const int phi = f.phase[i];
+    const Real pi = f.pressure[i], rhoi = f.density[i], mui = viscosityOf[phi];
+    Vec3 pressureSum = Vec3::Zero(), viscousSum = Vec3::Zero(), a = s.gravity;
     for (const Index j : s.fluidNeighbours.of(i)) {
       const Vec3 rij = s.domain.displacement(xi, f.position[j]);
       const Vec3 gradW = kernel.derivativeOverR(rij.norm()) * rij;
       const Real Vj = f.mass[j] / f.density[j];
-      a += pressureAcceleration(Vj, pi, f.pressure[j], rhoi, gradW);
-      a += viscousAcceleration(Vj, mui, viscosityOf[f.phase[j]], rhoi, rij, gradW, s.eta2, ui - f.velocity[j]);
+      pressureSum += pressureAcceleration(Vj, pi, f.pressure[j], rhoi, gradW);
+      const int phj = f.phase[j];
+      const Vec3 uij = ui - f.velocity[j];
+      viscousSum += viscousAcceleration(Vj, mui, viscosityOf[phj], rhoi, rij, gradW, s.eta2, uij);
+      a += artificialViscosityAcceleration(f.mass[j], 0.5 * (alphaOf[phi] + alphaOf[phj]),
+                                           0.5 * (soundSpeedOf[phi] + soundSpeedOf[phj]), h,
+                                           0.5 * (rhoi + f.density[j]), rij, uij, gradW, s.eta2);
     }
+    a += pressureSum / s.pressureScale + viscousSum / s.viscousScale;
     for (const auto& w : s.walls)
       for (const Index k : w.fluidToWall.of(i)) a += wallPairAcceleration(s, kernel, w, i, k, mui);
     f.acceleration[i] = a;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 
 namespace sph {
@@ -12,6 +13,8 @@ Solver::Solver(const SolverSettings& settings, MaterialTable materials, Domain d
   if (!(settings.particleSpacing > 0)) throw std::invalid_argument("particle spacing must be positive");
   if (materials_.size() == 0) throw std::invalid_argument("the solver needs at least one fluid phase");
   const Real latticeSum = latticeKernelSum(kernel_, settings.particleSpacing);
+  operatorScales_ = latticeOperatorScales(kernel_, settings.particleSpacing,
+                                          settings.viscosityEtaRatio * kernel_.smoothingLength());
   for (int ph = 0; ph < materials_.size(); ++ph) restDensity_.push_back(materials_[ph].referenceDensity * latticeSum);
 }
 
@@ -22,49 +25,78 @@ void Solver::addWall(WallCoupling& wall) {
   evaluated_ = false;
 }
 
+bool Solver::fluidMovedBeyondSkin() const {
+  if (positionsAtBuild_.size() != fluid_.position.size()) return true;
+  const Real limit = 0.5 * neighbourSkin();
+  const Real limit2 = limit * limit;
+  const Index n = fluid_.size();
+  int beyond = 0;
+#pragma omp parallel for reduction(| : beyond)
+  for (Index i = 0; i < n; ++i)
+    beyond |= domain_.displacement(fluid_.position[i], positionsAtBuild_[i]).squaredNorm() > limit2;
+  return beyond != 0;
+}
+
 void Solver::updateNeighbourhoods() {
-  const Real radius = kernel_.supportRadius();
+  // Verlet lists: pairs within support + skin, rebuilt only when some particle has moved more than
+  // half the skin (or a wall moved); the loops then skip pairs beyond the support, where W = 0.
+  const Real radius = kernel_.supportRadius() + neighbourSkin();
   const int dim = settings_.dimension;
+  bool rebuild = fluidMovedBeyondSkin();
+  for (auto& w : walls_) {
+    const auto view = w.wall->wallParticles();
+    const bool moved = w.wall->consumeMovedFlag() || w.view.position.data() != view.position.data() ||
+                       w.view.size() != view.size();
+    w.view = view;
+    if (moved) {
+      w.grid.build(w.view.position, radius, domain_, dim);
+      rebuild = true;
+    }
+  }
+  if (!rebuild) return;
   std::span<const Vec3> x = fluid_.position;
   fluidGrid_.build(x, radius, domain_, dim);
   fluidNeighbours_.build(fluidGrid_, x, x, /*excludeSelf=*/true);
   for (auto& w : walls_) {
-    const bool moved = w.wall->consumeMovedFlag();
-    if (moved || w.view.position.data() == nullptr || w.view.size() != w.wall->wallParticles().size()) {
-      w.view = w.wall->wallParticles();
-      w.grid.build(w.view.position, radius, domain_, dim);
-    } else {
-      w.view = w.wall->wallParticles();
-    }
     w.fluidToWall.build(w.grid, w.view.position, x, /*excludeSelf=*/false);
     w.wallToFluid.build(fluidGrid_, x, w.view.position, /*excludeSelf=*/false);
   }
+  positionsAtBuild_.assign(fluid_.position.begin(), fluid_.position.end());
+  ++neighbourBuilds_;
 }
 
-FluidState Solver::makeState() {
+FluidState Solver::makeState(Real t) {
   const Real eta = settings_.viscosityEtaRatio * kernel_.smoothingLength();
-  return FluidState{kernel_, domain_, materials_, restDensity_, fluid_, fluidNeighbours_, walls_, settings_.gravity,
-                    eta * eta};
+  return FluidState{kernel_, domain_, materials_,    restDensity_,    fluid_,           fluidNeighbours_,
+                    walls_,  gravityAt(t), eta * eta, operatorScales_.pressure, operatorScales_.viscous};
+}
+
+Vec3 Solver::gravityAt(Real t) const {
+  const Real ramp = settings_.damping.gravityRamp;
+  if (!(ramp > 0) || t >= ramp) return settings_.gravity;
+  return settings_.gravity * (0.5 * (1 - std::cos(std::numbers::pi * t / ramp)));
 }
 
 void Solver::updateOutputFields() {
   for (auto& x : fluid_.position) x = domain_.wrap(x);
   updateNeighbourhoods();
-  FluidState s = makeState();
+  FluidState s = makeState(time_);
   sumDensity(s);
   computePressure(s);
+  extrapolateFreeSurfacePressure(s, completeness_, scratch_);
   extrapolateWallValues(s);
 }
 
 void Solver::evaluateAt(Real t) {
   for (auto& x : fluid_.position) x = domain_.wrap(x);
   updateNeighbourhoods();
-  FluidState s = makeState();
+  FluidState s = makeState(t);
   sumDensity(s);
   computePressure(s);
+  extrapolateFreeSurfacePressure(s, completeness_, scratch_);
   extrapolateWallValues(s);
   computeAccelerations(s);
-  if (t < settings_.damping.until) {
+  if (t < settings_.damping.dampUntil) {
     const Real rate = 1 / settings_.damping.timescale;
     const Index n = fluid_.ownedCount();
 #pragma omp parallel for schedule(static)
@@ -95,7 +127,7 @@ void Solver::reorder() {
   // Particles that are close in space become close in memory: the neighbour loops then stream
   // through cache instead of jumping across the arrays.
   fluidGrid_.build(fluid_.position, kernel_.supportRadius(), domain_, settings_.dimension);
-  const auto order = fluidGrid_.pointsInCellOrder();
+  const auto order = fluidGrid_.pointsInCellOrder();  // the lists are rebuilt right after this
   std::vector<Index> owned;
   owned.reserve(static_cast<std::size_t>(fluid_.ownedCount()));
   for (const Index i : order)
@@ -104,8 +136,12 @@ void Solver::reorder() {
 }
 
 Real Solver::step(Real dt) {
-  if (settings_.reorderInterval > 0 && steps_ % settings_.reorderInterval == 0 && fluid_.size() == fluid_.ownedCount()) {
-    reorder();  // the accelerations move with their particles: no re-evaluation needed
+  // Reorder only between steps: the integrator holds per-particle copies during a step.
+  if (settings_.reorderInterval > 0 && fluid_.size() == fluid_.ownedCount() &&
+      (lastReorderStep_ < 0 || steps_ - lastReorderStep_ >= settings_.reorderInterval)) {
+    reorder();
+    lastReorderStep_ = steps_;
+    positionsAtBuild_.clear();  // indices changed: the lists must be rebuilt
   }
   if (!evaluated_) evaluate();
   if (!(dt > 0)) dt = chooseTimeStep().dt;

@@ -9,12 +9,14 @@ void extrapolateWallValues(FluidState& s) {
   const auto& f = s.fluid;
   const Kernel kernel = s.kernel;
   bool clip = s.materials.size() > 0;
-  for (int ph = 0; ph < s.materials.size(); ++ph) clip = clip && s.materials[ph].clipNegativePressure;
+  for (int ph = 0; ph < s.materials.size(); ++ph) clip = clip && s.materials[ph].bordersVacuum;
 
+  const int phases = s.materials.size();
   for (auto& w : s.walls) {
     const Index nw = static_cast<Index>(w.view.size());
     w.pressure.assign(static_cast<std::size_t>(nw), 0);
     w.velocity.resize(static_cast<std::size_t>(nw));
+    w.volumeForPhase.resize(static_cast<std::size_t>(nw) * phases);
 #pragma omp parallel for schedule(static)
     for (Index k = 0; k < nw; ++k) {
       const Vec3 xw = w.view.position[k];
@@ -36,6 +38,11 @@ void extrapolateWallValues(FluidState& s) {
       } else {
         w.pressure[k] = 0;
         w.velocity[k] = w.view.velocity[k];
+      }
+      for (int ph = 0; ph < phases; ++ph) {
+        const Material& m = s.materials[ph];
+        const Real wallDensity = taitDensity(m, w.pressure[k], s.restDensity[ph]);
+        w.volumeForPhase[static_cast<std::size_t>(k) * phases + ph] = m.referenceDensity * w.view.volume[k] / wallDensity;
       }
     }
   }

@@ -21,7 +21,7 @@ TEST(Conservation, PeriodicBoxKeepsTotalMomentum) {
   Material water;
   water.soundSpeed = 10;
   water.dynamicViscosity = 1e-2;     // viscous pairs are exercised too
-  water.clipNegativePressure = false;  // a closed periodic box has no free surface
+  water.bordersVacuum = false;  // a closed periodic box has no free surface
   Domain domain;
   domain.upper = Vec3(10 * dx, 10 * dx, 10 * dx);  // ≥ 3 supports per periodic axis
   domain.periodic = {true, true, true};

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <iostream>
+#include <numbers>
 
 #include "lattice_fixture.hpp"
 #include "sph/material.hpp"
@@ -17,7 +18,7 @@ Material water() {
   m.referenceDensity = 1000;
   m.dynamicViscosity = 1e-3;
   m.soundSpeed = 20;
-  m.clipNegativePressure = false;
+  m.bordersVacuum = false;
   return m;
 }
 
@@ -65,7 +66,7 @@ TEST(TaitEquationOfState, PressureAndClipping) {
   const Real B = m.soundSpeed * m.soundSpeed * m.referenceDensity / 7;
   EXPECT_NEAR(taitPressure(m, 1010, 1000), B * (std::pow(1.01, 7) - 1), 1e-9);
   EXPECT_LT(taitPressure(m, 990, 1000), 0);
-  m.clipNegativePressure = true;
+  m.bordersVacuum = true;
   EXPECT_EQ(taitPressure(m, 990, 1000), 0);
   m.taitExponent = 1;
   EXPECT_NEAR(taitPressure(m, 1010, 1000), m.soundSpeed * m.soundSpeed * 1000 * 0.01, 1e-9);
@@ -82,70 +83,125 @@ bool isInterior(const Vec3& x, int dim, Real margin, Real L) {
   return true;
 }
 
-Real worstPressureForceError(Real hOverDx) {
-  const Real dx = 0.01, L = 20 * dx;
+// The momentum equation divides the pressure-gradient and viscous operators by their values on the
+// rest lattice, κ_p and κ_v (sph::latticeOperatorScales), as the density is compared with the lattice
+// kernel sum. A quadratic field checks that normalisation (exact on the lattice); a sine field of
+// wavelength λ = 20 dx checks the normalised operator itself, which is then accurate to O((k h)²).
+// (On a disordered set the SPH operators are not consistent at all, so no such test is meaningful
+// there: accuracy comes from the particles' own ordering, checked by the hydrostatic and Poiseuille
+// validation cases.)
+struct Field {
+  enum Kind { Quadratic, Sine } kind;
+  Real k = 0;  // wavenumber for Sine
+  Real value(Real y) const { return kind == Quadratic ? y * y : std::sin(k * y); }
+  Real second(Real y) const { return kind == Quadratic ? 2 : -k * k * std::sin(k * y); }
+  Real first(Real y) const { return kind == Quadratic ? 2 * y : k * std::cos(k * y); }
+};
+
+constexpr Real kDx = 0.01, kSide = 24 * kDx;
+
+// Largest error of the viscous term against ν u''(y), relative to max |ν u''|, over interior particles.
+Real viscousError(int dim, const Field& field, Real hOverDx) {
   Domain domain;
-  domain.upper = Vec3(L, L, L);
-  LatticeFluid lf(3, dx, domain.lower, domain.upper, domain, water(), KernelType::WendlandC2, hOverDx);
+  domain.upper = Vec3(kSide, kSide, dim == 3 ? kSide : 0.0);
+  LatticeFluid lf(dim, kDx, domain.lower, domain.upper, domain, water(), KernelType::WendlandC2, hOverDx);
   auto s = lf.state();
   sumDensity(s);
-  const Vec3 G(3000, -1000, 2000);  // Pa/m
-  for (Index i = 0; i < lf.fluid.size(); ++i) lf.fluid.pressure[i] = 5000 + G.dot(lf.fluid.position[i]);
-  lf.materials = MaterialTable({[] { Material m = water(); m.dynamicViscosity = 0; return m; }()});
+  for (Index i = 0; i < lf.fluid.size(); ++i) {
+    lf.fluid.velocity[i] = Vec3(field.value(lf.fluid.position[i].y()), 0, 0);
+    lf.fluid.pressure[i] = 0;
+  }
   computeAccelerations(s);
+  const Real nu = water().dynamicViscosity / water().referenceDensity;
+  const Real scale = nu * (field.kind == Field::Quadratic ? 2 : field.k * field.k);
   Real worst = 0;
   for (Index i = 0; i < lf.fluid.size(); ++i) {
-    if (!isInterior(lf.fluid.position[i], 3, 2 * lf.kernel.supportRadius(), L)) continue;
-    const Vec3 expected = -G / lf.fluid.density[i];
-    worst = std::max(worst, (lf.fluid.acceleration[i] - expected).norm() / expected.norm());
+    if (!isInterior(lf.fluid.position[i], dim, 2 * lf.kernel.supportRadius(), kSide)) continue;
+    const Real expected = nu * field.second(lf.fluid.position[i].y());
+    worst = std::max(worst, std::abs(lf.fluid.acceleration[i].x() - expected) / scale);
+    EXPECT_LT(std::abs(lf.fluid.acceleration[i].y()), 1e-9 * scale);
   }
   return worst;
 }
 
-TEST(PressureForce, LinearPressureFieldGivesUniformAcceleration) {
-  // The symmetric form reproduces ∇p through Σ_j V_j r_ij ⊗ ∇W_ij, which on the lattice is −I only
-  // up to discretisation: −0.9975 I at h = 1.5 dx (the default), −0.970 I at 1.3 dx (independent
-  // numpy lattice sums). So the error is 0.25 % at the default and 3 % at 1.3 dx.
-  const Real atDefault = worstPressureForceError(SolverSettings{}.smoothingLengthRatio);
-  const Real at13 = worstPressureForceError(1.3);
-  std::cout << "pressure force of a linear field, worst relative error in the interior: " << atDefault
-            << " at the default h/dx, " << at13 << " at h = 1.3 dx\n";
-  RecordProperty("worst_relative_error_default", std::to_string(atDefault));
-  EXPECT_LT(atDefault, 0.005);
-  EXPECT_LT(at13, 0.035);
+// Largest error of the pressure acceleration against −∇p/ρ0 for p = p0 + P(y) (with a large offset p0,
+// which the symmetric form must cancel), relative to max |∇p|/ρ0.
+Real pressureError(const Field& field, Real hOverDx) {
+  Domain domain;
+  domain.upper = Vec3(kSide, kSide, kSide);
+  Material inviscid = water();
+  inviscid.dynamicViscosity = 0;
+  LatticeFluid lf(3, kDx, domain.lower, domain.upper, domain, inviscid, KernelType::WendlandC2, hOverDx);
+  auto s = lf.state();
+  sumDensity(s);
+  const Real amplitude = 1000;  // Pa (per metre² for the quadratic field)
+  for (Index i = 0; i < lf.fluid.size(); ++i) lf.fluid.pressure[i] = 5000 + amplitude * field.value(lf.fluid.position[i].y());
+  computeAccelerations(s);
+  const Real scale = amplitude * (field.kind == Field::Quadratic ? 2 * kSide : field.k) / inviscid.referenceDensity;
+  Real worst = 0;
+  for (Index i = 0; i < lf.fluid.size(); ++i) {
+    if (!isInterior(lf.fluid.position[i], 3, 2 * lf.kernel.supportRadius(), kSide)) continue;
+    const Vec3 expected(0, -amplitude * field.first(lf.fluid.position[i].y()) / inviscid.referenceDensity, 0);
+    worst = std::max(worst, (lf.fluid.acceleration[i] - expected).norm() / scale);
+  }
+  return worst;
 }
 
-// Viscous term of u_x = y²: ν ∇²u = 2ν, within 2 % in the interior (issue #2).
-TEST(ViscousForce, QuadraticVelocityProfileGivesTwoNu) {
+TEST(LatticeOperatorScales, ReportedValuesAtTheDefaultSupport) {
+  const Real h = SolverSettings{}.smoothingLengthRatio;
+  const Kernel k(KernelType::WendlandC2, 3, h * kDx);
+  const auto scales = latticeOperatorScales(k, kDx, 0.1 * h * kDx);
+  const auto scales2d = latticeOperatorScales(Kernel(KernelType::WendlandC2, 2, h * kDx), kDx, 0.1 * h * kDx);
+  std::cout << "lattice operator scales at h = " << h << " dx: 3D pressure " << scales.pressure << ", viscous "
+            << scales.viscous << "; 2D pressure " << scales2d.pressure << ", viscous " << scales2d.viscous << "\n";
+  RecordProperty("pressure_3d", std::to_string(scales.pressure));
+  RecordProperty("viscous_3d", std::to_string(scales.viscous));
+  // Independent numpy lattice sums (h = 1.4 dx, 3D): the moments over S are 0.9870 and 0.9773 with
+  // S = 1.00454, so κ_p = 0.9870/S = 0.9825 and κ_v = 0.9773/S = 0.9729.
+  EXPECT_NEAR(scales.pressure, 0.9870 / 1.00454, 2e-4);
+  EXPECT_NEAR(scales.viscous, 0.9773 / 1.00454, 2e-4);
+}
+
+// Fourier transform of the 3D kernel at wavenumber k: ∫ W(r) sin(kr)/(kr) 4π r² dr. The SPH gradient
+// of a sine is the gradient of the kernel-smoothed sine, so it is short by the factor Ŵ(k).
+Real kernelTransform(const Kernel& kernel, Real k) {
+  const int n = 4000;
+  const Real step = kernel.supportRadius() / n;
+  Real sum = 0;
+  for (int i = 0; i < n; ++i) {
+    const Real r = (i + 0.5) * step;
+    sum += kernel.value(r) * std::sin(k * r) / (k * r) * 4 * std::numbers::pi * r * r * step;
+  }
+  return sum;
+}
+
+TEST(PressureForce, LinearAndSinePressureFields) {
+  const Real h = SolverSettings{}.smoothingLengthRatio;
+  const Real linear = pressureError({Field::Quadratic}, h);  // p = y² has the linear gradient 2y
+  const Real k = 2 * std::numbers::pi / (20 * kDx);
+  const Real sine = pressureError({Field::Sine, k}, h);
+  const Real smoothing = 1 - kernelTransform(Kernel(KernelType::WendlandC2, 3, h * kDx), k);
+  std::cout << "pressure force: worst error " << linear << " for p = y^2 (linear gradient), " << sine
+            << " for a sine of wavelength 20 dx, whose kernel smoothing alone is 1 - W^(k) = " << smoothing << "\n";
+  RecordProperty("sine_error", std::to_string(sine));
+  EXPECT_LT(linear, 1e-9);
+  // The discrete gradient is the smoothed one to within 0.5 % of the amplitude.
+  EXPECT_NEAR(sine, smoothing, 0.005);
+}
+
+// Issue #2: the viscous term of u_x = y² gives ν∇²u = 2ν within 2 % in the interior.
+TEST(ViscousForce, QuadraticAndSineVelocityProfiles) {
+  const Real h = SolverSettings{}.smoothingLengthRatio;
   for (const int dim : {2, 3}) {
-    const Real dx = 0.01, L = 20 * dx;
-    Domain domain;
-    domain.upper = Vec3(L, L, dim == 3 ? L : 0.0);
-    LatticeFluid lf(dim, dx, domain.lower, domain.upper, domain, water());
-    auto s = lf.state();
-    sumDensity(s);
-    for (Index i = 0; i < lf.fluid.size(); ++i) {
-      const Real y = lf.fluid.position[i].y();
-      lf.fluid.velocity[i] = Vec3(y * y, 0, 0);
-      lf.fluid.pressure[i] = 0;
-    }
-    computeAccelerations(s);
-    const Real nu = water().dynamicViscosity / water().referenceDensity;
-    Real worst = 0;
-    for (Index i = 0; i < lf.fluid.size(); ++i) {
-      if (!isInterior(lf.fluid.position[i], dim, 2 * lf.kernel.supportRadius(), L)) continue;
-      // ν∇²u with ν = μ/ρ0: the physical value, not the discrete one.
-      const Real expected = 2 * nu;
-      worst = std::max(worst, std::abs(lf.fluid.acceleration[i].x() - expected) / expected);
-      EXPECT_LT(std::abs(lf.fluid.acceleration[i].y()), 1e-9 * expected);
-    }
-    std::cout << dim << "D viscous term of u = y^2: worst relative error " << worst << " (2 nu = " << 2 * nu << ")\n";
-    RecordProperty("worst_relative_error_" + std::to_string(dim) + "d", std::to_string(worst));
-    // Issue #2's 2 % holds in 3D (measured 1.56 %). The discrete term differs from 2ν by the
-    // η² = (0.1 h)² regularisation and by the rest density ρ0 S in V_j and 1/ρ_i (S = lattice
-    // kernel sum). Lattice sums at h = 1.5 dx give 0.9875/S = 0.984 in 3D and 0.980/S = 0.975 in 2D,
-    // so the 2D figure (2.5 %) is checked against 3 %, a guard on that known bias, not the issue's 2 %.
-    EXPECT_LT(worst, dim == 3 ? 0.02 : 0.03) << dim << "D";
+    const Real quadratic = viscousError(dim, {Field::Quadratic}, h);
+    const Real sine = viscousError(dim, {Field::Sine, 2 * std::numbers::pi / (20 * kDx)}, h);
+    const Real quadratic13 = viscousError(dim, {Field::Quadratic}, 1.3);
+    std::cout << dim << "D viscous term: worst error " << quadratic << " for u = y^2, " << sine
+              << " for a sine of wavelength 20 dx; " << quadratic13 << " for u = y^2 at h = 1.3 dx\n";
+    RecordProperty("sine_error_" + std::to_string(dim) + "d", std::to_string(sine));
+    EXPECT_LT(quadratic, 0.02) << dim << "D";
+    EXPECT_LT(quadratic13, 0.02) << dim << "D";
+    EXPECT_LT(sine, 0.02) << dim << "D";
   }
 }
 

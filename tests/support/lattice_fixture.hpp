@@ -1,5 +1,6 @@
 #pragma once
 // Test helper: fluid particles on a lattice with neighbour lists, ready for the equation stages.
+#include <random>
 #include <vector>
 
 #include "sph/fluid_equations.hpp"
@@ -15,6 +16,7 @@ struct LatticeFluid {
                KernelType type = KernelType::WendlandC2, Real hOverDx = SolverSettings{}.smoothingLengthRatio)
       : kernel(type, dim, hOverDx * dx), domain(dom), materials({water}) {
     restDensity = {water.referenceDensity * latticeKernelSum(kernel, dx)};
+    scales = latticeOperatorScales(kernel, dx, SolverSettings{}.viscosityEtaRatio * kernel.smoothingLength());
     const Real m = latticeParticleMass(water.referenceDensity, dx, dim);
     GlobalId id = 0;
     for (const auto& p : latticePoints(lower, upper, dx, dim)) fluid.add(p, Vec3::Zero(), m, 0, id++);
@@ -24,11 +26,24 @@ struct LatticeFluid {
 
   FluidState state(const Vec3& gravity = Vec3::Zero()) {
     const Real eta = 0.1 * kernel.smoothingLength();
-    return FluidState{kernel, domain, materials, restDensity, fluid, neighbours, walls, gravity, eta * eta};
+    return FluidState{kernel, domain,  materials, restDensity,    fluid,         neighbours,
+                      walls,  gravity, eta * eta, scales.pressure, scales.viscous};
+  }
+
+  //! Moves every particle by a uniform random offset of up to ±amplitude per axis and rebins.
+  void jitter(Real amplitude, unsigned seed) {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<Real> u(-amplitude, amplitude);
+    const int dim = kernel.dimension();
+    for (auto& x : fluid.position)
+      for (int k = 0; k < dim; ++k) x[k] += u(rng);
+    grid.build(fluid.position, kernel.supportRadius(), domain, dim);
+    neighbours.build(grid, fluid.position, fluid.position, true);
   }
 
   Kernel kernel;
   Domain domain;
+  LatticeOperatorScales scales;
   MaterialTable materials;
   std::vector<Real> restDensity;
   FluidParticles fluid;

@@ -24,6 +24,8 @@ struct FluidState {
   std::span<WallNeighbourhood> walls;
   Vec3 gravity;
   Real eta2;                              //!< η² of the viscous term, (0.1 h)²
+  //! Lattice normalisation of the pressure-gradient and viscous operators (see latticeOperatorScales).
+  Real pressureScale = 1, viscousScale = 1;
 };
 
 //! 1. Density by summation with a per-phase reference density (seed eq. 4), walls included:
@@ -33,9 +35,20 @@ void sumDensity(FluidState& s);
 //! 2. Tait pressure of every fluid particle (seed eq. 8).
 void computePressure(FluidState& s);
 
+//! Kernel completeness (Shepard sum) below which a particle of a vacuum-bordering phase belongs to
+//! the free-surface layer. 0.95 leaves the bulk (1 to round-off) and takes the two outer layers.
+inline constexpr Real kFreeSurfaceCompleteness = 0.95;
+
+//! 2b. Free surface: for phases that border vacuum, the surface layer (completeness below
+//!     kFreeSurfaceCompleteness) takes the pressure extrapolated from interior neighbours with the
+//!     hydrostatic correction, clipped at zero (src/free_surface.cpp). `completeness` receives the
+//!     Shepard sum of every particle (1 for other phases); `scratch` is workspace.
+void extrapolateFreeSurfacePressure(FluidState& s, std::vector<Real>& completeness, std::vector<Real>& scratch);
+
 //! 3. Wall pressure and no-slip velocity extrapolated from the fluid (Adami, Hu & Adams 2012):
 //!    p_w = [Σ_f p_f W_wf + (g − a_w) · Σ_f ρ_f r_wf W_wf] / Σ_f W_wf,   u_w* = 2u_w − Σ_f u_f W_wf / Σ_f W_wf.
-//!    The pressure is clipped at zero when every phase borders vacuum (free-surface scenes).
+//!    The pressure is clipped at zero when every phase borders vacuum (free-surface scenes). Each
+//!    phase sees the wall particle with the density its own EOS gives at p_w (Adami eq. 28).
 void extrapolateWallValues(FluidState& s);
 
 //! 4. Accelerations of the owned fluid particles (pressure, viscosity, gravity) and the equal and

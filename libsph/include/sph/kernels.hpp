@@ -85,6 +85,18 @@ class Kernel {
 //! the summation density of a particle at rest on the lattice is ρ0 times this sum.
 Real latticeKernelSum(const Kernel& kernel, Real dx);
 
+//! Values of the discrete pressure-gradient and Morris viscous operators on the rest lattice, relative
+//! to the exact ∇p/ρ0 and ν∇²u (with the rest density ρ0 S in V_j = m/ρ_j and 1/ρ_i):
+//!   pressure = −(1/d) Σ_j dx^d r_j W'(r_j) / S²,   viscous = −(1/d) Σ_j dx^d r_j³ W'(r_j)/(r_j² + η²) / S².
+//! Like the kernel sum S for the density, they differ from 1 by a few per cent at small supports
+//! (pressure 0.978, viscous 0.968 for Wendland C2 at h = 1.4 dx in 3D); the momentum equation divides
+//! by them so that both operators are exact on the rest lattice.
+struct LatticeOperatorScales {
+  Real pressure = 1;
+  Real viscous = 1;
+};
+LatticeOperatorScales latticeOperatorScales(const Kernel& kernel, Real dx, Real eta);
+
 KernelType kernelTypeFromName(const std::string& name);
 std::string kernelName(KernelType type);
 

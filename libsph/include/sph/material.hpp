@@ -15,10 +15,12 @@ struct Material {
   Real soundSpeed = 20;           //!< c0 [m/s], numerical: ≥ 10 × the largest expected speed
   Real taitExponent = 7;          //!< γ
   Real backgroundPressure = 0;    //!< added to the Tait pressure [Pa] (multiphase scenes may need it)
-  //! Clip the pressure at zero: the free-surface treatment for a liquid that borders vacuum (no gas
-  //! particles). Summation density is truncated at a free surface and would otherwise give a large
-  //! spurious tension there (see docs/ARCHITECTURE.md, "Free surface").
-  bool clipNegativePressure = true;
+  Real artificialViscosity = 0;   //!< Monaghan's α (0 = off); see sph/pair_terms.hpp
+  //! The liquid borders vacuum (no gas particles model the air): its free surface is treated as in
+  //! docs/ARCHITECTURE.md, "Free surface" (pressure extrapolated into the surface layer and clipped
+  //! at zero). Summation density is truncated at a free surface and would otherwise give a large
+  //! spurious tension there. False when the kernel is filled on all sides (gas phase, closed box).
+  bool bordersVacuum = true;
 
   Real kinematicViscosity() const { return dynamicViscosity / referenceDensity; }
   //! Tait stiffness B = c0² ρ0 / γ.
@@ -43,9 +45,12 @@ class MaterialTable {
 //! Throws std::invalid_argument naming the phase and the field when a value is impossible.
 void validate(const Material& m);
 
-//! Tait pressure p = B[(ρ/ρrest)^γ − 1] + p_b, optionally clipped at zero. ρrest is the summation
+//! Tait pressure p = B[(ρ/ρrest)^γ − 1] + p_b, clipped at zero for a phase that borders vacuum. ρrest is the summation
 //! density of the phase at rest on the particle lattice (ρ0 × the lattice kernel sum), so a
 //! particle at rest on the lattice has zero gauge pressure.
 Real taitPressure(const Material& m, Real density, Real restDensity);
+
+//! Inverse of the unclipped Tait equation: the density at which the phase has pressure p.
+Real taitDensity(const Material& m, Real pressure, Real restDensity);
 
 }  // namespace sph

@@ -24,4 +24,16 @@ inline Vec3 viscousAcceleration(Real massOverDensityJ, Real mui, Real muj, Real 
   return coefficient * uij;
 }
 
+//! Artificial viscosity of Monaghan (1992), acting only on approaching pairs:
+//!   −m_j Π_ij ∇_i W_ij,  Π_ij = −α c̄ h (u_ij · r_ij) / (ρ̄ (r_ij² + η²))  for u_ij · r_ij < 0.
+//! Optional (α = 0 by default): a numerical dissipation that damps the acoustic noise of nearly
+//! inviscid, tank-scale water, where water's own viscosity is far below the grid scale.
+inline Vec3 artificialViscosityAcceleration(Real massJ, Real alpha, Real meanSoundSpeed, Real h, Real meanDensity,
+                                            const Vec3& rij, const Vec3& uij, const Vec3& gradW, Real eta2) {
+  const Real approach = uij.dot(rij);
+  if (approach >= 0 || alpha <= 0) return Vec3::Zero();
+  const Real pi = -alpha * meanSoundSpeed * h * approach / (meanDensity * (rij.squaredNorm() + eta2));
+  return (-massJ * pi) * gradW;
+}
+
 }  // namespace sph

@@ -19,10 +19,12 @@
 
 namespace sph {
 
-//! Linear velocity damping a −= u/τ for t < until: a documented settling phase that brings a
-//! scene to rest (hydrostatic start, static drops) before the physical run is measured.
+//! A documented settling phase that brings a scene to rest (hydrostatic start, static drops) before
+//! the physical run is measured: gravity ramps smoothly from 0 over gravityRamp seconds,
+//! g(t) = g (1 − cos(π t / T))/2, and velocities are damped, a −= u/τ, for t < dampUntil.
 struct SettlingDamping {
-  Real until = 0;
+  Real gravityRamp = 0;
+  Real dampUntil = 0;
   Real timescale = 1;
 };
 
@@ -30,14 +32,15 @@ struct SolverSettings {
   int dimension = 3;
   Real particleSpacing = 0.01;          //!< dx [m]: lattice spacing of fluid and wall particles
   KernelType kernel = KernelType::WendlandC2;
-  //! h/dx; the support is 2h. 1.5 (support 3 dx) by measurement: at 1.3 the Morris viscous term is
-  //! 4 % low and the pressure gradient 3 % low on the lattice (docs/ARCHITECTURE.md, "Conventions").
-  Real smoothingLengthRatio = 1.5;
+  //! h/dx; the support is 2h. 1.4 (support 2.8 dx) by measurement: with Wendland C2 it is the window
+  //! where a cubic lattice under pressure is stable (docs/ARCHITECTURE.md, "Conventions").
+  Real smoothingLengthRatio = 1.4;
   Vec3 gravity = Vec3(0, 0, -9.81);
   TimeStepCoefficients timeStep;
   Real maxTimeStep = std::numeric_limits<Real>::infinity();
   Real viscosityEtaRatio = 0.1;         //!< η/h in the viscous term
-  int reorderInterval = 25;             //!< steps between spatial reorderings (0 = never)
+  int reorderInterval = 25;             //!< least steps between spatial reorderings (0 = never)
+  Real neighbourSkinRatio = 0.15;       //!< Verlet skin as a fraction of the kernel support
   SettlingDamping damping;
 };
 
@@ -53,6 +56,9 @@ class Solver {
   const Kernel& kernel() const { return kernel_; }
   //! Summation density at rest on the lattice for each phase: ρ0 × latticeKernelSum.
   const std::vector<Real>& restDensity() const { return restDensity_; }
+  const LatticeOperatorScales& operatorScales() const { return operatorScales_; }
+  //! Shepard sum of each fluid particle at the latest evaluation (free-surface layer < 0.95).
+  const std::vector<Real>& kernelCompleteness() const { return completeness_; }
 
   //! Couples a wall (not owned; must outlive the solver).
   void addWall(WallCoupling& wall);
@@ -71,6 +77,8 @@ class Solver {
 
   Real time() const { return time_; }
   long long stepCount() const { return steps_; }
+  //! How many times the neighbour lists were built (they are reused while particles move < skin/2).
+  long long neighbourBuilds() const { return neighbourBuilds_; }
   //! Sets the clock (restart, or a scene that starts at t0).
   void setTime(Real t, long long steps) {
     time_ = t;
@@ -79,8 +87,11 @@ class Solver {
 
  private:
   void evaluateAt(Real time);
-  FluidState makeState();
+  FluidState makeState(Real time);
+  Vec3 gravityAt(Real time) const;
   void updateNeighbourhoods();
+  bool fluidMovedBeyondSkin() const;
+  Real neighbourSkin() const { return settings_.neighbourSkinRatio * kernel_.supportRadius(); }
   void reorder();
 
   SolverSettings settings_;
@@ -93,9 +104,14 @@ class Solver {
   NeighborList fluidNeighbours_;
   std::vector<WallNeighbourhood> walls_;
   PredictorCorrector integrator_;
+  std::vector<Real> completeness_, scratch_;
+  LatticeOperatorScales operatorScales_;
   Real time_ = 0;
   long long steps_ = 0;
   bool evaluated_ = false;
+  std::vector<Vec3> positionsAtBuild_;
+  long long lastReorderStep_ = -1;
+  long long neighbourBuilds_ = 0;
 };
 
 }  // namespace sph

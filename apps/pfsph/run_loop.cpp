@@ -1,0 +1,75 @@
+#include "run_loop.hpp"
+
+#include <fmt/core.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+#include "sph/diagnostics.hpp"
+
+namespace pfsph_app {
+
+namespace {
+bool finiteState(const sph::FluidParticles& f) {
+  for (sph::Index i = 0; i < f.ownedCount(); ++i)
+    if (!f.position[i].allFinite() || !f.velocity[i].allFinite()) return false;
+  return true;
+}
+}  // namespace
+
+RunSummary runToEnd(sph::Solver& solver, pfsph_io::SnapshotWriter& writer, const RunOptions& options) {
+  using clock = std::chrono::steady_clock;
+  const auto start = clock::now();
+  const bool terminal = isatty(fileno(stdout));
+  auto lastReport = start;
+  RunSummary summary;
+  double nextSnapshot = solver.time();
+  const long long fluidCount = solver.fluid().ownedCount();
+
+  auto snapshot = [&] {
+    solver.updateOutputFields();
+    writer.write(solver);
+    nextSnapshot += options.snapshotInterval;
+  };
+  snapshot();
+  while (solver.time() < options.endTime - 1e-12) {
+    // Land exactly on snapshot times and on the end time.
+    const double target = std::min(nextSnapshot, options.endTime);
+    double dt = solver.chooseTimeStep().dt;
+    if (solver.time() + dt > target) dt = target - solver.time();
+    solver.step(dt);
+    ++summary.steps;
+    if (!finiteState(solver.fluid()))
+      throw std::runtime_error(fmt::format("the run became unstable at step {} (t = {:.6g} s): non-finite particle state",
+                                           solver.stepCount(), solver.time()));
+    if (solver.time() >= nextSnapshot - 1e-12) snapshot();
+    const auto now = clock::now();
+    if (!options.quiet && std::chrono::duration<double>(now - lastReport).count() > (terminal ? 0.5 : 10.0)) {
+      lastReport = now;
+      const double elapsed = std::chrono::duration<double>(now - start).count();
+      const double fraction = solver.time() / options.endTime;
+      const double rate = summary.steps * static_cast<double>(fluidCount) / elapsed;
+      const double eta = fraction > 0 ? elapsed * (1 - fraction) / fraction : 0;
+      const auto line = fmt::format("t = {:.4f} s ({:5.1f} %)  dt = {:.3e} s  {:.0f} steps/s  {:.3g} particle-steps/s  "
+                                    "max |u| = {:.3f} m/s  ETA {:.0f} s",
+                                    solver.time(), 100 * fraction, dt, summary.steps / elapsed, rate,
+                                    sph::maxSpeed(solver.fluid()), eta);
+      if (terminal) std::fputs(("\r" + line + "   ").c_str(), stdout);
+      else std::puts(line.c_str());
+      std::fflush(stdout);
+    }
+  }
+  if (solver.time() < nextSnapshot - options.snapshotInterval + 1e-12) {
+    // the last snapshot was not at the end time
+  }
+  if (terminal && !options.quiet) std::puts("");
+  summary.wallSeconds = std::chrono::duration<double>(clock::now() - start).count();
+  summary.snapshots = writer.snapshotCount();
+  summary.particleStepsPerSecond = summary.steps * static_cast<double>(fluidCount) / summary.wallSeconds;
+  return summary;
+}
+
+}  // namespace pfsph_app

@@ -1,0 +1,26 @@
+#pragma once
+//! Advances a solver to an end time, writing snapshots at a fixed cadence and a progress line.
+#include <functional>
+#include <string>
+
+#include "pfsph_io/snapshot_writer.hpp"
+#include "sph/solver.hpp"
+
+namespace pfsph_app {
+
+struct RunOptions {
+  double endTime = 1.0;
+  double snapshotInterval = 0.05;
+  bool quiet = false;
+};
+
+struct RunSummary {
+  long long steps = 0;
+  int snapshots = 0;
+  double wallSeconds = 0;
+  double particleStepsPerSecond = 0;  //!< fluid particle-steps per wall-clock second
+};
+
+RunSummary runToEnd(sph::Solver& solver, pfsph_io::SnapshotWriter& writer, const RunOptions& options);
+
+}  // namespace pfsph_app

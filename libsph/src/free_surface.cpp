@@ -1,0 +1,63 @@
+// Free-surface pressure of a liquid that borders vacuum (docs/ARCHITECTURE.md, "Free surface").
+//
+// Summation density (seed eq. 4) cannot tell a particle that misses neighbours above a free surface
+// from one that is expanded: the surface layer reads 20-40 % low. Its Tait pressure is therefore not
+// used; like the wall pressure of Adami, Hu & Adams (2012), it is extrapolated from the neighbours
+// whose kernel is full, with the hydrostatic correction:
+//   p_i = max(0, Σ_j [p_j + ρ_j g·(x_i − x_j)] W_ij / Σ_j W_ij),  j interior (completeness ≥ threshold).
+// Without this, clipping alone lets the surface layers collapse by about half a particle spacing
+// before they carry pressure, and lets surface particles slide into walls at the contact line.
+#include <algorithm>
+
+#include "sph/fluid_equations.hpp"
+
+namespace sph {
+
+void extrapolateFreeSurfacePressure(FluidState& s, std::vector<Real>& completeness, std::vector<Real>& scratch) {
+  auto& f = s.fluid;
+  const Index n = f.size();
+  const Kernel kernel = s.kernel;
+  bool any = false;
+  for (int ph = 0; ph < s.materials.size(); ++ph) any = any || s.materials[ph].bordersVacuum;
+  completeness.assign(static_cast<std::size_t>(n), 1);
+  if (!any) return;
+
+  // Shepard sum with the summed volumes m_j/ρ_j (walls: the volume each phase sees): 1 in the bulk
+  // whatever the compression, below 1 where part of the kernel lies in vacuum.
+  const int phases = s.materials.size();
+#pragma omp parallel for schedule(static)
+  for (Index i = 0; i < n; ++i) {
+    if (!s.materials[f.phase[i]].bordersVacuum) continue;
+    const Vec3 xi = f.position[i];
+    Real sum = kernel.value(0) * f.mass[i] / f.density[i];
+    for (const Index j : s.fluidNeighbours.of(i))
+      sum += kernel.value(s.domain.displacement(xi, f.position[j]).norm()) * f.mass[j] / f.density[j];
+    for (const auto& w : s.walls) {
+      const Real restVolumeRatio = s.materials[f.phase[i]].referenceDensity / s.restDensity[f.phase[i]];
+      for (const Index k : w.fluidToWall.of(i))
+        sum += kernel.value(s.domain.displacement(xi, w.view.position[k]).norm()) * w.view.volume[k] * restVolumeRatio;
+    }
+    completeness[i] = sum;
+  }
+  (void)phases;
+
+  scratch.assign(f.pressure.begin(), f.pressure.end());
+#pragma omp parallel for schedule(static)
+  for (Index i = 0; i < n; ++i) {
+    if (completeness[i] >= kFreeSurfaceCompleteness) continue;
+    const Vec3 xi = f.position[i];
+    Real weight = 0, sum = 0;
+    for (const Index j : s.fluidNeighbours.of(i)) {
+      if (completeness[j] < kFreeSurfaceCompleteness) continue;
+      const Vec3 rij = s.domain.displacement(xi, f.position[j]);
+      const Real W = kernel.value(rij.norm());
+      weight += W;
+      sum += W * (f.pressure[j] + f.density[j] * s.gravity.dot(rij));
+    }
+    // A particle with no interior neighbour (a drop in flight) keeps its clipped Tait pressure.
+    if (weight > 0) scratch[i] = std::max(sum / weight, Real(0));
+  }
+  f.pressure.swap(scratch);
+}
+
+}  // namespace sph

@@ -1,0 +1,18 @@
+// Hydrostatic tank, 3D (issue #2); the set-up and checks are in hydrostatic_column.hpp.
+// Label `validation`: the 3D column does not meet the criteria yet. Once gravity is fully on, the
+// free-surface layer of the 3D column (a square sheet of particles) becomes unstable and the column
+// loses its lattice; the closing note of issue #2 gives the figures.
+#include "hydrostatic_column.hpp"
+
+using hydrostatic::runColumn;
+
+TEST(HydrostaticTank3D, Column3DSettlesToHydrostaticPressure) {
+  const auto r = runColumn(3);
+  RecordProperty("worst_pressure_error", std::to_string(r.worstPressureError));
+  RecordProperty("max_drift_dx", std::to_string(r.maxDrift));
+  EXPECT_GT(r.checked, 300);
+  EXPECT_LE(r.worstPressureError, 0.02);
+  EXPECT_LE(r.maxDrift, 0.1);
+  EXPECT_LE(r.maxSurfaceDisplacement, 0.1);
+}
+

@@ -1,0 +1,13 @@
+// Hydrostatic tank, 2D (issue #2); the set-up and checks are in hydrostatic_column.hpp.
+#include "hydrostatic_column.hpp"
+
+using hydrostatic::runColumn;
+
+TEST(HydrostaticTank, Column2DSettlesToHydrostaticPressure) {
+  const auto r = runColumn(2);
+  EXPECT_GT(r.checked, 50);
+  EXPECT_LE(r.worstPressureError, 0.02);
+  EXPECT_LE(r.maxDrift, 0.1);
+  EXPECT_LE(r.maxSurfaceDisplacement, 0.1);
+}
+
