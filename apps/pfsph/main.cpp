@@ -35,7 +35,7 @@ int main(int argc, char** argv) {
     auto& solver = *built.solver;
     pfsph_io::SnapshotWriter writer(output, "dam_break");
     const auto choice = solver.chooseTimeStep();
-    fmt::print("pfsph: dam break, {} fluid and {} wall particles, dx = {} m, h = {} m, dt ~ {:.3e} s ({} limit), to t = {} s\n",
+    fmt::print("pfsph: dam break, {} fluid and {} wall particles, dx = {:.4g} m, h = {:.4g} m, dt ~ {:.3e} s ({} limit), to t = {} s\n",
                solver.fluid().size(), built.tank->size(), scene.dx, solver.kernel().smoothingLength(), choice.dt,
                sph::toString(choice.limitedBy), options.endTime);
     const auto summary = pfsph_app::runToEnd(solver, writer, options);

@@ -9,7 +9,7 @@
 namespace pfsph_app {
 
 struct RunOptions {
-  double endTime = 1.0;
+  double endTime = 0.4;
   double snapshotInterval = 0.05;
   bool quiet = false;
 };

@@ -1,0 +1,5 @@
+cmake_minimum_required(VERSION 3.25)
+project(pfsph_consumer LANGUAGES CXX)
+find_package(pfsph 0.1 REQUIRED)
+add_executable(consumer main.cpp)
+target_link_libraries(consumer PRIVATE pfsph::sph pfsph::wall)
