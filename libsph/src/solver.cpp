@@ -77,17 +77,7 @@ Vec3 Solver::gravityAt(Real t) const {
   return settings_.gravity * (0.5 * (1 - std::cos(std::numbers::pi * t / ramp)));
 }
 
-void Solver::updateOutputFields() {
-  for (auto& x : fluid_.position) x = domain_.wrap(x);
-  updateNeighbourhoods();
-  FluidState s = makeState(time_);
-  sumDensity(s);
-  computePressure(s);
-  extrapolateFreeSurfacePressure(s, completeness_, scratch_);
-  extrapolateWallValues(s);
-}
-
-void Solver::evaluateAt(Real t) {
+FluidState Solver::prepareFields(Real t) {
   for (auto& x : fluid_.position) x = domain_.wrap(x);
   updateNeighbourhoods();
   FluidState s = makeState(t);
@@ -95,6 +85,13 @@ void Solver::evaluateAt(Real t) {
   computePressure(s);
   extrapolateFreeSurfacePressure(s, completeness_, scratch_);
   extrapolateWallValues(s);
+  return s;
+}
+
+void Solver::updateOutputFields() { prepareFields(time_); }
+
+void Solver::evaluateAt(Real t) {
+  FluidState s = prepareFields(t);
   computeAccelerations(s);
   if (t < settings_.damping.dampUntil) {
     const Real rate = 1 / settings_.damping.timescale;

@@ -87,6 +87,9 @@ class Solver {
 
  private:
   void evaluateAt(Real time);
+  //! Stages 1–5 of an evaluation (docs/ARCHITECTURE.md): neighbours, density, pressure, free surface,
+  //! wall values. Shared by a force evaluation and the output refresh.
+  FluidState prepareFields(Real time);
   FluidState makeState(Real time);
   Vec3 gravityAt(Real time) const;
   void updateNeighbourhoods();
