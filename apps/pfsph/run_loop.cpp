@@ -62,9 +62,6 @@ RunSummary runToEnd(sph::Solver& solver, pfsph_io::SnapshotWriter& writer, const
       std::fflush(stdout);
     }
   }
-  if (solver.time() < nextSnapshot - options.snapshotInterval + 1e-12) {
-    // the last snapshot was not at the end time
-  }
   if (terminal && !options.quiet) std::puts("");
   summary.wallSeconds = std::chrono::duration<double>(clock::now() - start).count();
   summary.snapshots = writer.snapshotCount();

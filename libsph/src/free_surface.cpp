@@ -24,7 +24,6 @@ void extrapolateFreeSurfacePressure(FluidState& s, std::vector<Real>& completene
 
   // Shepard sum with the summed volumes m_j/ρ_j (walls: the volume each phase sees): 1 in the bulk
   // whatever the compression, below 1 where part of the kernel lies in vacuum.
-  const int phases = s.materials.size();
 #pragma omp parallel for schedule(static)
   for (Index i = 0; i < n; ++i) {
     if (!s.materials[f.phase[i]].bordersVacuum) continue;
@@ -39,7 +38,6 @@ void extrapolateFreeSurfacePressure(FluidState& s, std::vector<Real>& completene
     }
     completeness[i] = sum;
   }
-  (void)phases;
 
   scratch.assign(f.pressure.begin(), f.pressure.end());
 #pragma omp parallel for schedule(static)
