@@ -4,12 +4,36 @@
 #include <CLI/CLI.hpp>
 #include <fmt/core.h>
 
+#include <exception>
 #include <filesystem>
+#include <string>
 #include <iostream>
 
 #include "dam_break_scene.hpp"
 #include "pfsph_io/snapshot_writer.hpp"
 #include "run_loop.hpp"
+
+namespace {
+// CLI11's PositiveNumber prints the whole double range in its message; this says what is wrong.
+const CLI::Validator positive(
+    [](std::string& text) {
+      try {
+        if (std::stod(text) > 0) return std::string();
+      } catch (const std::exception&) {
+      }
+      return "must be a number greater than zero, got '" + text + "'";
+    },
+    "> 0");
+const CLI::Validator nonNegative(
+    [](std::string& text) {
+      try {
+        if (std::stod(text) >= 0) return std::string();
+      } catch (const std::exception&) {
+      }
+      return "must be a number not below zero, got '" + text + "'";
+    },
+    ">= 0");
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"pfsph: pairwise-force SPH for droplets on reactor walls"};
@@ -18,14 +42,14 @@ int main(int argc, char** argv) {
   pfsph_app::DamBreakParameters scene;
   pfsph_app::RunOptions options;
   std::string output = "out/dam_break";
-  run->add_option("--dx", scene.dx, "particle spacing [m]")->capture_default_str()->check(CLI::PositiveNumber);
-  run->add_option("--end-time", options.endTime, "simulated end time [s]")->capture_default_str()->check(CLI::PositiveNumber);
+  run->add_option("--dx", scene.dx, "particle spacing [m]")->capture_default_str()->check(positive);
+  run->add_option("--end-time", options.endTime, "simulated end time [s]")->capture_default_str()->check(positive);
   run->add_option("--snapshot-interval", options.snapshotInterval, "simulated time between snapshots [s]")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(positive);
   run->add_option("--artificial-viscosity", scene.artificialViscosity, "Monaghan alpha")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->check(nonNegative);
   run->add_option("-o,--output", output, "output directory")->capture_default_str();
   run->add_flag("-q,--quiet", options.quiet, "no progress lines");
   CLI11_PARSE(app, argc, argv);
