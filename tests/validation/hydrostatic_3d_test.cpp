@@ -14,5 +14,7 @@ TEST(HydrostaticTank3D, Column3DSettlesToHydrostaticPressure) {
   EXPECT_LE(r.worstPressureError, 0.02);
   EXPECT_LE(r.maxDrift, 0.1);
   EXPECT_LE(r.maxSurfaceDisplacement, 0.1);
+  // The tank carries the water's weight through the wall coupling (equal and opposite pair forces).
+  EXPECT_NEAR(r.floorLoadOverWeight, 1.0, 0.01);
 }
 

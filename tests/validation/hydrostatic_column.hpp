@@ -29,6 +29,7 @@ struct ColumnResult {
   Real maxDrift = 0;            // / dx, during the free run
   Real maxSurfaceDisplacement = 0;  // / dx, top layer from its initial place
   Real bottomPressureRatio = 0;     // mean p of the bottom layer / (ρ0 g (H − dx/2))
+  Real floorLoadOverWeight = 0;     // vertical force of the fluid on the tank / its weight
   int checked = 0;
 };
 
@@ -105,12 +106,12 @@ inline ColumnResult runColumn(int dim) {
       r.maxSurfaceDisplacement = std::max(r.maxSurfaceDisplacement, (final[k] - place).norm() / dx);
     }
   }
+  r.floorLoadOverWeight = -tank.totalFluidForce()[up] / (totalMass(f) * g);
   std::cout << dim << "D hydrostatic column (" << f.size() << " fluid, " << tank.size() << " wall particles, "
             << solver.stepCount() << " steps): worst |p - rho g (H - z)| / (rho g H) = " << r.worstPressureError
             << " over " << r.checked << " particles; bottom-layer pressure / rho g (H - dx/2) = " << r.bottomPressureRatio
             << "; max drift in the free run = " << r.maxDrift << " dx; max free-surface displacement = "
-            << r.maxSurfaceDisplacement << " dx; floor load / weight = "
-            << -tank.totalFluidForce()[up] / (totalMass(f) * g) << "\n";
+            << r.maxSurfaceDisplacement << " dx; floor load / weight = " << r.floorLoadOverWeight << "\n";
   return r;
 }
 
