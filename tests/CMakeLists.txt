@@ -25,6 +25,7 @@ pfsph_add_test(NAME sph_unit_tests LABEL unit SOURCES
   sph/time_step_test.cpp
   sph/particles_test.cpp
   sph/conservation_test.cpp
+  sph/pairwise_force_test.cpp
 )
 pfsph_add_test(NAME wall_unit_tests LABEL unit SOURCES
   wall/primitives_test.cpp

@@ -1,0 +1,63 @@
+// PF-SPH constants (groundwork for issue #3): λ against quadrature, and the strength table.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "sph/pairwise_force.hpp"
+
+using namespace sph;
+
+namespace {
+
+// Composite Simpson rule of f on [0, H] with n (even) intervals.
+template <class F>
+double simpson(F f, double H, int n) {
+  const double step = H / n;
+  double sum = f(0) + f(H);
+  for (int i = 1; i < n; ++i) sum += f(i * step) * (i % 2 ? 4 : 2);
+  return sum * step / 3;
+}
+
+TEST(PairwiseForce, LambdaMatchesQuadratureAndReferenceFigures) {
+  for (const double H : {1.0, 3.5e-5, 0.2}) {
+    const double q3 = -std::numbers::pi / 8 *
+                      simpson([&](double r) { return std::pow(r, 4) * pairwiseForceShape(r, H); }, H, 20000);
+    const double q2 = -1.0 / 3 * simpson([&](double r) { return std::pow(r, 3) * pairwiseForceShape(r, H); }, H, 20000);
+    EXPECT_NEAR(pairwiseForceLambda(3, H) / q3, 1.0, 1e-10) << H;
+    EXPECT_NEAR(pairwiseForceLambda(2, H) / q2, 1.0, 1e-10) << H;
+  }
+  // ../shared/refs/physics.md §10: 0.0423574 H⁵ and 0.0475678 H⁴.
+  EXPECT_NEAR(pairwiseForceLambda(3, 1.0), 0.0423574, 1e-7);
+  EXPECT_NEAR(pairwiseForceLambda(2, 1.0), 0.0475678, 1e-7);
+  EXPECT_THROW(pairwiseForceLambda(1, 1.0), std::invalid_argument);
+}
+
+TEST(PairwiseForce, ShapeRepelsInsideAThirdOfTheCutoffAndAttractsBeyond) {
+  const double H = 3.0;
+  EXPECT_GT(pairwiseForceShape(0.9, H), 0);
+  EXPECT_NEAR(pairwiseForceShape(1.0, H), 0, 1e-15);
+  EXPECT_LT(pairwiseForceShape(2.0, H), 0);
+  EXPECT_NEAR(pairwiseForceShape(H, H), 0, 1e-15);
+  EXPECT_EQ(pairwiseForceShape(3.01, H), 0);
+}
+
+TEST(PairwiseForce, FreeSurfaceStrengthsReproduceSigmaAndContactAngle) {
+  // physics.md §1.3 example: water σ = 0.0728 N/m, dx = 50 µm, H = 4 dx → s_ll = 8.4e-8 N.
+  const double dx = 50e-6, n = 1 / (dx * dx * dx), lambda = pairwiseForceLambda(3, 4 * dx);
+  for (const double degrees : {30.0, 60.0, 90.0, 120.0, 150.0}) {
+    const double theta = degrees * std::numbers::pi / 180;
+    const auto s = freeSurfaceStrengths(0.0728, theta, n, n, lambda);
+    EXPECT_NEAR(s.liquidLiquid, 8.4e-8, 0.05e-8);
+    EXPECT_NEAR(lambda * n * n * s.liquidLiquid, 0.0728, 1e-12);             // eq. 10, one phase
+    EXPECT_NEAR(2 * n * s.liquidSolid / (n * s.liquidLiquid) - 1, std::cos(theta), 1e-12);  // §1.4
+  }
+  // θ0 = 90° halves the strength; unequal number densities scale it.
+  EXPECT_NEAR(freeSurfaceStrengths(0.07, std::numbers::pi / 2, n, 2 * n, lambda).liquidSolid /
+                  freeSurfaceStrengths(0.07, std::numbers::pi / 2, n, 2 * n, lambda).liquidLiquid,
+              0.25, 1e-12);
+  EXPECT_THROW(freeSurfaceStrengths(0.07, 4.0, n, n, lambda), std::invalid_argument);
+  EXPECT_THROW(freeSurfaceStrengths(-1, 1.0, n, n, lambda), std::invalid_argument);
+}
+
+}  // namespace
