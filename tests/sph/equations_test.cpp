@@ -178,13 +178,16 @@ Real kernelTransform(const Kernel& kernel, Real k) {
 TEST(PressureForce, LinearAndSinePressureFields) {
   const Real h = SolverSettings{}.smoothingLengthRatio;
   const Real linear = pressureError({Field::Quadratic}, h);  // p = y² has the linear gradient 2y
+  const Real linear13 = pressureError({Field::Quadratic}, 1.3);  // the peers' support, 2.6 dx
   const Real k = 2 * std::numbers::pi / (20 * kDx);
   const Real sine = pressureError({Field::Sine, k}, h);
   const Real smoothing = 1 - kernelTransform(Kernel(KernelType::WendlandC2, 3, h * kDx), k);
-  std::cout << "pressure force: worst error " << linear << " for p = y^2 (linear gradient), " << sine
+  std::cout << "pressure force: worst error " << linear << " for p = y^2 (linear gradient), " << linear13
+            << " for the same at h = 1.3 dx, " << sine
             << " for a sine of wavelength 20 dx, whose kernel smoothing alone is 1 - W^(k) = " << smoothing << "\n";
   RecordProperty("sine_error", std::to_string(sine));
   EXPECT_LT(linear, 1e-9);
+  EXPECT_LT(linear13, 1e-9);
   // The discrete gradient is the smoothed one to within 0.5 % of the amplitude.
   EXPECT_NEAR(sine, smoothing, 0.005);
 }

@@ -53,9 +53,6 @@ void writeDataset(hid_t group, const std::string& name, const T* data, hsize_t r
   if (rows > 0) check(H5Dwrite(set, nativeType<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, data), "write dataset " + name);
 }
 
-void writeVectors(hid_t group, const std::string& name, const std::vector<sph::Vec3>& v) {
-  writeDataset(group, name, v.empty() ? nullptr : v.front().data(), v.size(), 3);
-}
 void writeVectors(hid_t group, const std::string& name, std::span<const sph::Vec3> v) {
   writeDataset(group, name, v.empty() ? nullptr : v.front().data(), v.size(), 3);
 }
