@@ -26,6 +26,7 @@ pfsph_add_test(NAME sph_unit_tests LABEL unit SOURCES
   sph/particles_test.cpp
   sph/conservation_test.cpp
   sph/pairwise_force_test.cpp
+  sph/solver_features_test.cpp
 )
 pfsph_add_test(NAME wall_unit_tests LABEL unit SOURCES
   wall/primitives_test.cpp

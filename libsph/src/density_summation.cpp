@@ -4,7 +4,7 @@ namespace sph {
 
 void sumDensity(FluidState& s) {
   auto& f = s.fluid;
-  const Index n = f.size();
+  const Index n = f.ownedCount();  // halo copies receive their owner's value
   const Kernel kernel = s.kernel;
   const Real selfWeight = kernel.value(0);
   std::vector<Real> referenceOf(static_cast<std::size_t>(s.materials.size()));
@@ -15,10 +15,14 @@ void sumDensity(FluidState& s) {
     const Vec3 xi = f.position[i];
     // Σ_j m_j/ρref_j W_ij: each neighbour counts with its own phase's reference volume (eq. 4), so a
     // light phase next to a heavy one does not see the heavy one's mass (eq. 3 would).
-    Real volumeSum = selfWeight * f.mass[i] / referenceOf[f.phase[i]];
+    // Eq. (3) instead weighs every neighbour by its mass, i.e. with the phase's own reference volume
+    // m_j/ρref_i: the same sum with i's reference density in place of j's.
+    const bool massWeighted = s.densitySummation == DensitySummation::MassWeighted;
+    const Real refI = referenceOf[f.phase[i]];
+    Real volumeSum = selfWeight * f.mass[i] / refI;
     for (const Index j : s.fluidNeighbours.of(i)) {
       const Real r = s.domain.displacement(xi, f.position[j]).norm();
-      volumeSum += kernel.value(r) * f.mass[j] / referenceOf[f.phase[j]];
+      volumeSum += kernel.value(r) * f.mass[j] / (massWeighted ? refI : referenceOf[f.phase[j]]);
     }
     for (const auto& w : s.walls) {
       for (const Index k : w.fluidToWall.of(i)) {

@@ -13,20 +13,30 @@
 
 namespace sph {
 
-void extrapolateFreeSurfacePressure(FluidState& s, std::vector<Real>& completeness, std::vector<Real>& scratch) {
+namespace {
+// The surface layer of a phase is extrapolated only where no pairwise cohesion acts on it. With
+// surface tension (seed eq. 7) the pressure drops across the surface layer by the Laplace jump and
+// the cohesive pair forces hold that layer; the extrapolated bulk pressure would push it off (a flat
+// slab then disintegrates), so such a phase keeps its Tait pressure, clipped at zero.
+bool extrapolatesSurfacePressure(const FluidState& s, int phase) {
+  return s.materials[phase].bordersVacuum && !(s.pairwise.enabled() && s.pairwise.fluidFluid(phase, phase) != 0);
+}
+}  // namespace
+
+void computeKernelCompleteness(FluidState& s, std::vector<Real>& completeness) {
   auto& f = s.fluid;
-  const Index n = f.size();
+  const Index n = f.ownedCount();
   const Kernel kernel = s.kernel;
   bool any = false;
-  for (int ph = 0; ph < s.materials.size(); ++ph) any = any || s.materials[ph].bordersVacuum;
-  completeness.assign(static_cast<std::size_t>(n), 1);
+  for (int ph = 0; ph < s.materials.size(); ++ph) any = any || extrapolatesSurfacePressure(s, ph);
+  completeness.assign(static_cast<std::size_t>(f.size()), 1);
   if (!any) return;
 
   // Shepard sum with the summed volumes m_j/ρ_j (walls: the volume each phase sees): 1 in the bulk
   // whatever the compression, below 1 where part of the kernel lies in vacuum.
 #pragma omp parallel for schedule(static)
   for (Index i = 0; i < n; ++i) {
-    if (!s.materials[f.phase[i]].bordersVacuum) continue;
+    if (!extrapolatesSurfacePressure(s, f.phase[i])) continue;
     const Vec3 xi = f.position[i];
     Real sum = kernel.value(0) * f.mass[i] / f.density[i];
     for (const Index j : s.fluidNeighbours.of(i))
@@ -38,7 +48,12 @@ void extrapolateFreeSurfacePressure(FluidState& s, std::vector<Real>& completene
     }
     completeness[i] = sum;
   }
+}
 
+void extrapolateFreeSurfacePressure(FluidState& s, const std::vector<Real>& completeness, std::vector<Real>& scratch) {
+  auto& f = s.fluid;
+  const Index n = f.ownedCount();
+  const Kernel kernel = s.kernel;
   scratch.assign(f.pressure.begin(), f.pressure.end());
 #pragma omp parallel for schedule(static)
   for (Index i = 0; i < n; ++i) {

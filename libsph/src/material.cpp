@@ -61,4 +61,9 @@ Real taitDensity(const Material& m, Real pressure, Real restDensity) {
   return restDensity * (m.taitExponent == 1 ? ratio : std::pow(ratio, 1 / m.taitExponent));
 }
 
+Real equalStiffnessSoundSpeed(const Material& liquid, Real gasDensity, Real gasExponent) {
+  if (!(gasDensity > 0 && gasExponent > 0)) throw std::invalid_argument("gas density and exponent must be positive");
+  return liquid.soundSpeed * std::sqrt(liquid.referenceDensity * gasExponent / (gasDensity * liquid.taitExponent));
+}
+
 }  // namespace sph

@@ -4,12 +4,20 @@
 namespace sph {
 
 namespace {
+// Pairwise force of seed eq. (7) per unit strength, as a vector along r_ij (zero beyond the cutoff):
+// cos(3π r / (2 H)) r_ij / r. Repulsive (along r_ij) below H/3, attractive beyond.
+inline Vec3 pairwiseDirection(const Vec3& rij, Real r, Real cutoff) {
+  if (r >= cutoff || r <= 0) return Vec3::Zero();
+  return (pairwiseForceShape(r, cutoff) / r) * rij;
+}
+
 // Acceleration of fluid particle i due to wall particle k: one expression for action and reaction.
 inline Vec3 wallPairAcceleration(const FluidState& s, const Kernel& kernel, const WallNeighbourhood& w, Index i,
                                  Index k, Real mui) {
   const auto& f = s.fluid;
   const Vec3 rik = s.domain.displacement(f.position[i], w.view.position[k]);
-  const Vec3 gradW = kernel.derivativeOverR(rik.norm()) * rik;
+  const Real r = rik.norm();
+  const Vec3 gradW = kernel.derivativeOverR(r) * rik;
   const int phases = s.materials.size();
   const Real Vk = w.volumeForPhase[static_cast<std::size_t>(k) * phases + f.phase[i]];
   const Vec3 uik = f.velocity[i] - w.velocity[k];
@@ -17,7 +25,12 @@ inline Vec3 wallPairAcceleration(const FluidState& s, const Kernel& kernel, cons
   // The wall particle carries fluid i's own properties: mass ρref V_w, its EOS density, viscosity.
   const Real wallMass = m.referenceDensity * w.view.volume[k];
   const Real wallDensity = wallMass / Vk;
-  return pressureAcceleration(Vk, f.pressure[i], w.pressure[k], f.density[i], gradW) / s.pressureScale +
+  Vec3 a = Vec3::Zero();
+  if (s.pairwise.enabled()) {
+    const Real strength = s.pairwise.fluidWall(f.phase[i], w.view.surface[k]);
+    if (strength != 0) a = (strength / f.mass[i]) * pairwiseDirection(rik, r, s.pairwise.cutoff());
+  }
+  return a + pressureAcceleration(Vk, f.pressure[i], w.pressure[k], f.density[i], gradW) / s.pressureScale +
          viscousAcceleration(Vk, mui, mui, f.density[i], rik, gradW, s.eta2, uik) / s.viscousScale +
          artificialViscosityAcceleration(wallMass, m.artificialViscosity, m.soundSpeed, kernel.smoothingLength(),
                                          0.5 * (f.density[i] + wallDensity), rik, uik, gradW, s.eta2);
@@ -36,16 +49,20 @@ void computeAccelerations(FluidState& s) {
     alphaOf[ph] = s.materials[ph].artificialViscosity;
   }
   const Real h = kernel.smoothingLength();
+  const bool pairwise = s.pairwise.enabled();
+  const Real cutoff = s.pairwise.cutoff();
 
 #pragma omp parallel for schedule(static)
   for (Index i = 0; i < n; ++i) {
     const Vec3 xi = f.position[i], ui = f.velocity[i];
     const int phi = f.phase[i];
     const Real pi = f.pressure[i], rhoi = f.density[i], mui = viscosityOf[phi];
-    Vec3 pressureSum = Vec3::Zero(), viscousSum = Vec3::Zero(), a = s.gravity;
+    Vec3 pressureSum = Vec3::Zero(), viscousSum = Vec3::Zero(), pairForce = Vec3::Zero(), a = s.gravity;
     for (const Index j : s.fluidNeighbours.of(i)) {
       const Vec3 rij = s.domain.displacement(xi, f.position[j]);
-      const Vec3 gradW = kernel.derivativeOverR(rij.norm()) * rij;
+      const Real r = rij.norm();
+      if (pairwise) pairForce += s.pairwise.fluidFluid(phi, f.phase[j]) * pairwiseDirection(rij, r, cutoff);
+      const Vec3 gradW = kernel.derivativeOverR(r) * rij;
       const Real Vj = f.mass[j] / f.density[j];
       pressureSum += pressureAcceleration(Vj, pi, f.pressure[j], rhoi, gradW);
       const int phj = f.phase[j];
@@ -55,7 +72,7 @@ void computeAccelerations(FluidState& s) {
                                            0.5 * (soundSpeedOf[phi] + soundSpeedOf[phj]), h,
                                            0.5 * (rhoi + f.density[j]), rij, uij, gradW, s.eta2);
     }
-    a += pressureSum / s.pressureScale + viscousSum / s.viscousScale;
+    a += pressureSum / s.pressureScale + viscousSum / s.viscousScale + pairForce / f.mass[i];
     for (const auto& w : s.walls)
       for (const Index k : w.fluidToWall.of(i)) a += wallPairAcceleration(s, kernel, w, i, k, mui);
     f.acceleration[i] = a;

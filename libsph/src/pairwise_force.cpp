@@ -23,4 +23,52 @@ LiquidSolidStrengths freeSurfaceStrengths(Real sigma, Real theta, Real nl, Real 
   return {sll, sls};
 }
 
+PairwiseForceTable::PairwiseForceTable(Real cutoff, int phases, int surfaces)
+    : cutoff_(cutoff), phases_(phases), surfaces_(surfaces),
+      fluidFluid_(static_cast<std::size_t>(phases * phases), 0), fluidWall_(static_cast<std::size_t>(phases * surfaces), 0) {
+  if (!(cutoff >= 0)) throw std::invalid_argument("pairwise-force cutoff must not be negative");
+  if (phases < 1 || surfaces < 0) throw std::invalid_argument("pairwise-force table needs at least one phase");
+}
+
+void PairwiseForceTable::checkPhase(int a) const {
+  if (a < 0 || a >= phases_)
+    throw std::out_of_range("pairwise-force table: phase " + std::to_string(a) + " outside 0.." + std::to_string(phases_ - 1));
+}
+
+void PairwiseForceTable::setFluidFluid(int a, int b, Real s) {
+  checkPhase(a);
+  checkPhase(b);
+  fluidFluid_[static_cast<std::size_t>(a * phases_ + b)] = s;
+  fluidFluid_[static_cast<std::size_t>(b * phases_ + a)] = s;
+}
+
+void PairwiseForceTable::setFluidWall(int a, int surface, Real s) {
+  checkPhase(a);
+  if (surface < 0 || surface >= surfaces_)
+    throw std::out_of_range("pairwise-force table: surface " + std::to_string(surface) + " outside 0.." +
+                            std::to_string(surfaces_ - 1));
+  fluidWall_[static_cast<std::size_t>(a * surfaces_ + surface)] = s;
+}
+
+PairwiseForceTable wettingTable(const WettingInputs& in) {
+  if (in.contactAngles.size() != in.wallNumberDensity.size())
+    throw std::invalid_argument("wetting inputs: one wall number density per contact angle is needed");
+  PairwiseForceTable table(in.cutoff, in.phases, static_cast<int>(in.contactAngles.size()));
+  if (!(in.cutoff > 0)) throw std::invalid_argument("wetting inputs: the pairwise-force cutoff must be positive");
+  if (in.liquidPhase < 0 || in.liquidPhase >= in.phases) throw std::invalid_argument("wetting inputs: no such liquid phase");
+  const Real ns0 = in.wallNumberDensity.empty() ? in.liquidNumberDensity : in.wallNumberDensity[0];
+  const auto ll = freeSurfaceStrengths(in.surfaceTension, std::numbers::pi / 2, in.liquidNumberDensity, ns0, in.lambda);
+  table.setFluidFluid(in.liquidPhase, in.liquidPhase, ll.liquidLiquid);
+  table.setSurfaceTension(in.surfaceTension);
+  for (std::size_t k = 0; k < in.contactAngles.size(); ++k) {
+    const Real theta = in.contactAngles[k];
+    if (!(theta >= 0 && theta <= std::numbers::pi))
+      throw std::invalid_argument("wetting inputs: contact angle of surface " + std::to_string(k) +
+                                  " must lie in [0, 180] degrees");
+    const auto s = freeSurfaceStrengths(in.surfaceTension, theta, in.liquidNumberDensity, in.wallNumberDensity[k], in.lambda);
+    table.setFluidWall(in.liquidPhase, static_cast<int>(k), s.liquidSolid);
+  }
+  return table;
+}
+
 }  // namespace sph

@@ -59,4 +59,22 @@ void FluidParticles::permute(std::span<const Index> order) {
   permuteInPlace(id, order);
 }
 
+Index FluidParticles::removeOwned(std::span<const char> keep) {
+  if (size() != owned_) throw std::logic_error("FluidParticles::removeOwned: clear the halo first");
+  if (keep.size() != static_cast<std::size_t>(owned_))
+    throw std::invalid_argument("FluidParticles::removeOwned: one keep flag per owned particle");
+  std::vector<Index> kept;
+  for (Index i = 0; i < owned_; ++i)
+    if (keep[static_cast<std::size_t>(i)]) kept.push_back(i);
+  const Index removed = owned_ - static_cast<Index>(kept.size());
+  if (removed == 0) return 0;
+  std::vector<Index> order = kept;  // kept first, in order, then the removed ones
+  for (Index i = 0; i < owned_; ++i)
+    if (!keep[static_cast<std::size_t>(i)]) order.push_back(i);
+  permute(order);
+  owned_ = static_cast<Index>(kept.size());
+  resizeAll(static_cast<std::size_t>(owned_));
+  return removed;
+}
+
 }  // namespace sph

@@ -2,8 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <stdexcept>
+#include <string>
+#include <utility>
 
 namespace sph {
 
@@ -16,6 +19,9 @@ Solver::Solver(const SolverSettings& settings, MaterialTable materials, Domain d
   operatorScales_ = latticeOperatorScales(kernel_, settings.particleSpacing,
                                           settings.viscosityEtaRatio * kernel_.smoothingLength());
   for (int ph = 0; ph < materials_.size(); ++ph) restDensity_.push_back(materials_[ph].referenceDensity * latticeSum);
+  if (settings.pairwise.enabled() && settings.pairwise.phases() != materials_.size())
+    throw std::invalid_argument("the pairwise-force table has " + std::to_string(settings.pairwise.phases()) +
+                                " phases, the material table " + std::to_string(materials_.size()));
 }
 
 void Solver::addWall(WallCoupling& wall) {
@@ -29,7 +35,7 @@ bool Solver::fluidMovedBeyondSkin() const {
   if (positionsAtBuild_.size() != fluid_.position.size()) return true;
   const Real limit = 0.5 * neighbourSkin();
   const Real limit2 = limit * limit;
-  const Index n = fluid_.size();
+  const Index n = fluid_.ownedCount();  // a mirror image moves exactly as its source
   int beyond = 0;
 #pragma omp parallel for reduction(| : beyond)
   for (Index i = 0; i < n; ++i)
@@ -38,9 +44,9 @@ bool Solver::fluidMovedBeyondSkin() const {
 }
 
 void Solver::updateNeighbourhoods() {
-  // Verlet lists: pairs within support + skin, rebuilt only when some particle has moved more than
-  // half the skin (or a wall moved); the loops then skip pairs beyond the support, where W = 0.
-  const Real radius = kernel_.supportRadius() + neighbourSkin();
+  // Verlet lists: pairs within the interaction radius + skin, rebuilt only when some particle has
+  // moved more than half the skin (or a wall moved); each term then skips pairs beyond its own range.
+  const Real radius = interactionRadius() + neighbourSkin();
   const int dim = settings_.dimension;
   bool rebuild = fluidMovedBeyondSkin();
   for (auto& w : walls_) {
@@ -54,6 +60,7 @@ void Solver::updateNeighbourhoods() {
     }
   }
   if (!rebuild) return;
+  buildMirrorHalo(radius);
   std::span<const Vec3> x = fluid_.position;
   fluidGrid_.build(x, radius, domain_, dim);
   fluidNeighbours_.build(fluidGrid_, x, x, /*excludeSelf=*/true);
@@ -68,7 +75,8 @@ void Solver::updateNeighbourhoods() {
 FluidState Solver::makeState(Real t) {
   const Real eta = settings_.viscosityEtaRatio * kernel_.smoothingLength();
   return FluidState{kernel_, domain_, materials_,    restDensity_,    fluid_,           fluidNeighbours_,
-                    walls_,  gravityAt(t), eta * eta, operatorScales_.pressure, operatorScales_.viscous};
+                    walls_,  gravityAt(t), eta * eta, operatorScales_.pressure, operatorScales_.viscous, settings_.pairwise,
+                    settings_.densitySummation};
 }
 
 Vec3 Solver::gravityAt(Real t) const {
@@ -77,18 +85,79 @@ Vec3 Solver::gravityAt(Real t) const {
   return settings_.gravity * (0.5 * (1 - std::cos(std::numbers::pi * t / ramp)));
 }
 
+void Solver::buildMirrorHalo(Real radius) {
+  // Images across each plane in turn, images of images included, so two planes give the corner
+  // image and three the octant's seven. Only particles within `radius` (interaction + skin) of a
+  // plane are imaged: an image farther away cannot reach the fluid before the next rebuild.
+  fluid_.clearHalo();
+  mirrorSource_.clear();
+  mirrorPlanes_.clear();
+  const auto& planes = domain_.symmetryPlanes;
+  for (std::size_t p = 0; p < planes.size(); ++p) {
+    const Index count = fluid_.size();
+    for (Index i = 0; i < count; ++i) {
+      if (planes[p].distance(fluid_.position[i]) >= radius) continue;
+      const bool isImage = i >= fluid_.ownedCount();
+      const Index source = isImage ? mirrorSource_[static_cast<std::size_t>(i - fluid_.ownedCount())] : i;
+      const unsigned mask = (isImage ? mirrorPlanes_[static_cast<std::size_t>(i - fluid_.ownedCount())] : 0u) | (1u << p);
+      fluid_.addHalo(planes[p].reflect(fluid_.position[i]), planes[p].reflectVector(fluid_.velocity[i]), fluid_.mass[i],
+                     fluid_.phase[i], fluid_.id[i]);
+      mirrorSource_.push_back(source);
+      mirrorPlanes_.push_back(mask);
+    }
+  }
+}
+
+void Solver::refreshMirrorKinematics() {
+  const Index owned = fluid_.ownedCount();
+  const auto& planes = domain_.symmetryPlanes;
+  for (std::size_t h = 0; h < mirrorSource_.size(); ++h) {
+    Vec3 x = fluid_.position[mirrorSource_[h]], u = fluid_.velocity[mirrorSource_[h]];
+    for (std::size_t p = 0; p < planes.size(); ++p)
+      if (mirrorPlanes_[h] & (1u << p)) {
+        x = planes[p].reflect(x);
+        u = planes[p].reflectVector(u);
+      }
+    fluid_.position[owned + h] = x;
+    fluid_.velocity[owned + h] = u;
+  }
+}
+
+void Solver::refreshHalo(std::vector<Real>& field) const {
+  const Index owned = fluid_.ownedCount();
+  for (std::size_t h = 0; h < mirrorSource_.size(); ++h) field[owned + h] = field[mirrorSource_[h]];
+}
+
+void Solver::keepOnFluidSide() {
+  // A particle that crossed a symmetry plane (it should not: its image repels it) is reflected back.
+  const Index n = fluid_.ownedCount();
+  for (const auto& plane : domain_.symmetryPlanes)
+    for (Index i = 0; i < n; ++i)
+      if (plane.distance(fluid_.position[i]) < 0) {
+        fluid_.position[i] = plane.reflect(fluid_.position[i]);
+        fluid_.velocity[i] = plane.reflectVector(fluid_.velocity[i]);
+      }
+}
+
 FluidState Solver::prepareFields(Real t) {
   for (auto& x : fluid_.position) x = domain_.wrap(x);
+  refreshMirrorKinematics();
   updateNeighbourhoods();
   FluidState s = makeState(t);
   sumDensity(s);
+  refreshHalo(fluid_.density);
   computePressure(s);
+  computeKernelCompleteness(s, completeness_);
+  refreshHalo(completeness_);
   extrapolateFreeSurfacePressure(s, completeness_, scratch_);
+  refreshHalo(fluid_.pressure);
   extrapolateWallValues(s);
   return s;
 }
 
 void Solver::updateOutputFields() { prepareFields(time_); }
+
+PairVirial Solver::pairVirial() { return sph::pairVirial(prepareFields(time_)); }
 
 void Solver::evaluateAt(Real t) {
   FluidState s = prepareFields(t);
@@ -117,6 +186,15 @@ TimeStepChoice Solver::chooseTimeStep() const {
   }
   TimeStepInputs in{kernel_.smoothingLength(), materials_.maxSoundSpeed(),          std::sqrt(maxSpeed2),
                     materials_.maxKinematicViscosity(), std::sqrt(maxAccel2), settings_.maxTimeStep};
+  if (settings_.pairwise.enabled()) {
+    in.surfaceTension = settings_.pairwise.surfaceTension();
+    Real lightest = materials_[0].referenceDensity, heaviest = lightest;
+    for (int ph = 1; ph < materials_.size(); ++ph) {
+      lightest = std::min(lightest, materials_[ph].referenceDensity);
+      heaviest = std::max(heaviest, materials_[ph].referenceDensity);
+    }
+    in.capillaryDensity = materials_.size() > 1 ? 0.5 * (lightest + heaviest) : heaviest;
+  }
   return sph::chooseTimeStep(in, settings_.timeStep);
 }
 
@@ -132,27 +210,88 @@ void Solver::reorder() {
   fluid_.permute(owned);
 }
 
+void Solver::removeEscapedParticles() {
+  if (!domain_.removeOutside) return;
+  const Index n = fluid_.ownedCount();
+  std::vector<char> keep(static_cast<std::size_t>(n), 1);
+  bool any = false;
+  for (Index i = 0; i < n; ++i)
+    if (!domain_.inside(fluid_.position[i], settings_.dimension)) {
+      keep[static_cast<std::size_t>(i)] = 0;
+      any = true;
+    }
+  if (!any) return;
+  fluid_.clearHalo();
+  mirrorSource_.clear();
+  mirrorPlanes_.clear();
+  removed_ += fluid_.removeOwned(keep);
+  positionsAtBuild_.clear();
+  evaluated_ = false;  // the remaining particles lost neighbours
+}
+
+void Solver::checkStability() const {
+  const Index n = fluid_.ownedCount();
+  auto fail = [&](Index i, const std::string& cause) {
+    const Vec3 x = fluid_.position[i];
+    char where[160];
+    std::snprintf(where, sizeof where, "unstable run at step %lld (t = %.6g s): fluid particle %lld at (%.6g, %.6g, %.6g) m: ",
+                  steps_, time_, static_cast<long long>(fluid_.id[i]), x[0], x[1], x[2]);
+    throw UnstableRunError(where + cause, steps_, fluid_.id[i]);
+  };
+  Index fastest = -1;
+  Real worstMach2 = 1;
+  for (Index i = 0; i < n; ++i) {
+    const auto finite = [](const Vec3& v) { return v.allFinite(); };
+    if (!finite(fluid_.position[i])) fail(i, "non-finite position");
+    if (!finite(fluid_.velocity[i])) fail(i, "non-finite velocity");
+    if (!finite(fluid_.acceleration[i])) fail(i, "non-finite acceleration");
+    if (!std::isfinite(fluid_.density[i]) || !(fluid_.density[i] > 0)) fail(i, "non-finite or non-positive density");
+    if (!std::isfinite(fluid_.pressure[i])) fail(i, "non-finite pressure");
+    const Real c0 = materials_[fluid_.phase[i]].soundSpeed;
+    const Real mach2 = fluid_.velocity[i].squaredNorm() / (c0 * c0);
+    if (mach2 > worstMach2) {
+      worstMach2 = mach2;
+      fastest = i;
+    }
+  }
+  if (fastest >= 0) {
+    const Material& m = materials_[fluid_.phase[fastest]];
+    char cause[200];
+    std::snprintf(cause, sizeof cause,
+                  "kinetic-energy blow-up: speed %.4g m/s exceeds the sound speed %.4g m/s of phase '%s' (Mach %.3g); "
+                  "reduce the time-step coefficients or raise the sound speed",
+                  fluid_.velocity[fastest].norm(), m.soundSpeed, m.name.c_str(), std::sqrt(worstMach2));
+    fail(fastest, cause);
+  }
+}
+
 Real Solver::step(Real dt) {
+  removeEscapedParticles();
   // Reorder only between steps: the integrator holds per-particle copies during a step.
-  if (settings_.reorderInterval > 0 && fluid_.size() == fluid_.ownedCount() &&
+  if (settings_.reorderInterval > 0 &&
       (lastReorderStep_ < 0 || steps_ - lastReorderStep_ >= settings_.reorderInterval)) {
+    fluid_.clearHalo();  // mirror images are rebuilt with the lists
+    mirrorSource_.clear();
+    mirrorPlanes_.clear();
     reorder();
     lastReorderStep_ = steps_;
     positionsAtBuild_.clear();  // indices changed: the lists must be rebuilt
   }
   if (!evaluated_) evaluate();
   if (!(dt > 0)) dt = chooseTimeStep().dt;
-  const Index n = fluid_.ownedCount();
-  std::span<Vec3> x(fluid_.position.data(), static_cast<std::size_t>(n));
-  std::span<Vec3> u(fluid_.velocity.data(), static_cast<std::size_t>(n));
-  std::span<const Vec3> a(fluid_.acceleration.data(), static_cast<std::size_t>(n));
+  // Fresh spans for each half: an evaluation may rebuild the mirror halo and move the arrays.
+  auto owned = [this](auto& field) { return std::span(field.data(), static_cast<std::size_t>(fluid_.ownedCount())); };
   const Real t = time_;
   for (auto& w : walls_) w.wall->advanceToHalfStep(t, dt);
-  integrator_.step(x, u, a, t, dt, [&](Real tHalf) { evaluateAt(tHalf); });
+  integrator_.predict(owned(fluid_.position), owned(fluid_.velocity), owned(std::as_const(fluid_.acceleration)), dt);
+  evaluateAt(t + 0.5 * dt);
+  integrator_.correct(owned(fluid_.position), owned(fluid_.velocity), owned(std::as_const(fluid_.acceleration)), dt);
   for (auto& p : fluid_.position) p = domain_.wrap(p);
+  keepOnFluidSide();
   for (auto& w : walls_) w.wall->completeStep(t, dt, w.force);
   time_ = t + dt;
   ++steps_;
+  checkStability();
   return dt;
 }
 

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 namespace sph {
 
@@ -10,6 +11,7 @@ std::string toString(TimeStepLimit limit) {
     case TimeStepLimit::Acoustic: return "acoustic";
     case TimeStepLimit::Viscous: return "viscous";
     case TimeStepLimit::Force: return "force";
+    case TimeStepLimit::Capillary: return "capillary";
     case TimeStepLimit::Maximum: return "maximum";
   }
   return "?";
@@ -25,6 +27,9 @@ TimeStepChoice chooseTimeStep(const TimeStepInputs& in, const TimeStepCoefficien
   consider(c.acoustic * h / (in.maxSoundSpeed + in.maxSpeed), TimeStepLimit::Acoustic);
   consider(in.maxKinematicViscosity > 0 ? c.viscous * h * h / in.maxKinematicViscosity : inf, TimeStepLimit::Viscous);
   consider(in.maxAcceleration > 0 ? c.force * std::sqrt(h / in.maxAcceleration) : inf, TimeStepLimit::Force);
+  if (in.surfaceTension > 0)
+    consider(c.capillary * std::sqrt(in.capillaryDensity * h * h * h / (2 * std::numbers::pi * in.surfaceTension)),
+             TimeStepLimit::Capillary);
   return best;
 }
 

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
 
 #include "sph/pairwise_force.hpp"
 
@@ -58,6 +59,41 @@ TEST(PairwiseForce, FreeSurfaceStrengthsReproduceSigmaAndContactAngle) {
               0.25, 1e-12);
   EXPECT_THROW(freeSurfaceStrengths(0.07, 4.0, n, n, lambda), std::invalid_argument);
   EXPECT_THROW(freeSurfaceStrengths(-1, 1.0, n, n, lambda), std::invalid_argument);
+}
+
+TEST(PairwiseForce, WettingTableFollowsTheConvention) {
+  // Water in air: the gas carries no pairwise force; two surfaces at 60° and 150°, the second with
+  // wall particles twice as dense as the liquid.
+  const double dx = 1e-4, n = 1 / (dx * dx * dx), H = 3.5 * dx, lambda = pairwiseForceLambda(3, H);
+  WettingInputs in;
+  in.cutoff = H;
+  in.phases = 2;
+  in.liquidPhase = 0;
+  in.surfaceTension = 0.0728;
+  in.liquidNumberDensity = n;
+  in.contactAngles = {60 * std::numbers::pi / 180, 150 * std::numbers::pi / 180};
+  in.wallNumberDensity = {n, 2 * n};
+  in.lambda = lambda;
+  const PairwiseForceTable t = wettingTable(in);
+  const double sll = 0.0728 / (lambda * n * n);
+  EXPECT_NEAR(t.fluidFluid(0, 0) / sll, 1.0, 1e-14);
+  EXPECT_EQ(t.fluidFluid(0, 1), 0);
+  EXPECT_EQ(t.fluidFluid(1, 1), 0);
+  EXPECT_NEAR(t.fluidWall(0, 0) / sll, 0.75, 1e-14);  // (1 + cos 60°)/2
+  EXPECT_NEAR(t.fluidWall(0, 1) / sll, (1 + std::cos(150 * std::numbers::pi / 180)) / 4, 1e-14);
+  EXPECT_EQ(t.fluidWall(1, 0), 0);
+  EXPECT_EQ(t.fluidWall(0, 7), 0);  // a surface without a wettability feels no pairwise force
+  EXPECT_EQ(t.surfaceTension(), 0.0728);
+  EXPECT_EQ(t.cutoff(), H);
+  // The general table is symmetric.
+  PairwiseForceTable general(H, 2, 1);
+  general.setFluidFluid(0, 1, 3.0);
+  EXPECT_EQ(general.fluidFluid(1, 0), 3.0);
+  EXPECT_THROW(general.setFluidFluid(0, 2, 1.0), std::out_of_range);
+  EXPECT_THROW(general.setFluidWall(0, 1, 1.0), std::out_of_range);
+  in.contactAngles[1] = 200 * std::numbers::pi / 180;
+  EXPECT_THROW(wettingTable(in), std::invalid_argument);
+  EXPECT_FALSE(PairwiseForceTable().enabled());
 }
 
 }  // namespace

@@ -29,3 +29,16 @@ TEST(TimeStep, SmallestLimitWins) {
   in.maxTimeStep = 1e-9;
   EXPECT_EQ(chooseTimeStep(in, c).limitedBy, TimeStepLimit::Maximum);
 }
+
+TEST(TimeStep, CapillaryLimitUsesTheMeanDensity) {
+  // Brackbill et al. (1992): Δt ≤ C √(ρ̄ h³ / (2π σ)); with air ρ̄ = (ρ_l + ρ_g)/2 (refs/physics.md §0).
+  const TimeStepCoefficients c;
+  const double h = 1.4e-4, sigma = 0.0728, rhoBar = 0.5 * (1000 + 1.2);
+  TimeStepInputs in{h, 1.0, 0.0, 0.0, 0.0, std::numeric_limits<double>::infinity(), sigma, rhoBar};
+  const auto choice = chooseTimeStep(in, c);
+  EXPECT_EQ(choice.limitedBy, TimeStepLimit::Capillary);
+  EXPECT_DOUBLE_EQ(choice.dt, 0.25 * std::sqrt(rhoBar * h * h * h / (2 * 3.14159265358979323846 * sigma)));
+  EXPECT_EQ(toString(choice.limitedBy), "capillary");
+  in.surfaceTension = 0;  // no surface tension: no capillary limit
+  EXPECT_NE(chooseTimeStep(in, c).limitedBy, TimeStepLimit::Capillary);
+}

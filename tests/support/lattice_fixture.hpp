@@ -27,7 +27,7 @@ struct LatticeFluid {
   FluidState state(const Vec3& gravity = Vec3::Zero()) {
     const Real eta = 0.1 * kernel.smoothingLength();
     return FluidState{kernel, domain,  materials, restDensity,    fluid,         neighbours,
-                      walls,  gravity, eta * eta, scales.pressure, scales.viscous};
+                      walls,  gravity, eta * eta, scales.pressure, scales.viscous, pairwise};
   }
 
   //! Moves every particle by a uniform random offset of up to ±amplitude per axis and rebins.
@@ -50,6 +50,7 @@ struct LatticeFluid {
   CellGrid grid;
   NeighborList neighbours;
   std::vector<WallNeighbourhood> walls;
+  PairwiseForceTable pairwise;
 };
 
 }  // namespace testsupport

@@ -8,10 +8,19 @@
 #include "sph/kernels.hpp"
 #include "sph/material.hpp"
 #include "sph/neighbor_list.hpp"
+#include "sph/pairwise_force.hpp"
 #include "sph/particles.hpp"
 #include "sph/wall_neighbourhood.hpp"
 
 namespace sph {
+
+//! How density is summed. Seed eq. (4) is the default; eq. (3) is kept to show where it fails: at an
+//! interface with a density ratio of 1000 a gas particle next to the liquid sums the liquid's mass
+//! and reads a density far above its own (tests/validation/multiphase_density_test.cpp).
+enum class DensitySummation {
+  PerPhaseReference,  //!< ρ_i = ρref_i Σ_j (m_j/ρref_j) W_ij   (seed eq. 4)
+  MassWeighted,       //!< ρ_i = Σ_j m_j W_ij                    (seed eq. 3)
+};
 
 //! Everything the stages share, by reference.
 struct FluidState {
@@ -26,8 +35,14 @@ struct FluidState {
   Real eta2;                              //!< η² of the viscous term, (0.1 h)²
   //! Lattice normalisation of the pressure-gradient and viscous operators (see latticeOperatorScales).
   Real pressureScale = 1, viscousScale = 1;
+  //! Pairwise-force strengths and cutoff (seed eq. 7); disabled when its cutoff is 0.
+  const PairwiseForceTable& pairwise;
+  DensitySummation densitySummation = DensitySummation::PerPhaseReference;
 };
 
+//! Stages compute the owned particles (the first ownedCount()); the solver copies the results to the
+//! halo copies between stages, as an MPI halo exchange will.
+//!
 //! 1. Density by summation with a per-phase reference density (seed eq. 4), walls included:
 //!    ρ_i = ρref_i [ Σ_j (m_j / ρref_j) W_ij + Σ_w V_w W_iw ]  (j over fluid, self included).
 void sumDensity(FluidState& s);
@@ -39,11 +54,16 @@ void computePressure(FluidState& s);
 //! the free-surface layer. 0.95 leaves the bulk (1 to round-off) and takes the two outer layers.
 inline constexpr Real kFreeSurfaceCompleteness = 0.95;
 
-//! 2b. Free surface: for phases that border vacuum, the surface layer (completeness below
-//!     kFreeSurfaceCompleteness) takes the pressure extrapolated from interior neighbours with the
-//!     hydrostatic correction, clipped at zero (src/free_surface.cpp). `completeness` receives the
-//!     Shepard sum of every particle (1 for other phases); `scratch` is workspace.
-void extrapolateFreeSurfacePressure(FluidState& s, std::vector<Real>& completeness, std::vector<Real>& scratch);
+//! 2b. Kernel completeness (Shepard sum Σ_j V_j W_ij, walls included) of the owned particles of
+//!     phases whose free-surface pressure is extrapolated (below); 1 for all other particles.
+void computeKernelCompleteness(FluidState& s, std::vector<Real>& completeness);
+
+//! 2c. Free surface: for phases that border vacuum and carry no pairwise cohesion, the surface layer
+//!     (completeness below kFreeSurfaceCompleteness) takes the pressure extrapolated from interior
+//!     neighbours with the hydrostatic correction, clipped at zero (src/free_surface.cpp). With
+//!     surface tension the clipped Tait pressure is kept. `completeness` must be current for the
+//!     halo copies too; `scratch` is workspace.
+void extrapolateFreeSurfacePressure(FluidState& s, const std::vector<Real>& completeness, std::vector<Real>& scratch);
 
 //! 3. Wall pressure and no-slip velocity extrapolated from the fluid (Adami, Hu & Adams 2012):
 //!    p_w = [Σ_f p_f W_wf + (g − a_w) · Σ_f ρ_f r_wf W_wf] / Σ_f W_wf,   u_w* = 2u_w − Σ_f u_f W_wf / Σ_f W_wf.
@@ -51,8 +71,8 @@ void extrapolateFreeSurfacePressure(FluidState& s, std::vector<Real>& completene
 //!    phase sees the wall particle with the density its own EOS gives at p_w (Adami eq. 28).
 void extrapolateWallValues(FluidState& s);
 
-//! 4. Accelerations of the owned fluid particles (pressure, viscosity, gravity) and the equal and
-//!    opposite force on each wall particle.
+//! 4. Accelerations of the owned fluid particles (pressure, viscosity, pairwise force, gravity) and
+//!    the equal and opposite force on each wall particle.
 void computeAccelerations(FluidState& s);
 
 }  // namespace sph

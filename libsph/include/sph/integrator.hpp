@@ -18,17 +18,25 @@ namespace sph {
 class PredictorCorrector {
  public:
   //! Advances x and u by dt. `a` holds the acceleration from the previous evaluation on entry;
-  //! `evaluate(tHalf)` must refresh `a` from the predicted state in x and u.
+  //! `evaluate(tHalf)` must refresh `a` from the predicted state in x and u, and must not move the
+  //! arrays behind the spans (the solver, whose halo may grow during an evaluation, calls
+  //! predict and correct with fresh spans instead).
   template <class Evaluate>
-  void step(std::span<Vec3> x, std::span<Vec3> u, std::span<const Vec3> a, Real t, Real dt, Evaluate&& evaluate);
+  void step(std::span<Vec3> x, std::span<Vec3> u, std::span<const Vec3> a, Real t, Real dt, Evaluate&& evaluate) {
+    predict(x, u, a, dt);
+    evaluate(t + Real(0.5) * dt);
+    correct(x, u, a, dt);
+  }
+  //! The predictor half: keeps x⁰, u⁰ and moves x, u to the half step with the previous a.
+  void predict(std::span<Vec3> x, std::span<Vec3> u, std::span<const Vec3> a, Real dt);
+  //! The corrector with a = a½ evaluated at the half step; x, u must be the same particles as in predict.
+  void correct(std::span<Vec3> x, std::span<Vec3> u, std::span<const Vec3> a, Real dt);
 
  private:
   std::vector<Vec3> x0_, u0_;
 };
 
-template <class Evaluate>
-void PredictorCorrector::step(std::span<Vec3> x, std::span<Vec3> u, std::span<const Vec3> a, Real t, Real dt,
-                              Evaluate&& evaluate) {
+inline void PredictorCorrector::predict(std::span<Vec3> x, std::span<Vec3> u, std::span<const Vec3> a, Real dt) {
   const std::size_t n = x.size();
   x0_.assign(x.begin(), x.end());
   u0_.assign(u.begin(), u.end());
@@ -38,7 +46,11 @@ void PredictorCorrector::step(std::span<Vec3> x, std::span<Vec3> u, std::span<co
     x[i] = x0_[i] + half * u0_[i];
     u[i] = u0_[i] + half * a[i];
   }
-  evaluate(t + half);
+}
+
+inline void PredictorCorrector::correct(std::span<Vec3> x, std::span<Vec3> u, std::span<const Vec3> a, Real dt) {
+  const std::size_t n = x.size();
+  const Real half = Real(0.5) * dt;
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     const Vec3 uHalf = u0_[i] + half * a[i];

@@ -50,6 +50,13 @@ void validate(const Material& m);
 //! particle at rest on the lattice has zero gauge pressure.
 Real taitPressure(const Material& m, Real density, Real restDensity);
 
+//! The sound speed that gives a gas the liquid's Tait stiffness B = ρ0 c0² / γ:
+//!   c_g = c_l √(ρ_l γ_g / (ρ_g γ_l)).
+//! Both phases then carry the interface pressure with the same relative compression, which keeps a
+//! water/air interface (ratio 1000) stable. The cost: the gas sound speed (√1000 ≈ 32 × c_l at equal γ)
+//! sets the acoustic time step.
+Real equalStiffnessSoundSpeed(const Material& liquid, Real gasDensity, Real gasExponent);
+
 //! Inverse of the unclipped Tait equation: the density at which the phase has pressure p.
 Real taitDensity(const Material& m, Real pressure, Real restDensity);
 

@@ -8,6 +8,7 @@
 //! the contact-angle relation here is the one that follows from eq. 10 and Young's law).
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 #include "sph/types.hpp"
 
@@ -32,5 +33,63 @@ struct LiquidSolidStrengths {
 };
 LiquidSolidStrengths freeSurfaceStrengths(Real surfaceTension, Real contactAngleRadians, Real liquidNumberDensity,
                                           Real solidNumberDensity, Real lambda);
+
+//! The strengths s of every pair of interacting classes: fluid phase × fluid phase (symmetric) and
+//! fluid phase × wall surface id. A cutoff of 0 switches the pairwise forces off (the default), so a
+//! scene without surface tension pays nothing for them.
+class PairwiseForceTable {
+ public:
+  PairwiseForceTable() = default;
+  //! All strengths zero; `surfaces` is one more than the largest wall surface id in the scene.
+  PairwiseForceTable(Real cutoff, int phases, int surfaces);
+
+  Real cutoff() const { return cutoff_; }
+  bool enabled() const { return cutoff_ > 0; }
+  int phases() const { return phases_; }
+  int surfaces() const { return surfaces_; }
+
+  //! s between fluid phases a and b [N]; sets both (a, b) and (b, a).
+  void setFluidFluid(int a, int b, Real s);
+  //! s between fluid phase a and wall surface `surface` [N].
+  void setFluidWall(int a, int surface, Real s);
+
+  //! The largest surface tension the table represents [N/m]: sets the capillary time-step limit.
+  //! wettingTable sets it; a hand-built table should set it too.
+  Real surfaceTension() const { return surfaceTension_; }
+  void setSurfaceTension(Real sigma) { surfaceTension_ = sigma; }
+
+  Real fluidFluid(int a, int b) const { return fluidFluid_[static_cast<std::size_t>(a * phases_ + b)]; }
+  //! Surfaces beyond the table (a wall added without a wettability) feel no pairwise force.
+  Real fluidWall(int a, int surface) const {
+    return surface < surfaces_ ? fluidWall_[static_cast<std::size_t>(a * surfaces_ + surface)] : Real(0);
+  }
+
+ private:
+  void checkPhase(int a) const;
+  Real cutoff_ = 0, surfaceTension_ = 0;
+  int phases_ = 0, surfaces_ = 0;
+  std::vector<Real> fluidFluid_, fluidWall_;
+};
+
+//! The physical description a user gives: one liquid with its surface tension against the gas (or
+//! vacuum) and a static contact angle per wall surface. Other phases are gases.
+struct WettingInputs {
+  int dimension = 3;
+  Real cutoff = 0;                 //!< H_pf [m]
+  int phases = 1;                  //!< fluid phases in the run
+  int liquidPhase = 0;
+  Real surfaceTension = 0;         //!< σ of the liquid [N/m]
+  Real liquidNumberDensity = 0;    //!< n_l [m^-d]: 1/dx^d on the particle lattice
+  //! Static contact angle [rad] per wall surface id; index = surface id.
+  std::vector<Real> contactAngles;
+  std::vector<Real> wallNumberDensity;  //!< n_s [m^-d] per surface: 1 / wall-particle volume
+  Real lambda = 0;                 //!< λ to use: the continuum value × the lattice calibration
+};
+
+//! Builds the table by the project convention (docs/ARCHITECTURE.md, "Surface tension"): gases carry
+//! no pairwise force (s_gg = s_lg = s_gs = 0), so in a free-surface scene and in air alike
+//!   s_ll = σ / (λ n_l²)   and   s_ls = s_ll n_l (1 + cos θ0) / (2 n_s).
+//! Throws std::invalid_argument naming the input that is impossible.
+PairwiseForceTable wettingTable(const WettingInputs& in);
 
 }  // namespace sph

@@ -26,6 +26,9 @@ class FluidParticles {
   //! Reorders the owned particles so that new index k holds old index order[k] (a permutation of
   //! 0..ownedCount()-1). Every per-particle array moves together.
   void permute(std::span<const Index> order);
+  //! Removes the owned particles whose `keep` entry is 0 (one entry per owned particle), keeping the
+  //! order of the rest; the halo must be empty. Returns how many were removed.
+  Index removeOwned(std::span<const char> keep);
 
   // Per-particle fields (SoA). Public so that force loops read them without accessor noise; the
   // sizes are kept equal by add/addHalo/permute, the only functions that change them.

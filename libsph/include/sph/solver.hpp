@@ -1,8 +1,11 @@
 #pragma once
 //! The fluid solver: owns the fluid particles, finds neighbours, evaluates the WCSPH equations and
 //! advances them with the predictor–corrector, together with any walls coupled to it.
+#include <algorithm>
 #include <limits>
 #include <memory>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "sph/cell_grid.hpp"
@@ -12,8 +15,10 @@
 #include "sph/kernels.hpp"
 #include "sph/material.hpp"
 #include "sph/neighbor_list.hpp"
+#include "sph/pairwise_force.hpp"
 #include "sph/particles.hpp"
 #include "sph/time_step.hpp"
+#include "sph/virial.hpp"
 #include "sph/wall_coupling.hpp"
 #include "sph/wall_neighbourhood.hpp"
 
@@ -26,6 +31,20 @@ struct SettlingDamping {
   Real gravityRamp = 0;
   Real dampUntil = 0;
   Real timescale = 1;
+};
+
+//! A run that went unstable: a non-finite value or a kinetic-energy blow-up, found after a step.
+//! The message names the step, the time, the particle (its id and position) and the cause.
+class UnstableRunError : public std::runtime_error {
+ public:
+  UnstableRunError(const std::string& message, long long step, GlobalId particle)
+      : std::runtime_error(message), step_(step), particle_(particle) {}
+  long long step() const { return step_; }
+  GlobalId particle() const { return particle_; }
+
+ private:
+  long long step_;
+  GlobalId particle_;
 };
 
 struct SolverSettings {
@@ -42,6 +61,9 @@ struct SolverSettings {
   int reorderInterval = 25;             //!< least steps between spatial reorderings (0 = never)
   Real neighbourSkinRatio = 0.15;       //!< Verlet skin as a fraction of the kernel support
   SettlingDamping damping;
+  //! Surface tension and wetting by pairwise forces (seed eq. 7); off unless its cutoff is set.
+  PairwiseForceTable pairwise;
+  DensitySummation densitySummation = DensitySummation::PerPhaseReference;
 };
 
 class Solver {
@@ -70,8 +92,18 @@ class Solver {
   //! Recomputes density and pressure (fluid and wall) at the current positions for output, leaving
   //! the accelerations alone so that the trajectory does not depend on the output cadence.
   void updateOutputFields();
+  //! The pair virial at the current state (refreshes density and pressure like updateOutputFields).
+  PairVirial pairVirial();
   //! One predictor–corrector step of length dt (the adaptive choice if dt <= 0). Returns dt used.
+  //! Before it, particles outside the domain are removed when the domain says so (a splash); after
+  //! it, the state is checked (checkStability). Throws UnstableRunError.
   Real step(Real dt = 0);
+  //! Throws UnstableRunError if an owned particle has a non-finite position, velocity,
+  //! acceleration, density or pressure, or a kinetic-energy blow-up: ½ m |u|² above ½ m c0² of its
+  //! phase (Mach > 1, where the weakly compressible model no longer holds).
+  void checkStability() const;
+  //! Fluid particles removed so far because they left the domain.
+  long long removedParticles() const { return removed_; }
   //! The adaptive time step for the current state.
   TimeStepChoice chooseTimeStep() const;
 
@@ -95,7 +127,15 @@ class Solver {
   void updateNeighbourhoods();
   bool fluidMovedBeyondSkin() const;
   Real neighbourSkin() const { return settings_.neighbourSkinRatio * kernel_.supportRadius(); }
+  //! The longest interaction range: the kernel support or the pairwise-force cutoff.
+  Real interactionRadius() const { return std::max(kernel_.supportRadius(), settings_.pairwise.cutoff()); }
   void reorder();
+  //! Mirror images across the domain's symmetry planes, held as halo copies of the fluid store.
+  void buildMirrorHalo(Real radius);
+  void refreshMirrorKinematics();
+  void refreshHalo(std::vector<Real>& field) const;
+  void keepOnFluidSide();
+  void removeEscapedParticles();
 
   SolverSettings settings_;
   MaterialTable materials_;
@@ -113,8 +153,11 @@ class Solver {
   long long steps_ = 0;
   bool evaluated_ = false;
   std::vector<Vec3> positionsAtBuild_;
+  std::vector<Index> mirrorSource_;     //!< owned particle each halo entry is the image of
+  std::vector<unsigned> mirrorPlanes_;  //!< bit p set: reflected across symmetry plane p
   long long lastReorderStep_ = -1;
   long long neighbourBuilds_ = 0;
+  long long removed_ = 0;
 };
 
 }  // namespace sph

@@ -1,6 +1,6 @@
 #pragma once
-//! Adaptive time step: the smallest of the acoustic, viscous and force limits
-//! (Monaghan 1992; Morris, Fox & Zhu 1997).
+//! Adaptive time step: the smallest of the acoustic, viscous, force and capillary limits
+//! (Monaghan 1992; Morris, Fox & Zhu 1997; Brackbill, Kothe & Zemach 1992).
 #include <string>
 
 #include "sph/types.hpp"
@@ -11,10 +11,11 @@ namespace sph {
 struct TimeStepCoefficients {
   Real acoustic = 0.25;  //!< Δt ≤ C h / (c0 + |u|max)            (CFL)
   Real viscous = 0.125;  //!< Δt ≤ C h² / ν_max
-  Real force = 0.25;     //!< Δt ≤ C √(h / |a|max)
+  Real force = 0.25;     //!< Δt ≤ C √(h / |a|max)   (|a| includes the pairwise forces)
+  Real capillary = 0.25; //!< Δt ≤ C √(ρ̄ h³ / (2π σ))  (Brackbill et al. 1992)
 };
 
-enum class TimeStepLimit { Acoustic, Viscous, Force, Maximum };
+enum class TimeStepLimit { Acoustic, Viscous, Force, Capillary, Maximum };
 std::string toString(TimeStepLimit limit);
 
 struct TimeStepChoice {
@@ -29,6 +30,9 @@ struct TimeStepInputs {
   Real maxKinematicViscosity;
   Real maxAcceleration;
   Real maxTimeStep;  //!< a user cap (infinity for none)
+  Real surfaceTension = 0;    //!< σ [N/m] (0: no capillary limit)
+  //! ρ̄ of the capillary limit: (ρ_l + ρ_g)/2 with a gas phase, ρ_l without (refs/physics.md §0).
+  Real capillaryDensity = 0;
 };
 
 TimeStepChoice chooseTimeStep(const TimeStepInputs& in, const TimeStepCoefficients& c);
