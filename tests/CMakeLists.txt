@@ -37,6 +37,8 @@ pfsph_add_test(NAME physics_tests LABEL physics TIMEOUT 900 SOURCES
 )
 pfsph_add_test(NAME validation_tests LABEL validation TIMEOUT 3600 SOURCES
   validation/hydrostatic_3d_test.cpp
+  validation/static_droplet_test.cpp
+  validation/flat_slab_test.cpp
 )
 if(PFSPH_BUILD_APPS)
   pfsph_add_test(NAME io_tests LABEL unit SOURCES io/snapshot_test.cpp LIBS pfsph_io)

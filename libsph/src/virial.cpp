@@ -11,6 +11,7 @@ PairVirial pairVirial(const FluidState& s) {
   const int dim = kernel.dimension();
   PairVirial out;
   out.pairwisePressure.assign(static_cast<std::size_t>(n), 0);
+  out.pressureForcePressure.assign(static_cast<std::size_t>(n), 0);
   const Real cutoff = s.pairwise.cutoff();
   std::vector<Mat3> pressureOf(static_cast<std::size_t>(n), Mat3::Zero()), pairwiseOf(static_cast<std::size_t>(n), Mat3::Zero());
 
@@ -32,6 +33,7 @@ PairVirial pairVirial(const FluidState& s) {
     pressureOf[i] = 0.5 * wp;
     pairwiseOf[i] = 0.5 * wf;
     out.pairwisePressure[i] = f.density[i] / f.mass[i] * wf.trace() / (2 * dim);
+    out.pressureForcePressure[i] = f.density[i] / f.mass[i] * wp.trace() / (2 * dim);
   }
   for (Index i = 0; i < n; ++i) {
     out.pressure += pressureOf[i];

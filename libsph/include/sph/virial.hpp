@@ -20,6 +20,11 @@ struct PairVirial {
   //! Per particle: the pairwise forces' virial pressure (ρ_i / m_i) / (2 d) Σ_j r_ij · F_ij [Pa], so
   //! that p_i + pairwisePressure[i] is the local mechanical pressure.
   std::vector<Real> pairwisePressure;
+  //! Per particle: the same for the SPH pressure force. Off the rest lattice it differs from the
+  //! Tait pressure by the discretisation error of the pressure gradient (a few per cent of p), which
+  //! at the ~7 σ/H bulk offset of PF-SPH exceeds a Laplace jump; the local mechanical pressure is
+  //! therefore pressureForcePressure[i] + pairwisePressure[i].
+  std::vector<Real> pressureForcePressure;
 
   Mat3 total() const { return pressure + pairwise + kinetic; }
 };

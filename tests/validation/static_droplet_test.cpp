@@ -1,0 +1,18 @@
+// Static droplet, 3D octant, free surface (issue #3, validation 1): label `validation`.
+// Tolerance: σ_eff within 10 % of σ at R/dx = 8 (the issue's reduced figure), 5 % at R/dx = 12.
+#include <gtest/gtest.h>
+
+#include <iostream>
+
+#include "static_droplet.hpp"
+
+TEST(StaticDroplet, FreeSurfaceOctantFollowsLaplace) {
+  for (const double resolution : {8.0, 12.0}) {
+    const auto r = droplet::runStaticDroplet(3, resolution, 0.012);
+    std::cout << "static droplet 3D octant, free surface, R/dx = " << resolution << " (" << r.particles
+              << " particles): interior mechanical pressure " << r.interiorPressure << " Pa, sigma_eff/sigma = "
+              << r.laplaceRatio << ", per-particle spread " << r.relativeSpread << ", max |u| / sqrt(sigma/(rho R)) = "
+              << r.spuriousSpeed << "\n";
+    EXPECT_NEAR(r.laplaceRatio, 1.0, resolution >= 10 ? 0.05 : 0.10) << resolution;
+  }
+}
