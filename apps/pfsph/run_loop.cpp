@@ -12,14 +12,6 @@
 
 namespace pfsph_app {
 
-namespace {
-bool finiteState(const sph::FluidParticles& f) {
-  for (sph::Index i = 0; i < f.ownedCount(); ++i)
-    if (!f.position[i].allFinite() || !f.velocity[i].allFinite()) return false;
-  return true;
-}
-}  // namespace
-
 RunSummary runToEnd(sph::Solver& solver, pfsph_io::SnapshotWriter& writer, const RunOptions& options) {
   using clock = std::chrono::steady_clock;
   const auto start = clock::now();
@@ -40,11 +32,10 @@ RunSummary runToEnd(sph::Solver& solver, pfsph_io::SnapshotWriter& writer, const
     const double target = std::min(nextSnapshot, options.endTime);
     double dt = solver.chooseTimeStep().dt;
     if (solver.time() + dt > target) dt = target - solver.time();
+    // The solver's stability guard throws sph::UnstableRunError (step, particle, cause); the
+    // snapshots written so far stay on disk and the XDMF index stays valid.
     solver.step(dt);
     ++summary.steps;
-    if (!finiteState(solver.fluid()))
-      throw std::runtime_error(fmt::format("the run became unstable at step {} (t = {:.6g} s): non-finite particle state",
-                                           solver.stepCount(), solver.time()));
     if (solver.time() >= nextSnapshot - 1e-12) snapshot();
     const auto now = clock::now();
     if (!options.quiet && std::chrono::duration<double>(now - lastReport).count() > (terminal ? 0.5 : 10.0)) {
