@@ -1,5 +1,5 @@
-// Solver features of issue #3 that are not physics validation: pairwise forces conserve momentum,
-// the pair virial of a uniform pressure is that pressure, mirror-symmetry planes reproduce a full run,
+// Solver features of issue #3 that are not physics validation (momentum conservation with pairwise
+// forces is in conservation_test.cpp): the pair virial of a uniform pressure is that pressure, mirror-symmetry planes reproduce a full run,
 // the stability guard names the step and particle, and particles that leave the domain are removed.
 #include <gtest/gtest.h>
 
@@ -45,39 +45,6 @@ struct DropletSetup {
     }
   }
 };
-
-TEST(SolverFeatures, PairwiseForcesConserveMomentumInAPeriodicBox) {
-  const Real dx = 1e-4;
-  SolverSettings settings;
-  settings.dimension = 3;
-  settings.particleSpacing = dx;
-  settings.gravity = Vec3::Zero();
-  const Real H = 3.5 * dx, n = 1 / (dx * dx * dx);
-  settings.pairwise = PairwiseForceTable(H, 1, 0);
-  settings.pairwise.setFluidFluid(0, 0, 0.0728 / (pairwiseForceLambda(3, H) * n * n));
-  Material water;
-  water.soundSpeed = 15;
-  water.bordersVacuum = false;
-  Domain domain;
-  domain.upper = Vec3(12 * dx, 12 * dx, 12 * dx);  // ≥ 3 interaction radii per periodic axis
-  domain.periodic = {true, true, true};
-  Solver solver(settings, MaterialTable({water}), domain);
-  std::mt19937 rng(7);
-  std::normal_distribution<Real> speed(0, 0.2);
-  std::uniform_real_distribution<Real> jitter(-0.1 * dx, 0.1 * dx);
-  GlobalId id = 0;
-  for (auto p : latticePoints(domain.lower, domain.upper, dx, 3)) {
-    p += Vec3(jitter(rng), jitter(rng), jitter(rng));
-    solver.fluid().add(domain.wrap(p), Vec3(speed(rng), speed(rng), speed(rng)), latticeParticleMass(1000, dx, 3), 0, id++);
-  }
-  const Vec3 p0 = totalMomentum(solver.fluid());
-  Real scale = 0;
-  for (Index i = 0; i < solver.fluid().size(); ++i) scale += solver.fluid().mass[i] * solver.fluid().velocity[i].norm();
-  for (int s = 0; s < 200; ++s) solver.step();
-  const Vec3 drift = totalMomentum(solver.fluid()) - p0;
-  std::cout << "momentum drift with pairwise forces after 200 steps: relative " << drift.norm() / scale << "\n";
-  EXPECT_LT(drift.norm(), 1e-12 * scale);
-}
 
 TEST(SolverFeatures, PairVirialOfAUniformPressureIsThatPressure) {
   // On the periodic rest lattice Σ_pairs r_ij ⊗ F_ij of the pressure force (seed eq. 5, normalised by
