@@ -89,9 +89,7 @@ void Solver::buildMirrorHalo(Real radius) {
   // Images across each plane in turn, images of images included, so two planes give the corner
   // image and three the octant's seven. Only particles within `radius` (interaction + skin) of a
   // plane are imaged: an image farther away cannot reach the fluid before the next rebuild.
-  fluid_.clearHalo();
-  mirrorSource_.clear();
-  mirrorPlanes_.clear();
+  dropMirrorHalo();
   const auto& planes = domain_.symmetryPlanes;
   for (std::size_t p = 0; p < planes.size(); ++p) {
     const Index count = fluid_.size();
@@ -106,6 +104,12 @@ void Solver::buildMirrorHalo(Real radius) {
       mirrorPlanes_.push_back(mask);
     }
   }
+}
+
+void Solver::dropMirrorHalo() {
+  fluid_.clearHalo();
+  mirrorSource_.clear();
+  mirrorPlanes_.clear();
 }
 
 void Solver::refreshMirrorKinematics() {
@@ -221,9 +225,7 @@ void Solver::removeEscapedParticles() {
       any = true;
     }
   if (!any) return;
-  fluid_.clearHalo();
-  mirrorSource_.clear();
-  mirrorPlanes_.clear();
+  dropMirrorHalo();
   removed_ += fluid_.removeOwned(keep);
   positionsAtBuild_.clear();
   evaluated_ = false;  // the remaining particles lost neighbours
@@ -270,9 +272,7 @@ Real Solver::step(Real dt) {
   // Reorder only between steps: the integrator holds per-particle copies during a step.
   if (settings_.reorderInterval > 0 &&
       (lastReorderStep_ < 0 || steps_ - lastReorderStep_ >= settings_.reorderInterval)) {
-    fluid_.clearHalo();  // mirror images are rebuilt with the lists
-    mirrorSource_.clear();
-    mirrorPlanes_.clear();
+    dropMirrorHalo();  // mirror images are rebuilt with the lists
     reorder();
     lastReorderStep_ = steps_;
     positionsAtBuild_.clear();  // indices changed: the lists must be rebuilt

@@ -132,6 +132,7 @@ class Solver {
   void reorder();
   //! Mirror images across the domain's symmetry planes, held as halo copies of the fluid store.
   void buildMirrorHalo(Real radius);
+  void dropMirrorHalo();
   void refreshMirrorKinematics();
   void refreshHalo(std::vector<Real>& field) const;
   void keepOnFluidSide();
