@@ -15,6 +15,7 @@ add_library(pfsph_sph
   src/diagnostics.cpp
   src/pairwise_force.cpp
   src/virial.cpp
+  src/droplet_shape.cpp
 )
 add_library(pfsph::sph ALIAS pfsph_sph)
 set_target_properties(pfsph_sph PROPERTIES EXPORT_NAME sph OUTPUT_NAME pfsph_sph)

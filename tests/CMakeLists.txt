@@ -27,6 +27,7 @@ pfsph_add_test(NAME sph_unit_tests LABEL unit SOURCES
   sph/conservation_test.cpp
   sph/pairwise_force_test.cpp
   sph/solver_features_test.cpp
+  sph/droplet_shape_test.cpp
 )
 pfsph_add_test(NAME wall_unit_tests LABEL unit SOURCES
   wall/primitives_test.cpp
@@ -39,6 +40,7 @@ pfsph_add_test(NAME validation_tests LABEL validation TIMEOUT 3600 SOURCES
   validation/hydrostatic_3d_test.cpp
   validation/static_droplet_test.cpp
   validation/flat_slab_test.cpp
+  validation/sessile_drop_test.cpp
 )
 if(PFSPH_BUILD_APPS)
   pfsph_add_test(NAME io_tests LABEL unit SOURCES io/snapshot_test.cpp LIBS pfsph_io)

@@ -163,6 +163,8 @@ void Solver::updateOutputFields() { prepareFields(time_); }
 
 PairVirial Solver::pairVirial() { return sph::pairVirial(prepareFields(time_)); }
 
+PhaseInterfaceSums Solver::samePhaseInterfaceSums() { return sph::samePhaseInterfaceSums(prepareFields(time_)); }
+
 void Solver::evaluateAt(Real t) {
   FluidState s = prepareFields(t);
   computeAccelerations(s);

@@ -1,10 +1,13 @@
 // Static droplet with PF-SPH surface tension (issue #3, paper Fig. 2): a water drop at rest, gravity
 // off, free surface (no air), run as an octant with three mirror-symmetry planes.
 //
-// Set-up: σ = 0.0728 N/m, R = 1 mm, H_pf = 3.5 dx, Wendland C2 at h = 1.4 dx, c0 = 15 m/s (10 × the
+// Set-up: σ = 0.0728 N/m, R = 1 mm, H_pf = 4 dx, Wendland C2 at h = 1.4 dx, c0 = 15 m/s (10 × the
 // speed of the bulk offset pressure 7σ/H), lattice start with a 0.1 dx random jitter (so the drop does
-// not stay a cubic crystal). Settling: μ raised to 0.02 Pa s (Oh ≈ 0.07; the equilibrium does not
-// depend on μ) and velocities damped (τ = 0.2 ms) for the first half; the second half runs free.
+// not stay a cubic crystal). Water's own viscosity; velocities damped (τ = 0.2 ms) for the first sixth
+// of the run, then free. Why not a high viscosity: a viscous drop freezes into one disordered packing
+// whose surface stress differs from seed to seed by ±7 % (four seeds at μ = 0.02 Pa s, R/dx = 12:
+// 1.01–1.18); with water's viscosity the packing keeps rearranging and the time average over the
+// second half agrees between seeds within 0.5 % (R/dx = 10: 1.173, 1.169, 1.176).
 // Primary figure: the interior mechanical pressure (virial of every pair force, per particle,
 // averaged over r < R − H_pf and over the second half), against Laplace 2σ/R.
 #pragma once
@@ -28,15 +31,15 @@ struct StaticDropletResult {
 };
 
 inline StaticDropletResult runStaticDroplet(int dim, Real radiusOverDx, Real endTime) {
-  const Real radius = 1e-3, dx = radius / radiusOverDx, sigma = 0.0728, cutoff = 3.5 * dx;
+  const Real radius = 1e-3, dx = radius / radiusOverDx, sigma = 0.0728, cutoff = 4 * dx;
   SolverSettings st;
   st.dimension = dim;
   st.particleSpacing = dx;
   st.gravity = Vec3::Zero();
-  st.damping = {0, 0.5 * endTime, 2e-4};
+  st.damping = {0, endTime / 6, 2e-4};
   Material water;
   water.soundSpeed = 15;
-  water.dynamicViscosity = 0.02;
+  water.dynamicViscosity = 1e-3;
   const Real n = 1 / std::pow(dx, dim);
   st.pairwise = PairwiseForceTable(cutoff, 1, 0);
   st.pairwise.setFluidFluid(0, 0, sigma / (pairwiseForceLambda(dim, cutoff) * n * n));

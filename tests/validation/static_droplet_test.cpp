@@ -8,7 +8,7 @@
 
 TEST(StaticDroplet, FreeSurfaceOctantFollowsLaplace) {
   for (const double resolution : {8.0, 12.0}) {
-    const auto r = droplet::runStaticDroplet(3, resolution, 0.012);
+    const auto r = droplet::runStaticDroplet(3, resolution, 0.024);
     std::cout << "static droplet 3D octant, free surface, R/dx = " << resolution << " (" << r.particles
               << " particles): interior mechanical pressure " << r.interiorPressure << " Pa, sigma_eff/sigma = "
               << r.laplaceRatio << ", per-particle spread " << r.relativeSpread << ", max |u| / sqrt(sigma/(rho R)) = "

@@ -10,6 +10,7 @@
 
 #include "sph/cell_grid.hpp"
 #include "sph/domain.hpp"
+#include "sph/droplet_shape.hpp"
 #include "sph/fluid_equations.hpp"
 #include "sph/integrator.hpp"
 #include "sph/kernels.hpp"
@@ -94,6 +95,9 @@ class Solver {
   void updateOutputFields();
   //! The pair virial at the current state (refreshes density and pressure like updateOutputFields).
   PairVirial pairVirial();
+  //! Same-phase Shepard sum and gradient of each owned particle at the current state, for finding
+  //! interfaces (sph/droplet_shape.hpp).
+  PhaseInterfaceSums samePhaseInterfaceSums();
   //! One predictor–corrector step of length dt (the adaptive choice if dt <= 0). Returns dt used.
   //! Before it, particles outside the domain are removed when the domain says so (a splash); after
   //! it, the state is checked (checkStability). Throws UnstableRunError.
