@@ -28,6 +28,7 @@ pfsph_add_test(NAME sph_unit_tests LABEL unit SOURCES
   sph/pairwise_force_test.cpp
   sph/solver_features_test.cpp
   sph/droplet_shape_test.cpp
+  sph/multiphase_density_test.cpp
 )
 pfsph_add_test(NAME wall_unit_tests LABEL unit SOURCES
   wall/primitives_test.cpp
