@@ -8,6 +8,9 @@
 // whose surface stress differs from seed to seed by ±7 % (four seeds at μ = 0.02 Pa s, R/dx = 12:
 // 1.01–1.18); with water's viscosity the packing keeps rearranging and the time average over the
 // second half agrees between seeds within 0.5 % (R/dx = 10: 1.173, 1.169, 1.176).
+// With air (`Surroundings::AirAtDensityRatio1`): the box extends H_pf·2.5 past the drop and is closed by
+// mirror planes; air has water's density, viscosity and EOS, s_gg = s_ll and s_lg = s_ll − σ/(2λn²)
+// (seed eq. 10 with n_l = n_g), and Δp = p_in − p_out with p_out averaged over air beyond R + H_pf.
 // Primary figure: the interior mechanical pressure (virial of every pair force, per particle,
 // averaged over r < R − H_pf and over the second half), against Laplace 2σ/R.
 #pragma once
@@ -30,7 +33,11 @@ struct StaticDropletResult {
   int particles = 0;
 };
 
-inline StaticDropletResult runStaticDroplet(int dim, Real radiusOverDx, Real endTime) {
+enum class Surroundings { Vacuum, AirAtDensityRatio1 };
+
+inline StaticDropletResult runStaticDroplet(int dim, Real radiusOverDx, Real endTime,
+                                            Surroundings around = Surroundings::Vacuum) {
+  const bool air = around == Surroundings::AirAtDensityRatio1;
   const Real radius = 1e-3, dx = radius / radiusOverDx, sigma = 0.0728, cutoff = 4 * dx;
   SolverSettings st;
   st.dimension = dim;
@@ -40,21 +47,37 @@ inline StaticDropletResult runStaticDroplet(int dim, Real radiusOverDx, Real end
   Material water;
   water.soundSpeed = 15;
   water.dynamicViscosity = 1e-3;
-  const Real n = 1 / std::pow(dx, dim);
-  st.pairwise = PairwiseForceTable(cutoff, 1, 0);
-  st.pairwise.setFluidFluid(0, 0, sigma / (pairwiseForceLambda(dim, cutoff) * n * n));
+  water.bordersVacuum = !air;
+  Material gas = water;
+  gas.name = "air (density ratio 1)";
+  gas.bordersVacuum = false;
+  const MaterialTable materials(air ? std::vector<Material>{water, gas} : std::vector<Material>{water});
+  const Real n = 1 / std::pow(dx, dim), lambda = pairwiseForceLambda(dim, cutoff);
+  const Real sll = sigma / (lambda * n * n);
+  st.pairwise = PairwiseForceTable(cutoff, materials.size(), 0);
+  st.pairwise.setFluidFluid(0, 0, sll);
+  if (air) {
+    st.pairwise.setFluidFluid(1, 1, sll);
+    st.pairwise.setFluidFluid(0, 1, sll - sigma / (2 * lambda * n * n));
+  }
   st.pairwise.setSurfaceTension(sigma);
+  const Real box = std::ceil((radius + 2.5 * cutoff) / dx) * dx;
   Domain domain;
-  for (int k = 0; k < dim; ++k) domain.symmetryPlanes.push_back({k, 0.0, +1});
-  Solver s(st, MaterialTable({water}), domain);
+  for (int k = 0; k < dim; ++k) {
+    domain.symmetryPlanes.push_back({k, 0.0, +1});
+    if (air) domain.symmetryPlanes.push_back({k, box, -1});
+  }
+  Solver s(st, materials, domain);
   std::mt19937 rng(3);
   std::uniform_real_distribution<Real> jitter(-0.1 * dx, 0.1 * dx);
   GlobalId id = 0;
-  const Vec3 upper(radius + dx, radius + dx, dim == 3 ? radius + dx : 0);
+  const Real extent = air ? box : radius + dx;
+  const Vec3 upper(extent, extent, dim == 3 ? extent : 0);
   for (auto p : latticePoints(Vec3::Zero(), upper, dx, dim)) {
-    if (p.norm() >= radius) continue;
-    for (int k = 0; k < dim; ++k) p[k] = std::abs(p[k] + jitter(rng));
-    s.fluid().add(p, Vec3::Zero(), latticeParticleMass(1000, dx, dim), 0, id++);
+    const bool liquid = p.norm() < radius;
+    if (!liquid && !air) continue;
+    for (int k = 0; k < dim; ++k) p[k] = std::abs(p[k] + jitter(rng));  // stays dx/2 − 0.1 dx inside the far planes
+    s.fluid().add(p, Vec3::Zero(), latticeParticleMass(1000, dx, dim), liquid ? 0 : 1, id++);
   }
   const Real capillarySpeed = std::sqrt(sigma / (1000 * radius));
   StaticDropletResult r;
@@ -70,21 +93,30 @@ inline StaticDropletResult runStaticDroplet(int dim, Real radiusOverDx, Real end
     nextSample += endTime / 40;
     const PairVirial v = s.pairVirial();
     const auto& f = s.fluid();
-    Real volume = 0, sum = 0, sum2 = 0;
-    int count = 0;
+    Real volume = 0, sum = 0, sum2 = 0, outside = 0;
+    int count = 0, outsideCount = 0;
     for (Index i = 0; i < f.ownedCount(); ++i) {
-      volume += f.mass[i] / 1000;
-      if (f.position[i].norm() >= radius - cutoff) continue;
       const Real p = v.pressureForcePressure[i] + v.pairwisePressure[i];
+      const Real distance = f.position[i].norm();
+      if (f.phase[i] == 1) {
+        if (distance > radius + cutoff) {
+          outside += p;
+          ++outsideCount;
+        }
+        continue;
+      }
+      volume += f.mass[i] / 1000;
+      if (distance >= radius - cutoff) continue;
       sum += p;
       sum2 += p * p;
       ++count;
     }
+    const Real pOut = outsideCount > 0 ? outside / outsideCount : 0;
     const Real images = std::pow(2.0, dim);
     const Real Reff = dim == 3 ? std::cbrt(3 * images * volume / (4 * std::numbers::pi)) : std::sqrt(images * volume / std::numbers::pi);
     const Real laplace = (dim == 3 ? 2 : 1) * sigma / Reff;
     const Real mean = sum / count;
-    sumRatio += mean / laplace;
+    sumRatio += (mean - pOut) / laplace;
     sumPressure += mean;
     sumSpread += std::sqrt(std::max(Real(0), sum2 / count - mean * mean)) / std::abs(mean);
     ++samples;

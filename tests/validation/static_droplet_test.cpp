@@ -1,5 +1,6 @@
 // Static droplet, 3D octant, free surface (issue #3, validation 1): label `validation`.
 // Tolerance: σ_eff within 10 % of σ at R/dx = 8 (the issue's reduced figure), 5 % at R/dx = 12.
+// In air at density ratio 1 (s_gg = s_ll): R/dx = 10, 5 %.
 #include <gtest/gtest.h>
 
 #include <iostream>
@@ -15,4 +16,14 @@ TEST(StaticDroplet, FreeSurfaceOctantFollowsLaplace) {
               << r.spuriousSpeed << "\n";
     EXPECT_NEAR(r.laplaceRatio, 1.0, resolution >= 10 ? 0.05 : 0.10) << resolution;
   }
+}
+
+TEST(StaticDroplet, InAirAtDensityRatio1FollowsLaplace) {
+  const double resolution = 10;
+  const auto r = droplet::runStaticDroplet(3, resolution, 0.024, droplet::Surroundings::AirAtDensityRatio1);
+  std::cout << "static droplet 3D octant in air at density ratio 1, R/dx = " << resolution << " (" << r.particles
+            << " particles): interior mechanical pressure " << r.interiorPressure << " Pa, sigma_eff/sigma = "
+            << r.laplaceRatio << ", per-particle spread " << r.relativeSpread << ", max |u| / sqrt(sigma/(rho R)) = "
+            << r.spuriousSpeed << "\n";
+  EXPECT_NEAR(r.laplaceRatio, 1.0, 0.05);
 }
