@@ -16,6 +16,7 @@
 #pragma once
 #include <cmath>
 #include <random>
+#include <vector>
 
 #include "sph/diagnostics.hpp"
 #include "sph/lattice.hpp"
@@ -28,9 +29,18 @@ using namespace sph;
 struct StaticDropletResult {
   Real laplaceRatio = 0;         //!< (p_in − p_out) / (2σ/R_eff), time-averaged
   Real interiorPressure = 0;     //!< [Pa]
+  Real laplacePressure = 0;      //!< 2σ/R_eff (σ/R_eff in 2D) [Pa], time-averaged
   Real relativeSpread = 0;       //!< std/mean of the interior mechanical pressure, per particle
   Real spuriousSpeed = 0;        //!< max |u| in the free half / √(σ/(ρ R))
   int particles = 0;
+  //! Radial profile (paper Fig. 2b), time-averaged over the second half: shells of width dx.
+  struct Shell {
+    Real radius = 0;               //!< shell centre / R
+    Real mechanicalPressure = 0;   //!< mean per-particle virial pressure [Pa]
+    Real taitPressure = 0;         //!< mean EOS pressure [Pa]
+    Real samples = 0;              //!< particle samples in the shell
+  };
+  std::vector<Shell> profile;
 };
 
 enum class Surroundings { Vacuum, AirAtDensityRatio1 };
@@ -85,6 +95,8 @@ inline StaticDropletResult runStaticDroplet(int dim, Real radiusOverDx, Real end
   Real sumRatio = 0, sumPressure = 0, sumSpread = 0;
   int samples = 0;
   Real nextSample = 0.5 * endTime;
+  r.profile.resize(static_cast<std::size_t>(std::ceil((air ? box * std::sqrt(Real(dim)) : radius + 2 * dx) / dx)));
+  for (std::size_t b = 0; b < r.profile.size(); ++b) r.profile[b].radius = (b + 0.5) * dx / radius;
   while (s.time() < endTime) {
     s.step();
     if (s.time() < 0.5 * endTime) continue;
@@ -98,6 +110,12 @@ inline StaticDropletResult runStaticDroplet(int dim, Real radiusOverDx, Real end
     for (Index i = 0; i < f.ownedCount(); ++i) {
       const Real p = v.pressureForcePressure[i] + v.pairwisePressure[i];
       const Real distance = f.position[i].norm();
+      const auto shell = static_cast<std::size_t>(distance / dx);
+      if (shell < r.profile.size()) {
+        r.profile[shell].mechanicalPressure += p;
+        r.profile[shell].taitPressure += f.pressure[i];
+        r.profile[shell].samples += 1;
+      }
       if (f.phase[i] == 1) {
         if (distance > radius + cutoff) {
           outside += p;
@@ -117,6 +135,7 @@ inline StaticDropletResult runStaticDroplet(int dim, Real radiusOverDx, Real end
     const Real laplace = (dim == 3 ? 2 : 1) * sigma / Reff;
     const Real mean = sum / count;
     sumRatio += (mean - pOut) / laplace;
+    r.laplacePressure += laplace;
     sumPressure += mean;
     sumSpread += std::sqrt(std::max(Real(0), sum2 / count - mean * mean)) / std::abs(mean);
     ++samples;
@@ -124,6 +143,12 @@ inline StaticDropletResult runStaticDroplet(int dim, Real radiusOverDx, Real end
   r.laplaceRatio = sumRatio / samples;
   r.interiorPressure = sumPressure / samples;
   r.relativeSpread = sumSpread / samples;
+  r.laplacePressure /= samples;
+  for (auto& shell : r.profile) {
+    if (shell.samples == 0) continue;
+    shell.mechanicalPressure /= shell.samples;
+    shell.taitPressure /= shell.samples;
+  }
   return r;
 }
 

@@ -3,9 +3,23 @@
 // In air at density ratio 1 (s_gg = s_ll): R/dx = 10, 5 %.
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <iostream>
+#include <string>
 
 #include "static_droplet.hpp"
+
+namespace {
+// The radial pressure profile as CSV (scripts/plot_pressure_profile.py draws it).
+void writeProfile(const droplet::StaticDropletResult& r, const std::string& name) {
+  std::ofstream csv(name);
+  csv << "r_over_R,mechanical_pressure_Pa,tait_pressure_Pa,samples,laplace_Pa\n";
+  for (const auto& shell : r.profile)
+    if (shell.samples > 0)
+      csv << shell.radius << ',' << shell.mechanicalPressure << ',' << shell.taitPressure << ',' << shell.samples << ','
+          << r.laplacePressure << '\n';
+}
+}  // namespace
 
 TEST(StaticDroplet, FreeSurfaceOctantFollowsLaplace) {
   for (const double resolution : {8.0, 12.0}) {
@@ -14,6 +28,7 @@ TEST(StaticDroplet, FreeSurfaceOctantFollowsLaplace) {
               << " particles): interior mechanical pressure " << r.interiorPressure << " Pa, sigma_eff/sigma = "
               << r.laplaceRatio << ", per-particle spread " << r.relativeSpread << ", max |u| / sqrt(sigma/(rho R)) = "
               << r.spuriousSpeed << "\n";
+    writeProfile(r, "static_droplet_profile_R" + std::to_string(static_cast<int>(resolution)) + ".csv");
     EXPECT_NEAR(r.laplaceRatio, 1.0, resolution >= 10 ? 0.05 : 0.10) << resolution;
   }
 }
@@ -25,5 +40,6 @@ TEST(StaticDroplet, InAirAtDensityRatio1FollowsLaplace) {
             << " particles): interior mechanical pressure " << r.interiorPressure << " Pa, sigma_eff/sigma = "
             << r.laplaceRatio << ", per-particle spread " << r.relativeSpread << ", max |u| / sqrt(sigma/(rho R)) = "
             << r.spuriousSpeed << "\n";
+  writeProfile(r, "static_droplet_air_profile_R10.csv");
   EXPECT_NEAR(r.laplaceRatio, 1.0, 0.05);
 }
