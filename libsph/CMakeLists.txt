@@ -7,6 +7,7 @@ add_library(pfsph_sph
   src/neighbor_list.cpp
   src/lattice.cpp
   src/density_summation.cpp
+  src/density_continuity.cpp
   src/wall_boundary_adami.cpp
   src/free_surface.cpp
   src/momentum_equation.cpp

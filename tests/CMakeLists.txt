@@ -29,16 +29,17 @@ pfsph_add_test(NAME sph_unit_tests LABEL unit SOURCES
   sph/solver_features_test.cpp
   sph/droplet_shape_test.cpp
   sph/multiphase_density_test.cpp
+  sph/continuity_density_test.cpp
 )
 pfsph_add_test(NAME wall_unit_tests LABEL unit SOURCES
   wall/primitives_test.cpp
 )
 pfsph_add_test(NAME physics_tests LABEL physics TIMEOUT 900 SOURCES
   validation/hydrostatic_test.cpp
+  validation/hydrostatic_3d_test.cpp
   validation/poiseuille_test.cpp
 )
 pfsph_add_test(NAME validation_tests LABEL validation TIMEOUT 3600 SOURCES
-  validation/hydrostatic_3d_test.cpp
   validation/static_droplet_test.cpp
   validation/flat_slab_test.cpp
   validation/sessile_drop_test.cpp

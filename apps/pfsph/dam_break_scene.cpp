@@ -16,6 +16,8 @@ Scene makeDamBreak(const DamBreakParameters& p) {
   settings.dimension = 3;
   settings.particleSpacing = p.dx;
   settings.gravity = sph::Vec3(0, 0, -g);
+  // A free surface without air or surface tension: continuity density (docs/ARCHITECTURE.md, "Density").
+  settings.densityUpdate = sph::DensityUpdate::Continuity;
   sph::Material water;
   water.name = "water";
   water.referenceDensity = 1000;

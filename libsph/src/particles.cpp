@@ -26,6 +26,7 @@ Index FluidParticles::addHalo(const Vec3& x, const Vec3& u, Real m, int ph, Glob
   velocity.push_back(u);
   acceleration.push_back(Vec3::Zero());
   density.push_back(0);
+  densityRate.push_back(0);
   pressure.push_back(0);
   mass.push_back(m);
   phase.push_back(ph);
@@ -40,6 +41,7 @@ void FluidParticles::resizeAll(std::size_t n) {
   velocity.resize(n);
   acceleration.resize(n);
   density.resize(n);
+  densityRate.resize(n);
   pressure.resize(n);
   mass.resize(n);
   phase.resize(n);
@@ -53,6 +55,7 @@ void FluidParticles::permute(std::span<const Index> order) {
   permuteInPlace(velocity, order);
   permuteInPlace(acceleration, order);
   permuteInPlace(density, order);
+  permuteInPlace(densityRate, order);
   permuteInPlace(pressure, order);
   permuteInPlace(mass, order);
   permuteInPlace(phase, order);

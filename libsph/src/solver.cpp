@@ -76,7 +76,7 @@ FluidState Solver::makeState(Real t) {
   const Real eta = settings_.viscosityEtaRatio * kernel_.smoothingLength();
   return FluidState{kernel_, domain_, materials_,    restDensity_,    fluid_,           fluidNeighbours_,
                     walls_,  gravityAt(t), eta * eta, operatorScales_.pressure, operatorScales_.viscous, settings_.pairwise,
-                    settings_.densitySummation};
+                    settings_.densitySummation, settings_.densityUpdate, settings_.densityDiffusion};
 }
 
 Vec3 Solver::gravityAt(Real t) const {
@@ -148,12 +148,21 @@ FluidState Solver::prepareFields(Real t) {
   refreshMirrorKinematics();
   updateNeighbourhoods();
   FluidState s = makeState(t);
-  sumDensity(s);
-  refreshHalo(fluid_.density);
-  computePressure(s);
-  computeKernelCompleteness(s, completeness_);
-  refreshHalo(completeness_);
-  extrapolateFreeSurfacePressure(s, completeness_, scratch_);
+  if (settings_.densityUpdate == DensityUpdate::Summation) {
+    sumDensity(s);
+    refreshHalo(fluid_.density);
+    computePressure(s);
+    computeKernelCompleteness(s, completeness_);
+    refreshHalo(completeness_);
+    extrapolateFreeSurfacePressure(s, completeness_, scratch_);
+  } else {
+    // The integrated density is state; a particle that has none yet starts at rest density.
+    for (Index i = 0; i < fluid_.ownedCount(); ++i)
+      if (!(fluid_.density[i] > 0)) fluid_.density[i] = restDensity_[fluid_.phase[i]];
+    refreshHalo(fluid_.density);
+    computePressure(s);
+    completeness_.assign(fluid_.position.size(), 1);
+  }
   refreshHalo(fluid_.pressure);
   extrapolateWallValues(s);
   return s;
@@ -168,6 +177,7 @@ PhaseInterfaceSums Solver::samePhaseInterfaceSums() { return sph::samePhaseInter
 void Solver::evaluateAt(Real t) {
   FluidState s = prepareFields(t);
   computeAccelerations(s);
+  if (settings_.densityUpdate == DensityUpdate::Continuity) computeDensityRate(s);
   if (t < settings_.damping.dampUntil) {
     const Real rate = 1 / settings_.damping.timescale;
     const Index n = fluid_.ownedCount();
@@ -269,6 +279,19 @@ void Solver::checkStability() const {
   }
 }
 
+// The density rides the same predictor–corrector as the velocity: ρ* = ρ⁰ + Δt/2 ρ̇(previous), then
+// ρ¹ = ρ⁰ + Δt ρ̇½. Pressure is recomputed from it at the next evaluation.
+void Solver::predictDensity(Real dt) {
+  const Index n = fluid_.ownedCount();
+  density0_.assign(fluid_.density.begin(), fluid_.density.begin() + n);
+  for (Index i = 0; i < n; ++i) fluid_.density[i] = density0_[i] + 0.5 * dt * fluid_.densityRate[i];
+}
+
+void Solver::correctDensity(Real dt) {
+  const Index n = fluid_.ownedCount();
+  for (Index i = 0; i < n; ++i) fluid_.density[i] = density0_[i] + dt * fluid_.densityRate[i];
+}
+
 Real Solver::step(Real dt) {
   removeEscapedParticles();
   // Reorder only between steps: the integrator holds per-particle copies during a step.
@@ -286,8 +309,11 @@ Real Solver::step(Real dt) {
   const Real t = time_;
   for (auto& w : walls_) w.wall->advanceToHalfStep(t, dt);
   integrator_.predict(owned(fluid_.position), owned(fluid_.velocity), owned(std::as_const(fluid_.acceleration)), dt);
+  const bool continuity = settings_.densityUpdate == DensityUpdate::Continuity;
+  if (continuity) predictDensity(dt);
   evaluateAt(t + 0.5 * dt);
   integrator_.correct(owned(fluid_.position), owned(fluid_.velocity), owned(std::as_const(fluid_.acceleration)), dt);
+  if (continuity) correctDensity(dt);
   for (auto& p : fluid_.position) p = domain_.wrap(p);
   keepOnFluidSide();
   for (auto& w : walls_) w.wall->completeStep(t, dt, w.force);

@@ -1,7 +1,4 @@
 // Hydrostatic tank, 3D (issue #2); the set-up and checks are in hydrostatic_column.hpp.
-// Label `validation`: the 3D column does not meet the criteria yet. Once gravity is fully on, the
-// free-surface layer of the 3D column (a square sheet of particles) becomes unstable and the column
-// loses its lattice; the closing note of issue #2 gives the figures.
 #include "hydrostatic_column.hpp"
 
 using hydrostatic::runColumn;

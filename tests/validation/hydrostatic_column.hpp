@@ -3,10 +3,14 @@
 // Set-up: a column 8 particles wide and 24 high (dx = 1 cm, H = 0.24 m; 8 × 8 × 24 in 3D) in a tank of
 // fixed wall particles (Adami et al. 2012 boundary), c0 = 10 √(2 g H), Monaghan artificial viscosity
 // α = 0.05 (water's own viscosity is negligible at this grid; without it the column does not settle).
-// Documented settling phase (sph::SettlingDamping): gravity ramps in over 0.5 s and velocities are
-// damped (τ = 0.05 s) until t = 1 s. Then the column runs free to t = 2 s.
-// Checks at t = 2 s: |p − ρ0 g (H − z)| ≤ 0.02 ρ0 g H for particles at least two layers from the free
-// surface and from the walls; no particle drifts more than 0.1 dx from t = 1.5 s to 2 s; every
+// Density by the continuity equation with δ-SPH diffusion (sph::DensityUpdate::Continuity, the
+// free-surface treatment of docs/ARCHITECTURE.md): with summation density the truncated kernel
+// leaves the top layer without stiffness, and in 3D it sinks into the hollows of the layer below.
+// Documented settling phase (sph::SettlingDamping): gravity ramps in over 0.3 s and velocities are
+// damped (τ = 0.05 s) until t = 0.6 s. Then the column runs free to t = 1.2 s (about 12 periods
+// of its slowest acoustic mode, 4 H / c0).
+// Checks at t = 1.2 s: |p − ρ0 g (H − z)| ≤ 0.02 ρ0 g H for particles at least two layers from the free
+// surface and from the walls; no particle drifts more than 0.1 dx from t = 0.8 s to 1.2 s; every
 // free-surface particle is within 0.1 dx of its place, the initial lattice height lowered by the
 // weakly compressible column's own compression g H² / (2 c0²) (0.06 dx here).
 #pragma once
@@ -44,7 +48,8 @@ inline ColumnResult runColumn(int dim) {
   settings.particleSpacing = dx;
   settings.gravity = Vec3::Zero();
   settings.gravity[up] = -g;
-  settings.damping = {0.5, 1.0, 0.05};
+  settings.damping = {0.3, 0.6, 0.05};
+  settings.densityUpdate = DensityUpdate::Continuity;
   Material water;
   water.soundSpeed = 10 * std::sqrt(2 * g * H);
   water.artificialViscosity = 0.05;
@@ -69,9 +74,9 @@ inline ColumnResult runColumn(int dim) {
     return out;
   };
 
-  while (solver.time() < 1.5) solver.step();
+  while (solver.time() < 0.8) solver.step();
   const auto settled = positionsById();
-  while (solver.time() < 2.0) solver.step();
+  while (solver.time() < 1.2) solver.step();
   solver.updateOutputFields();
   const auto final = positionsById();
 
@@ -114,7 +119,4 @@ inline ColumnResult runColumn(int dim) {
             << r.maxSurfaceDisplacement << " dx; floor load / weight = " << r.floorLoadOverWeight << "\n";
   return r;
 }
-
-// The 3D column does not meet the criteria yet (see the closing note of issue #2: the free-surface
-// layer of a 3D column becomes unstable once gravity is fully on); it is a validation-label case.
 }  // namespace hydrostatic

@@ -22,6 +22,17 @@ enum class DensitySummation {
   MassWeighted,       //!< ρ_i = Σ_j m_j W_ij                    (seed eq. 3)
 };
 
+//! Where density comes from. Summation (seed eq. 4) measures the particles' packing directly, but at a
+//! free surface the kernel is truncated and the surface layer reads 20-40 % low: its pressure then
+//! neither holds the surface up nor resists a surface particle that sinks into the hollow between the
+//! particles below (a 3D column loses its top layer that way). The continuity equation integrates
+//! dρ/dt from the velocity divergence, so a surface particle keeps its density until it is actually
+//! compressed and pushes back when it is (Monaghan 1994; the usual choice for free-surface WCSPH).
+enum class DensityUpdate {
+  Summation,   //!< ρ summed every evaluation (DensitySummation chooses eq. 4 or eq. 3)
+  Continuity,  //!< dρ_i/dt = ρ_i Σ_j V_j (u_i − u_j)·∇W_ij + walls + δ-SPH diffusion, integrated
+};
+
 //! Everything the stages share, by reference.
 struct FluidState {
   const Kernel& kernel;
@@ -38,6 +49,10 @@ struct FluidState {
   //! Pairwise-force strengths and cutoff (seed eq. 7); disabled when its cutoff is 0.
   const PairwiseForceTable& pairwise;
   DensitySummation densitySummation = DensitySummation::PerPhaseReference;
+  DensityUpdate densityUpdate = DensityUpdate::Summation;
+  //! δ of the density diffusion of Molteni & Colagrossi (2009) with the hydrostatic correction of
+  //! Fourtakas et al. (2019); continuity only.
+  Real densityDiffusion = 0.1;
 };
 
 //! Stages compute the owned particles (the first ownedCount()); the solver copies the results to the
@@ -46,6 +61,15 @@ struct FluidState {
 //! 1. Density by summation with a per-phase reference density (seed eq. 4), walls included:
 //!    ρ_i = ρref_i [ Σ_j (m_j / ρref_j) W_ij + Σ_w V_w W_iw ]  (j over fluid, self included).
 void sumDensity(FluidState& s);
+
+//! 1'. With DensityUpdate::Continuity instead of summation: the rate of the owned particles, into
+//!     fluid.densityRate,
+//!     dρ_i/dt = ρ_i [Σ_j V_j (u_i − u_j)·∇_i W_ij + Σ_w V_w (u_i − u_w)·∇_i W_iw] / κ_div
+//!             + δ h c0 Σ_j∈phase(i) 2 V_j [(ρ_i − ρ_j) − (ρ_i^H − ρ_j^H)] (x_ij·∇_i W_ij) / (r² + η²),
+//!     ρ_i^H − ρ_j^H = ρref g·x_ij / c0² (the hydrostatic part, which diffusion must not flatten);
+//!     κ_div = pressureScale × S makes the divergence of a linear field exact on the rest lattice.
+//!     u_w is the wall particle's own velocity: the wall is impermeable, not no-slip, for mass.
+void computeDensityRate(FluidState& s);
 
 //! 2. Tait pressure of every fluid particle (seed eq. 8).
 void computePressure(FluidState& s);

@@ -35,7 +35,8 @@ class FluidParticles {
   std::vector<Vec3> position;      //!< x [m]
   std::vector<Vec3> velocity;      //!< u [m/s]
   std::vector<Vec3> acceleration;  //!< du/dt [m/s²] from the latest force evaluation
-  std::vector<Real> density;       //!< ρ [kg/m³], by summation (seed eq. 4)
+  std::vector<Real> density;       //!< ρ [kg/m³], by summation (seed eq. 4) or integrated (continuity)
+  std::vector<Real> densityRate;   //!< dρ/dt [kg/m³/s] of the continuity equation (0 with summation)
   std::vector<Real> pressure;      //!< p [Pa], Tait (seed eq. 8)
   std::vector<Real> mass;          //!< m [kg] (per unit depth in 2D)
   std::vector<int> phase;          //!< index into the MaterialTable

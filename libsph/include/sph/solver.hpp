@@ -65,6 +65,9 @@ struct SolverSettings {
   //! Surface tension and wetting by pairwise forces (seed eq. 7); off unless its cutoff is set.
   PairwiseForceTable pairwise;
   DensitySummation densitySummation = DensitySummation::PerPhaseReference;
+  //! Summation (seed eq. 4) or the continuity equation; see sph/fluid_equations.hpp.
+  DensityUpdate densityUpdate = DensityUpdate::Summation;
+  Real densityDiffusion = 0.1;  //!< δ of the continuity equation's density diffusion
 };
 
 class Solver {
@@ -140,6 +143,8 @@ class Solver {
   void refreshMirrorKinematics();
   void refreshHalo(std::vector<Real>& field) const;
   void keepOnFluidSide();
+  void predictDensity(Real dt);
+  void correctDensity(Real dt);
   void removeEscapedParticles();
 
   SolverSettings settings_;
@@ -153,6 +158,7 @@ class Solver {
   std::vector<WallNeighbourhood> walls_;
   PredictorCorrector integrator_;
   std::vector<Real> completeness_, scratch_;
+  std::vector<Real> density0_;  //!< ρ at the start of a step (continuity)
   LatticeOperatorScales operatorScales_;
   Real time_ = 0;
   long long steps_ = 0;
