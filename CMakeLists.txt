@@ -21,6 +21,7 @@ include(GNUInstallDirs)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(CGAL 5.5 REQUIRED)   # header-only; private to libwall (STL repair, distance queries)
 
 add_subdirectory(libsph)
 add_subdirectory(libwall)

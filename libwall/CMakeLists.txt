@@ -1,15 +1,18 @@
-# libwall: walls as particles, implementing sph::WallCoupling. CGAL (STL import) joins in issue 4 and
-# stays private to this library.
+# libwall: walls as particles, implementing sph::WallCoupling. CGAL (STL repair, distance and inside
+# queries) is private to this library and appears in no public header.
 add_library(pfsph_wall
   src/particle_wall.cpp
   src/primitives.cpp
+  src/stl_file.cpp
+  src/wall_mesh.cpp
+  src/mesh_wall.cpp
 )
 add_library(pfsph::wall ALIAS pfsph_wall)
 set_target_properties(pfsph_wall PROPERTIES EXPORT_NAME wall OUTPUT_NAME pfsph_wall)
 target_include_directories(pfsph_wall PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(pfsph_wall PUBLIC pfsph::sph)
+target_link_libraries(pfsph_wall PUBLIC pfsph::sph PRIVATE CGAL::CGAL)
 pfsph_project_options(pfsph_wall)
 
 install(TARGETS pfsph_wall EXPORT pfsphTargets

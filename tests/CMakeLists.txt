@@ -33,7 +33,10 @@ pfsph_add_test(NAME sph_unit_tests LABEL unit SOURCES
 )
 pfsph_add_test(NAME wall_unit_tests LABEL unit SOURCES
   wall/primitives_test.cpp
+  wall/stl_mesh_test.cpp
+  wall/mesh_wall_test.cpp
 )
+target_compile_definitions(wall_unit_tests PRIVATE PFSPH_MESH_DIR="${PROJECT_SOURCE_DIR}/meshes")
 pfsph_add_test(NAME physics_tests LABEL physics TIMEOUT 900 SOURCES
   validation/hydrostatic_test.cpp
   validation/hydrostatic_3d_test.cpp
