@@ -35,13 +35,16 @@ pfsph_add_test(NAME wall_unit_tests LABEL unit SOURCES
   wall/primitives_test.cpp
   wall/stl_mesh_test.cpp
   wall/mesh_wall_test.cpp
+  wall/wall_motion_test.cpp
 )
 target_compile_definitions(wall_unit_tests PRIVATE PFSPH_MESH_DIR="${PROJECT_SOURCE_DIR}/meshes")
 pfsph_add_test(NAME physics_tests LABEL physics TIMEOUT 900 SOURCES
   validation/hydrostatic_test.cpp
   validation/hydrostatic_3d_test.cpp
   validation/poiseuille_test.cpp
+  wall/coupling_test.cpp
 )
+target_compile_definitions(physics_tests PRIVATE PFSPH_MESH_DIR="${PROJECT_SOURCE_DIR}/meshes")
 pfsph_add_test(NAME validation_tests LABEL validation TIMEOUT 3600 SOURCES
   validation/static_droplet_test.cpp
   validation/flat_slab_test.cpp

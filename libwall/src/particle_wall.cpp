@@ -9,6 +9,8 @@ void ParticleWall::add(const Vec3& position, const Vec3& normal, Real volume, in
   const Real length = normal.norm();
   if (!(length > 0)) throw std::invalid_argument("wall '" + name_ + "': particle normal must be non-zero");
   position_.push_back(position);
+  referencePosition_.push_back(position);
+  referenceNormal_.push_back(normal / length);
   velocity_.push_back(Vec3::Zero());
   acceleration_.push_back(Vec3::Zero());
   normal_.push_back(normal / length);
@@ -35,9 +37,40 @@ bool ParticleWall::consumeMovedFlag() {
   return moved;
 }
 
-void ParticleWall::advanceToHalfStep(Real, Real) {}
+void ParticleWall::setMotion(std::shared_ptr<const WallMotion> motion, Real now) {
+  motion_ = std::move(motion);
+  moveTo(now);
+}
 
-void ParticleWall::completeStep(Real, Real, std::span<const Vec3> force) { receiveForces(force); }
+void ParticleWall::moveTo(Real time) {
+  if (!motion_) return;
+  const RigidKinematics k = motion_->at(time);
+  const Vec3 c = motion_->centre();
+  for (std::size_t p = 0; p < position_.size(); ++p) {
+    const Vec3 r = k.rotation * (referencePosition_[p] - c);
+    position_[p] = c + k.displacement + r;
+    normal_[p] = k.rotation * referenceNormal_[p];
+    velocity_[p] = k.velocity + k.angularVelocity.cross(r);
+    acceleration_[p] = k.acceleration + k.angularAcceleration.cross(r) + k.angularVelocity.cross(k.angularVelocity.cross(r));
+    if (wrap_) position_[p] = wrap_->wrap(position_[p]);
+  }
+  moved_ = true;
+}
+
+void ParticleWall::advanceToHalfStep(Real time, Real dt) { moveTo(time + 0.5 * dt); }
+
+void ParticleWall::completeStep(Real time, Real dt, std::span<const Vec3> force) {
+  receiveForces(force);
+  moveTo(time + dt);
+}
+
+Real ParticleWall::meanNormalStress(int surface, Real area) const {
+  if (!(area > 0)) throw std::invalid_argument("wall '" + name_ + "': surface area must be positive");
+  Real sum = 0;
+  for (std::size_t k = 0; k < force_.size(); ++k)
+    if (surface_[k] == surface) sum -= force_[k].dot(normal_[k]);
+  return sum / area;
+}
 
 void ParticleWall::receiveForces(std::span<const Vec3> force) {
   if (force.size() != force_.size()) throw std::logic_error("wall '" + name_ + "': force array has the wrong size");

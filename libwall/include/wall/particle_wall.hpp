@@ -4,11 +4,15 @@
 //! This is the one wall-particle store of libwall. Boxes and planes fill it now (wall/primitives.hpp);
 //! STL parts and prescribed or free motion build on it in later issues. The wall keeps the last force
 //! the fluid put on each of its particles, for diagnostics (total load per surface).
+#include <memory>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
 
+#include "sph/domain.hpp"
 #include "sph/wall_coupling.hpp"
+#include "wall/wall_motion.hpp"
 
 namespace wall {
 
@@ -19,8 +23,22 @@ class ParticleWall : public sph::WallCoupling {
  public:
   explicit ParticleWall(std::string name = "wall") : name_(std::move(name)) {}
 
-  //! Adds one fixed wall particle; `normal` (normalised here) points from the solid into the fluid.
+  //! Adds one wall particle at its place at t = 0; `normal` (normalised here) points from the solid
+  //! into the fluid.
   void add(const Vec3& position, const Vec3& normal, Real volume, int surface);
+
+  //! Makes the wall follow a prescribed motion (fixed when none is set); its particles take their
+  //! place, velocity and acceleration from it at the half and the full step. Placed at t = `now`.
+  void setMotion(std::shared_ptr<const WallMotion> motion, Real now = 0);
+  //! Wraps the particles into the domain's periodic axes after each move (a belt or a plate that
+  //! slides in its own plane through a periodic box).
+  void wrapInto(const sph::Domain& domain) { wrap_ = domain; }
+  //! Places the wall at time t (the coupling calls this; tests and restarts may too).
+  void moveTo(Real time);
+  std::span<const Vec3> velocities() const { return velocity_; }
+  //! Sum of −F·n over the particles of `surface`, divided by its wetted area: the mean normal stress
+  //! the fluid puts on that surface [Pa] (area from the part's mesh, e.g. WallMesh::area).
+  Real meanNormalStress(int surface, Real area) const;
 
   const std::string& name() const { return name_; }
   std::size_t size() const { return position_.size(); }
@@ -42,6 +60,9 @@ class ParticleWall : public sph::WallCoupling {
  private:
   std::string name_;
   std::vector<Vec3> position_, velocity_, acceleration_, normal_, force_;
+  std::vector<Vec3> referencePosition_, referenceNormal_;  // at t = 0
+  std::shared_ptr<const WallMotion> motion_;
+  std::optional<sph::Domain> wrap_;
   std::vector<Real> volume_;
   std::vector<int> surface_;
   bool moved_ = true;

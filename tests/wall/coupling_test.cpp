@@ -1,0 +1,157 @@
+// Fluid–wall coupling through libwall's walls (issue #4): a vessel made from a mesh carries the
+// water's weight, fluid and wall momentum balance, and a moving wall drives Couette flow with the
+// viscous shear force μU/L.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <iostream>
+#include <memory>
+
+#include "sph/diagnostics.hpp"
+#include "sph/lattice.hpp"
+#include "sph/solver.hpp"
+#include "wall/mesh_wall.hpp"
+#include "wall/primitives.hpp"
+
+using namespace sph;
+using wall::MeshWallOptions;
+using wall::ParticleWall;
+using wall::TriangleSoup;
+using wall::WallMesh;
+
+namespace {
+
+// The 12 outward triangles of the box [lo, hi].
+TriangleSoup boxSoup(const Vec3& lo, const Vec3& hi) {
+  TriangleSoup soup;
+  soup.surfaceNames = {"box"};
+  auto c = [&](int i) { return Vec3(i & 1 ? hi.x() : lo.x(), i & 2 ? hi.y() : lo.y(), i & 4 ? hi.z() : lo.z()); };
+  const int quads[6][4] = {{4, 5, 7, 6}, {0, 2, 3, 1}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+  for (const auto& q : quads) {
+    soup.add(c(q[0]), c(q[1]), c(q[2]), 0);
+    soup.add(c(q[0]), c(q[2]), c(q[3]), 0);
+  }
+  return soup;
+}
+
+TEST(MeshWallCoupling, VesselFromAMeshCarriesTheWatersWeight) {
+  // A closed box mesh 8 × 8 × 16 dx holding water 10 dx deep (the lid is out of the kernel's reach).
+  const Real dx = 0.01, g = 9.81, H = 10 * dx, width = 8 * dx;
+  SolverSettings settings;
+  settings.particleSpacing = dx;
+  settings.gravity = Vec3(0, 0, -g);
+  settings.damping = {0.3, 0.6, 0.05};
+  settings.densityUpdate = DensityUpdate::Continuity;
+  Material water;
+  water.soundSpeed = 10 * std::sqrt(2 * g * H);
+  water.artificialViscosity = 0.05;
+  Solver solver(settings, MaterialTable({water}), Domain{});
+  const Real mass = latticeParticleMass(water.referenceDensity, dx, 3);
+  GlobalId id = 0;
+  for (const auto& p : latticePoints(Vec3::Zero(), Vec3(width, width, H), dx, 3))
+    solver.fluid().add(p, Vec3::Zero(), mass, 0, id++);
+  const WallMesh vessel(boxSoup(Vec3::Zero(), Vec3(width, width, 16 * dx)), {}, "vessel");
+  ParticleWall walls("vessel");
+  MeshWallOptions o;
+  o.spacing = dx;
+  o.layers = static_cast<int>(std::ceil(solver.kernel().supportRadius() / dx));
+  o.fluidSide = MeshWallOptions::FluidSide::Inside;
+  wall::addMeshWall(walls, vessel, o);
+  solver.addWall(walls);
+  while (solver.time() < 0.9) solver.step();
+  const Real load = -walls.totalFluidForce()[2] / (totalMass(solver.fluid()) * g);
+  // Mean normal stress on the floor: the floor particles are those below z = 0.
+  Real floorForce = 0;
+  for (std::size_t k = 0; k < walls.size(); ++k)
+    if (walls.positions()[k].z() < 0) floorForce -= walls.fluidForce()[k].z();
+  const Real floorPressure = floorForce / (width * width);
+  std::cout << "mesh vessel (" << walls.size() << " wall particles): vertical load / weight = " << load
+            << ", floor pressure / rho g H = " << floorPressure / (water.referenceDensity * g * H) << "\n";
+  EXPECT_NEAR(load, 1.0, 0.03);
+  // The side walls carry no vertical load to first order, so the floor alone sees ρ g H.
+  EXPECT_NEAR(floorPressure / (water.referenceDensity * g * H), 1.0, 0.03);
+}
+
+TEST(MeshWallCoupling, FluidAndWallMomentumBalanceWithoutGravity) {
+  // A block of water thrown at the flat plate of meshes/ (top face at z = 0): the momentum the
+  // fluid loses is what the wall receives, step by step, to round-off.
+  const Real dx = 5e-4;
+  SolverSettings settings;
+  settings.particleSpacing = dx;
+  settings.gravity = Vec3::Zero();
+  Material water;
+  water.soundSpeed = 20;
+  water.dynamicViscosity = 1e-3;
+  Solver solver(settings, MaterialTable({water}), Domain{});
+  const Real mass = latticeParticleMass(water.referenceDensity, dx, 3);
+  GlobalId id = 0;
+  for (const auto& p : latticePoints(Vec3(-2e-3, -2e-3, 0.5 * dx), Vec3(2e-3, 2e-3, 3e-3), dx, 3))
+    solver.fluid().add(p, Vec3(0.3, 0.1, -1.0), mass, 0, id++);
+  const WallMesh plate = WallMesh::fromFile(std::filesystem::path(PFSPH_MESH_DIR) / "flat_plate.stl");
+  ParticleWall walls("plate");
+  MeshWallOptions o;
+  o.spacing = dx;
+  o.layers = 3;
+  wall::addMeshWall(walls, plate, o);
+  solver.addWall(walls);
+  const Vec3 initial = totalMomentum(solver.fluid());
+  Vec3 impulseOnWall = Vec3::Zero();
+  for (int n = 0; n < 300; ++n) {
+    const Real dt = solver.step();
+    impulseOnWall += dt * walls.totalFluidForce();
+  }
+  const Vec3 lost = initial - totalMomentum(solver.fluid());
+  const Real scale = totalMass(solver.fluid()) * 1.0;
+  std::cout << "momentum lost by the fluid " << lost.transpose() << " kg m/s, impulse on the wall "
+            << impulseOnWall.transpose() << "\n";
+  EXPECT_LT(lost.z(), -0.1 * scale);  // the plate has taken a good part of the downward momentum
+  EXPECT_LT((lost - impulseOnWall).norm(), 1e-10 * scale);
+}
+
+TEST(MovingWallCoupling, CouetteFlowSettlesToTheLinearProfileAndShearForce) {
+  // 2D: water-like fluid (ν = 1e-4 m²/s) between a fixed wall at y = 0 and a wall at y = L that moves
+  // at U along x through a periodic box. Steady state: u = U y / L, shear on the moving wall μ U / L.
+  const Real dx = 1e-4, L = 20 * dx, Lx = 12 * dx, U = 0.01;
+  SolverSettings settings;
+  settings.dimension = 2;
+  settings.particleSpacing = dx;
+  settings.gravity = Vec3::Zero();
+  Material fluid;
+  fluid.dynamicViscosity = 0.1;
+  fluid.soundSpeed = 0.5;  // 50 U
+  fluid.bordersVacuum = false;
+  Domain domain;
+  domain.upper = Vec3(Lx, L, 0);
+  domain.periodic = {true, false, false};
+  Solver solver(settings, MaterialTable({fluid}), domain);
+  const Real mass = latticeParticleMass(fluid.referenceDensity, dx, 2);
+  GlobalId id = 0;
+  for (const auto& p : latticePoints(Vec3::Zero(), Vec3(Lx, L, 0), dx, 2)) solver.fluid().add(p, Vec3::Zero(), mass, 0, id++);
+  const int layers = static_cast<int>(std::ceil(solver.kernel().supportRadius() / dx));
+  ParticleWall bottom("bottom"), top("top");
+  wall::addSlab(bottom, Vec3(0, -layers * dx, 0), Vec3(Lx, 0, 0), Vec3::UnitY(), dx, 2, 0);
+  wall::addSlab(top, Vec3(0, L, 0), Vec3(Lx, L + layers * dx, 0), -Vec3::UnitY(), dx, 2, 1);
+  top.wrapInto(domain);
+  top.setMotion(std::make_shared<wall::ConstantVelocity>(Vec3(U, 0, 0)));
+  solver.addWall(bottom);
+  solver.addWall(top);
+  const Real nu = fluid.dynamicViscosity / fluid.referenceDensity;
+  while (solver.time() < 0.8 * L * L / nu) solver.step();  // slowest mode decays by e^{-π² 0.8}
+
+  Real err2 = 0, ref2 = 0;
+  for (Index i = 0; i < solver.fluid().size(); ++i) {
+    const Real expected = U * solver.fluid().position[i].y() / L;
+    err2 += std::pow(solver.fluid().velocity[i].x() - expected, 2);
+    ref2 += expected * expected;
+  }
+  const Real profileError = std::sqrt(err2 / ref2);
+  const Real shear = -top.totalFluidForce().x() / (fluid.dynamicViscosity * U / L * Lx);
+  const Real bottomShear = bottom.totalFluidForce().x() / (fluid.dynamicViscosity * U / L * Lx);
+  std::cout << "Couette: L2 profile error " << profileError << ", shear on the moving wall / (mu U/L A) = " << shear
+            << ", on the fixed wall " << bottomShear << "\n";
+  EXPECT_LT(profileError, 0.02);
+  EXPECT_NEAR(shear, 1.0, 0.03);
+  EXPECT_NEAR(bottomShear, 1.0, 0.03);
+}
+
+}  // namespace
