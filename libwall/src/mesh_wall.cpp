@@ -34,38 +34,49 @@ MeshWallCount addMeshWall(ParticleWall& wall, const WallMesh& mesh, const MeshWa
     Vec3 position, normal;
     int surface;
   };
-  const int slabs = std::max(0, last[2] - first[2] + 1);
-  std::vector<std::vector<Candidate>> perSlab(static_cast<std::size_t>(slabs));
+  // Blocks of 8³ lattice points: a block whose centre is farther from the surface than the wall depth
+  // plus its half-diagonal holds no wall particle, and is skipped with one distance query.
+  constexpr int kBlock = 8;
+  Eigen::Vector3i blocks;
+  for (int k = 0; k < 3; ++k) blocks[k] = std::max(0, (last[k] - first[k] + kBlock) / kBlock);
+  const int blockCount = blocks[0] * blocks[1] * blocks[2];
+  const Real halfDiagonal = 0.5 * std::sqrt(3.0) * kBlock * dx;
+  std::vector<std::vector<Candidate>> perBlock(static_cast<std::size_t>(blockCount));
 
 #pragma omp parallel for schedule(dynamic)
-  for (int s = 0; s < slabs; ++s) {
-    const int kz = first[2] + s;
-    for (int ky = first[1]; ky <= last[1]; ++ky)
-      for (int kx = first[0]; kx <= last[0]; ++kx) {
-        const Vec3 q = o.latticeOrigin + dx * Vec3(kx + 0.5, ky + 0.5, kz + 0.5);
-        const auto near = mesh.nearest(q);
-        if (near.distance >= depth) continue;
-        bool solid;
-        if (closed) {
-          solid = mesh.inside(q) == (o.fluidSide == MeshWallOptions::FluidSide::Outside);
-        } else {
-          // Behind the sheet, with the nearest point inside a face: beyond the rim q − p is not along
-          // the face normal, and the sheet does not wrap round its edge.
-          const Real across = (q - near.point).dot(near.normal);
-          solid = across < -(1 - 1e-9) * near.distance;
+  for (int b = 0; b < blockCount; ++b) {
+    const Eigen::Vector3i block(b % blocks[0], (b / blocks[0]) % blocks[1], b / (blocks[0] * blocks[1]));
+    const Eigen::Vector3i lo = first + kBlock * block;
+    const Eigen::Vector3i hi = (lo.array() + kBlock - 1).min(last.array());
+    const Vec3 centre = o.latticeOrigin + dx * (0.5 * (lo + hi).cast<Real>() + Vec3::Constant(0.5));
+    if (mesh.nearest(centre).distance > depth + halfDiagonal) continue;
+    auto& out = perBlock[static_cast<std::size_t>(b)];
+    for (int kz = lo[2]; kz <= hi[2]; ++kz)
+      for (int ky = lo[1]; ky <= hi[1]; ++ky)
+        for (int kx = lo[0]; kx <= hi[0]; ++kx) {
+          const Vec3 q = o.latticeOrigin + dx * Vec3(kx + 0.5, ky + 0.5, kz + 0.5);
+          const auto near = mesh.nearest(q);
+          if (near.distance >= depth) continue;
+          bool solid;
+          if (closed) {
+            solid = mesh.inside(q) == (o.fluidSide == MeshWallOptions::FluidSide::Outside);
+          } else {
+            // Behind the sheet, with the nearest point inside a face: beyond the rim q − p is not along
+            // the face normal, and the sheet does not wrap round its edge.
+            const Real across = (q - near.point).dot(near.normal);
+            solid = across < -(1 - 1e-9) * near.distance;
+          }
+          if (!solid) continue;
+          // Towards the nearest surface point; on the surface itself the face decides.
+          const bool onSurface = near.distance < 1e-9 * dx;
+          Vec3 normal = onSurface ? Vec3(near.normal) : Vec3((near.point - q) / near.distance);
+          if (onSurface && closed && o.fluidSide == MeshWallOptions::FluidSide::Inside) normal = -normal;
+          out.push_back({q, normal, near.surface});
         }
-        if (!solid) continue;
-        // Towards the nearest surface point; on the surface itself the face decides.
-        const Vec3 toSurface = near.point - q;
-        const bool onSurface = near.distance < 1e-9 * dx;
-        Vec3 normal = onSurface ? Vec3(near.normal) : Vec3(toSurface / near.distance);
-        if (onSurface && closed && o.fluidSide == MeshWallOptions::FluidSide::Inside) normal = -normal;
-        perSlab[static_cast<std::size_t>(s)].push_back({q, normal, near.surface});
-      }
   }
   const Real volume = dx * dx * dx;
-  for (const auto& slab : perSlab)
-    for (const auto& c : slab) {
+  for (const auto& block : perBlock)
+    for (const auto& c : block) {
       wall.add(c.position, c.normal, volume, o.surfaceOffset + c.surface);
       ++count.particles;
       ++count.perSurface[static_cast<std::size_t>(c.surface)];
