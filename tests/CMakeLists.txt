@@ -43,13 +43,16 @@ pfsph_add_test(NAME physics_tests LABEL physics TIMEOUT 900 SOURCES
   validation/hydrostatic_3d_test.cpp
   validation/poiseuille_test.cpp
   wall/coupling_test.cpp
+  wall/leak_test.cpp
 )
 target_compile_definitions(physics_tests PRIVATE PFSPH_MESH_DIR="${PROJECT_SOURCE_DIR}/meshes")
 pfsph_add_test(NAME validation_tests LABEL validation TIMEOUT 3600 SOURCES
   validation/static_droplet_test.cpp
   validation/flat_slab_test.cpp
   validation/sessile_drop_test.cpp
+  wall/leak_scan_test.cpp
 )
+target_compile_definitions(validation_tests PRIVATE PFSPH_MESH_DIR="${PROJECT_SOURCE_DIR}/meshes")
 if(PFSPH_BUILD_APPS)
   pfsph_add_test(NAME io_tests LABEL unit SOURCES io/snapshot_test.cpp LIBS pfsph_io)
 endif()

@@ -5,6 +5,9 @@
 #include <stdexcept>
 #include <string>
 
+#include "sph/cell_grid.hpp"
+#include "sph/neighbor_list.hpp"
+
 namespace wall {
 
 MeshWallCount addMeshWall(ParticleWall& wall, const WallMesh& mesh, const MeshWallOptions& o) {
@@ -33,6 +36,7 @@ MeshWallCount addMeshWall(ParticleWall& wall, const WallMesh& mesh, const MeshWa
   struct Candidate {
     Vec3 position, normal;
     int surface;
+    int layer;
   };
   // Blocks of 8³ lattice points: a block whose centre is farther from the surface than the wall depth
   // plus its half-diagonal holds no wall particle, and is skipped with one distance query.
@@ -71,16 +75,46 @@ MeshWallCount addMeshWall(ParticleWall& wall, const WallMesh& mesh, const MeshWa
           const bool onSurface = near.distance < 1e-9 * dx;
           Vec3 normal = onSurface ? Vec3(near.normal) : Vec3((near.point - q) / near.distance);
           if (onSurface && closed && o.fluidSide == MeshWallOptions::FluidSide::Inside) normal = -normal;
-          out.push_back({q, normal, near.surface});
+          // Layers parallel to the surface: the lattice point moves along its normal to the middle of
+          // its layer, (k + ½) dx deep. On a lattice-aligned plane it is there already; on a curved or
+          // oblique surface the first layer would otherwise lie anywhere from 0 to dx deep, and fluid
+          // pushed along the wall finds the gaps (the leak test).
+          const Real layerDepth = (std::floor(near.distance / dx) + 0.5) * dx;
+          const Vec3 place = o.conformLayers ? Vec3(near.point - layerDepth * normal) : q;
+          out.push_back({place, normal, near.surface, static_cast<int>(std::floor(near.distance / dx))});
         }
   }
-  const Real volume = dx * dx * dx;
-  for (const auto& block : perBlock)
-    for (const auto& c : block) {
-      wall.add(c.position, c.normal, volume, o.surfaceOffset + c.surface);
-      ++count.particles;
-      ++count.perSurface[static_cast<std::size_t>(c.surface)];
+  std::vector<Candidate> all;
+  for (const auto& block : perBlock) all.insert(all.end(), block.begin(), block.end());
+  // Moving points onto layers can bring two of one layer close together where the surface is oblique
+  // to the lattice (down to 0.2 dx). Such a pair becomes one particle carrying both volumes, so the
+  // wall keeps its volume and its particles stay at least dx/2 apart within a layer.
+  std::vector<Real> volume(all.size(), dx * dx * dx);
+  std::vector<char> merged(all.size(), 0);
+  if (o.conformLayers && !all.empty()) {
+    std::vector<Vec3> places(all.size());
+    for (std::size_t c = 0; c < all.size(); ++c) places[c] = all[c].position;
+    sph::CellGrid grid;
+    sph::NeighborList close;
+    grid.build(places, 0.5 * dx, sph::Domain{}, 3);
+    close.build(grid, places, places, /*excludeSelf=*/true);
+    for (std::size_t c = 0; c < all.size(); ++c) {
+      if (merged[c]) continue;
+      for (const sph::Index j : close.of(static_cast<sph::Index>(c))) {
+        const auto other = static_cast<std::size_t>(j);
+        if (other < c || merged[other] || all[other].layer != all[c].layer) continue;
+        merged[other] = 1;
+        volume[c] += volume[other];
+      }
     }
+  }
+  for (std::size_t c = 0; c < all.size(); ++c) {
+    if (merged[c]) continue;
+    wall.add(all[c].position, all[c].normal, volume[c], o.surfaceOffset + all[c].surface);
+    ++count.particles;
+    count.volume += volume[c];
+    ++count.perSurface[static_cast<std::size_t>(all[c].surface)];
+  }
   return count;
 }
 

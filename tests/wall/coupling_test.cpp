@@ -60,7 +60,8 @@ TEST(MeshWallCoupling, VesselFromAMeshCarriesTheWatersWeight) {
   solver.addWall(walls);
   while (solver.time() < 0.9) solver.step();
   const Real load = -walls.totalFluidForce()[2] / (totalMass(solver.fluid()) * g);
-  // Mean normal stress on the floor: the floor particles are those below z = 0.
+  // Mean normal stress on the floor: the wall particles below the floor's plane (those at the floor's
+  // edges, with slanted normals, carry part of its load).
   Real floorForce = 0;
   for (std::size_t k = 0; k < walls.size(); ++k)
     if (walls.positions()[k].z() < 0) floorForce -= walls.fluidForce()[k].z();

@@ -4,9 +4,12 @@
 
 #include <cmath>
 #include <filesystem>
+#include <functional>
 #include <iostream>
 #include <numbers>
 
+#include "sph/cell_grid.hpp"
+#include "sph/neighbor_list.hpp"
 #include "wall/mesh_wall.hpp"
 
 using namespace wall;
@@ -27,12 +30,19 @@ TriangleSoup unitBox() {
 
 Real distanceToUnitBox(const Vec3& p) { return (p - p.cwiseMax(Vec3::Zero()).cwiseMin(Vec3::Ones())).norm(); }
 
-void expectNormalsTowardsTheSurface(const ParticleWall& w, const WallMesh& mesh) {
+// For the particles `check` selects: not half-way through a thin wall, nor next to one of its edges,
+// where two faces are equally near and the step along the normal approaches one but not the other.
+void expectNormalsTowardsTheSurface(const ParticleWall& w, const WallMesh& mesh,
+                                    const std::function<bool(const Vec3&)>& check = [](const Vec3&) { return true; }) {
   for (std::size_t k = 0; k < w.size(); ++k) {
     const Vec3 p = w.positions()[k], n = w.normals()[k];
     ASSERT_NEAR(n.norm(), 1.0, 1e-12);
-    const auto near = mesh.nearest(p);
-    ASSERT_GT(n.dot(near.point - p), 0.999 * near.distance) << p.transpose();
+    if (!check(p)) continue;
+    // A step along the normal brings the particle closer to the surface at the full rate (at an edge or
+    // corner several faces are nearest, and the normal points at one of them; on a polygonal pipe the
+    // normal may be that of the neighbouring facet, 7.5° away).
+    const Real step = 1e-3 * mesh.nearest(p).distance;
+    ASSERT_LT(mesh.nearest(p + step * n).distance, mesh.nearest(p).distance - 0.98 * step) << p.transpose();
   }
 }
 
@@ -46,7 +56,7 @@ TEST(MeshWall, ObstacleBoxGivesTheInnerShell) {
   // Lattice points inside the unit cube within 3 dx of its surface: 10³ − 4³.
   EXPECT_EQ(count.particles, 936u);
   EXPECT_EQ(w.size(), 936u);
-  EXPECT_NEAR(w.size() * std::pow(o.spacing, 3), 1.0 - std::pow(0.4, 3), 1e-12);
+  EXPECT_NEAR(count.volume, 1.0 - std::pow(0.4, 3), 1e-12);
   for (const auto& p : w.positions()) ASSERT_TRUE(box.inside(p)) << "wall particle on the fluid side: " << p.transpose();
   expectNormalsTowardsTheSurface(w, box);
   // A face's particles point straight out of it.
@@ -97,13 +107,21 @@ TEST(MeshWall, PipeWallVolumeMatchesTheMesh) {
   o.spacing = 2e-4;
   o.layers = 3;
   ParticleWall w;
-  addMeshWall(w, pipe, o);
-  const Real volume = w.size() * std::pow(o.spacing, 3);
+  const Real volume = addMeshWall(w, pipe, o).volume;
   std::cout << "pipe_straight.stl: " << w.size() << " wall particles at dx = 0.2 mm, volume " << volume
             << " m^3 against the mesh's " << pipe.volume() << "\n";
   EXPECT_NEAR(volume, pipe.volume(), 0.03 * pipe.volume());
   for (const auto& p : w.positions()) ASSERT_TRUE(pipe.inside(p));
-  expectNormalsTowardsTheSurface(w, pipe);
+  expectNormalsTowardsTheSurface(w, pipe, [&](const Vec3& p) {
+    return p.x() > 2e-3 && p.x() < 18e-3 && pipe.nearest(p).distance < 1.5 * o.spacing;
+  });
+  // Conforming layers: the first layer lies dx/2 below the bore and the outside, not anywhere in [0, dx).
+  for (std::size_t k = 0; k < w.size(); ++k) {
+    const Vec3 p = w.positions()[k];
+    const Real depth = pipe.nearest(p).distance;
+    if (p.x() < 2e-3 || p.x() > 18e-3 || depth >= o.spacing) continue;
+    ASSERT_NEAR(depth, 0.5 * o.spacing, 0.05 * o.spacing) << p.transpose();
+  }
   // Particles near the bore point at the axis, those near the outside away from it.
   for (std::size_t k = 0; k < w.size(); ++k) {
     const Vec3 p = w.positions()[k];
@@ -116,6 +134,12 @@ TEST(MeshWall, PipeWallVolumeMatchesTheMesh) {
       ASSERT_GT(radial, 0.99);
     }
   }
+  // Merging keeps the layers from crowding: no two wall particles closer than dx/2.
+  sph::CellGrid grid;
+  sph::NeighborList close;
+  grid.build(w.positions(), 0.5 * o.spacing, sph::Domain{}, 3);
+  close.build(grid, w.positions(), w.positions(), /*excludeSelf=*/true);
+  for (std::size_t k = 0; k < w.size(); ++k) ASSERT_TRUE(close.of(static_cast<sph::Index>(k)).empty()) << k;
   // Half the pipe's length: about half the particles.
   ParticleWall half;
   o.regionOfInterest = Eigen::AlignedBox3d(Vec3(-1, -1, -1), Vec3(10e-3, 1, 1));

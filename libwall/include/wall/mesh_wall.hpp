@@ -2,7 +2,8 @@
 //! Wall particles for an STL part: a lattice at spacing dx, kept where the signed distance puts a
 //! point on the solid side within `layers` spacings of the surface (../shared/refs/architecture.md
 //! §2.5 A). Each particle carries the outward normal (towards the nearest surface point, i.e. into the
-//! fluid), the volume dx³ and the surface id of the nearest face.
+//! fluid), its volume (dx³, or the sum where two particles of a layer were merged) and the surface id
+//! of the nearest face.
 #include <optional>
 #include <vector>
 
@@ -26,10 +27,15 @@ struct MeshWallOptions {
   //! Only particles inside this box are made: a large part costs only the wall the fluid can reach.
   std::optional<Eigen::AlignedBox3d> regionOfInterest;
   int surfaceOffset = 0;      //!< particle surface id = surfaceOffset + the mesh's surface index
+  //! Move each particle along its normal to the middle of its layer, (k + ½) dx below the surface, so
+  //! that a curved wall has a smooth first layer dx/2 deep (no change on a lattice-aligned plane);
+  //! two particles of one layer that end up closer than dx/2 become one with both volumes.
+  bool conformLayers = true;
 };
 
 struct MeshWallCount {
   std::size_t particles = 0;
+  Real volume = 0;                      //!< Σ particle volumes [m³]
   std::vector<std::size_t> perSurface;  //!< by mesh surface index
 };
 

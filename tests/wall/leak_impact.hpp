@@ -1,0 +1,77 @@
+#pragma once
+// Leak test (issue #4): a water droplet (R = 1 mm, R/dx = 8) shot at the bore of meshes/pipe_straight.stl
+// (inner radius 5 mm) at speed U, gravity off, no surface tension, continuity density, c0 = 10 U,
+// artificial viscosity α = 0.1 (an impact needs some). Only the part of the pipe wall within
+// the droplet's reach is made: its initial extent grown by its travel, 3R, and the kernel support
+// (the region of interest). A particle leaks if it ends up inside the pipe's
+// solid; the count is the most found at once, checked every 10 steps until t = 3 R / U.
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+#include "sph/lattice.hpp"
+#include "sph/solver.hpp"
+#include "wall/mesh_wall.hpp"
+
+namespace leak {
+
+using namespace sph;
+
+struct LeakResult {
+  int leaked = 0;            // most fluid particles inside the solid at one check
+  std::size_t wallParticles = 0;
+  std::size_t fluidParticles = 0;
+  Real deepest = 0;                // farthest a particle got into the solid [dx]
+  Vec3 firstLeak = Vec3::Zero();  // where and when the first leaked particle was found
+  Real firstLeakTime = 0;
+};
+
+inline LeakResult shootDropletAtPipe(Real U, int layers) {
+  const Real R = 1e-3, dx = R / 8, bore = 5e-3;
+  const wall::WallMesh pipe = wall::WallMesh::fromFile(std::filesystem::path(PFSPH_MESH_DIR) / "pipe_straight.stl");
+  SolverSettings settings;
+  settings.particleSpacing = dx;
+  settings.gravity = Vec3::Zero();
+  settings.densityUpdate = DensityUpdate::Continuity;
+  Material water;
+  water.soundSpeed = 10 * U;
+  water.dynamicViscosity = 1e-3;
+  water.artificialViscosity = 0.1;
+  Domain domain;
+  domain.lower = Vec3(-1e-3, -7e-3, -7e-3);
+  domain.upper = Vec3(21e-3, 7e-3, 7e-3);
+  domain.removeOutside = true;  // a splash out of the pipe's ends
+  Solver solver(settings, MaterialTable({water}), domain);
+  // The droplet just above the bottom of the bore (z = −5 mm), half-way along, moving down.
+  const Vec3 centre(10e-3, 0, -bore + R + dx);
+  const Real mass = latticeParticleMass(water.referenceDensity, dx, 3);
+  GlobalId id = 0;
+  for (const auto& p : latticePoints(centre - Vec3::Constant(R), centre + Vec3::Constant(R), dx, 3))
+    if ((p - centre).norm() < R) solver.fluid().add(p, Vec3(0, 0, -U), mass, 0, id++);
+  wall::ParticleWall wall("pipe");
+  wall::MeshWallOptions o;
+  o.spacing = dx;
+  o.layers = layers;
+  const Real reach = 3 * R + solver.kernel().supportRadius();
+  o.regionOfInterest = Eigen::AlignedBox3d(centre - Vec3::Constant(R + reach), centre + Vec3::Constant(R + reach));
+  wall::addMeshWall(wall, pipe, o);
+  solver.addWall(wall);
+  LeakResult r;
+  r.wallParticles = wall.size();
+  r.fluidParticles = static_cast<std::size_t>(solver.fluid().size());
+  while (solver.time() < 3 * R / U) {
+    for (int n = 0; n < 10; ++n) solver.step();
+    int inside = 0;
+    for (Index i = 0; i < solver.fluid().ownedCount(); ++i) {
+      const Vec3 x = solver.fluid().position[i];
+      if (!pipe.inside(x)) continue;
+      ++inside;
+      r.deepest = std::max(r.deepest, pipe.nearest(x).distance / dx);
+      if (r.leaked == 0) r.firstLeak = x, r.firstLeakTime = solver.time();
+    }
+    r.leaked = std::max(r.leaked, inside);
+  }
+  return r;
+}
+
+}  // namespace leak

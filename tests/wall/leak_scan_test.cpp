@@ -1,0 +1,21 @@
+// Issue #4: where the wall boundary fails. Impact speeds at which particles start to cross the pipe
+// wall with one wall layer and with the full three (label validation; the figures go in the note).
+#include <gtest/gtest.h>
+
+#include <iostream>
+
+#include "leak_impact.hpp"
+
+TEST(WallLeak, ImpactSpeedAtWhichLeakageStartsForOneAndThreeLayers) {
+  for (const int layers : {1, 3}) {
+    double firstLeak = 0;
+    for (const double U : {3.0, 6.0, 12.0, 24.0, 48.0}) {
+      const auto r = leak::shootDropletAtPipe(U, layers);
+      std::cout << "layers " << layers << ", U = " << U << " m/s: " << r.leaked << " particles inside the solid\n";
+      if (r.leaked > 0 && firstLeak == 0) firstLeak = U;
+    }
+    std::cout << "leakage starts at " << (firstLeak > 0 ? std::to_string(firstLeak) + " m/s" : "none up to 48 m/s")
+              << " with " << layers << " layer(s)\n";
+    if (layers == 3) EXPECT_TRUE(firstLeak == 0 || firstLeak > 3.0);
+  }
+}

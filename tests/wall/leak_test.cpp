@@ -1,0 +1,13 @@
+// Issue #4 leak test at the named speed, with the full layer count (default suite).
+#include <gtest/gtest.h>
+
+#include <iostream>
+
+#include "leak_impact.hpp"
+
+TEST(WallLeak, DropletAt3MetresPerSecondDoesNotCrossThePipeWall) {
+  const auto r = leak::shootDropletAtPipe(3.0, 3);
+  std::cout << "droplet at 3 m/s into the pipe wall (3 layers, " << r.wallParticles << " wall, " << r.fluidParticles
+            << " fluid particles): " << r.leaked << " particles inside the solid, the deepest " << r.deepest << " dx\n";
+  EXPECT_EQ(r.leaked, 0) << "first at " << r.firstLeak.transpose() << " m, t = " << r.firstLeakTime << " s";
+}
