@@ -1,6 +1,6 @@
 #pragma once
 // Leak test (issue #4): a water droplet (R = 1 mm, R/dx = 8) shot at the bore of meshes/pipe_straight.stl
-// (inner radius 5 mm) at speed U, gravity off, no surface tension, continuity density, c0 = 10 U,
+// (inner radius 5 mm) at speed U, gravity off, no surface tension, continuity density, c0 (10 U unless given),
 // artificial viscosity α = 0.1 (an impact needs some). Only the part of the pipe wall within
 // the droplet's reach is made: its initial extent grown by its travel, 3R, and the kernel support
 // (the region of interest). A particle leaks if it ends up inside the pipe's
@@ -26,7 +26,7 @@ struct LeakResult {
   Real firstLeakTime = 0;
 };
 
-inline LeakResult shootDropletAtPipe(Real U, int layers) {
+inline LeakResult shootDropletAtPipe(Real U, int layers, Real soundSpeed = 0) {
   const Real R = 1e-3, dx = R / 8, bore = 5e-3;
   const wall::WallMesh pipe = wall::WallMesh::fromFile(std::filesystem::path(PFSPH_MESH_DIR) / "pipe_straight.stl");
   SolverSettings settings;
@@ -34,7 +34,7 @@ inline LeakResult shootDropletAtPipe(Real U, int layers) {
   settings.gravity = Vec3::Zero();
   settings.densityUpdate = DensityUpdate::Continuity;
   Material water;
-  water.soundSpeed = 10 * U;
+  water.soundSpeed = soundSpeed > 0 ? soundSpeed : 10 * U;
   water.dynamicViscosity = 1e-3;
   water.artificialViscosity = 0.1;
   Domain domain;
