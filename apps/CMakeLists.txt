@@ -1,6 +1,7 @@
 find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
+find_package(yaml-cpp REQUIRED)
 
 # Output library: HDF5 snapshots with an XDMF index (files stay out of libsph).
 add_library(pfsph_io io/src/snapshot_writer.cpp)
@@ -8,7 +9,13 @@ target_include_directories(pfsph_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/io/includ
 target_link_libraries(pfsph_io PUBLIC pfsph::sph PRIVATE hdf5::hdf5)
 pfsph_project_options(pfsph_io)
 
+# Scene files (YAML): reading, checking, building the solver and its walls, the info report.
+add_library(pfsph_scene scene/scene_file.cpp scene/scene_builder.cpp scene/scene_info.cpp)
+target_include_directories(pfsph_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/scene)
+target_link_libraries(pfsph_scene PUBLIC pfsph::sph pfsph::wall fmt::fmt PRIVATE yaml-cpp)
+pfsph_project_options(pfsph_scene)
+
 add_executable(pfsph pfsph/main.cpp pfsph/dam_break_scene.cpp pfsph/run_loop.cpp)
-target_link_libraries(pfsph PRIVATE pfsph::sph pfsph::wall pfsph_io CLI11::CLI11 fmt::fmt)
+target_link_libraries(pfsph PRIVATE pfsph::sph pfsph::wall pfsph_io pfsph_scene CLI11::CLI11 fmt::fmt)
 pfsph_project_options(pfsph)
 install(TARGETS pfsph RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,6 +1,7 @@
 // pfsph: the command-line program over libsph and libwall.
-//   pfsph run [options]   runs the default scene (a 3D dam break) and writes HDF5/XDMF snapshots.
-// Scene files come with issue #5; until then the default scene's size and resolution are options.
+//   pfsph run SCENE.yaml [options]   runs a scene file (docs/scenes.md), writes HDF5/XDMF snapshots
+//   pfsph run [options]              runs the built-in default scene (a 3D dam break)
+//   pfsph info SCENE.yaml            counts, memory, time step, dimensionless numbers, warnings
 #include <CLI/CLI.hpp>
 #include <fmt/core.h>
 
@@ -10,6 +11,9 @@
 #include <iostream>
 
 #include "dam_break_scene.hpp"
+#include "scene_builder.hpp"
+#include "scene_file.hpp"
+#include "scene_info.hpp"
 #include "pfsph_io/snapshot_writer.hpp"
 #include "run_loop.hpp"
 
@@ -38,10 +42,14 @@ const CLI::Validator nonNegative(
 int main(int argc, char** argv) {
   CLI::App app{"pfsph: pairwise-force SPH for droplets on reactor walls"};
   app.require_subcommand(1);
-  auto* run = app.add_subcommand("run", "run the default scene (3D dam break in a tank)");
+  auto* run = app.add_subcommand("run", "run a scene file, or the default scene (3D dam break in a tank)");
   pfsph_app::DamBreakParameters scene;
   pfsph_app::RunOptions options;
-  std::string output = "out/dam_break";
+  std::string output = "out/dam_break", sceneFile;
+  run->add_option("scene", sceneFile, "scene file (YAML, docs/scenes.md); without it the default dam break runs");
+  auto* info = app.add_subcommand("info", "describe a scene file without running it");
+  std::string infoFile;
+  info->add_option("scene", infoFile, "scene file (YAML)")->required();
   run->add_option("--dx", scene.dx, "particle spacing [m]")->capture_default_str()->check(positive);
   run->add_option("--end-time", options.endTime, "simulated end time [s]")->capture_default_str()->check(positive);
   run->add_option("--snapshot-interval", options.snapshotInterval, "simulated time between snapshots [s]")
@@ -53,6 +61,38 @@ int main(int argc, char** argv) {
   run->add_option("-o,--output", output, "output directory")->capture_default_str();
   run->add_flag("-q,--quiet", options.quiet, "no progress lines");
   CLI11_PARSE(app, argc, argv);
+
+  if (info->parsed() || !sceneFile.empty()) {
+    try {
+      const auto description = pfsph_scene::loadScene(info->parsed() ? infoFile : sceneFile);
+      auto built = pfsph_scene::buildScene(description);
+      if (info->parsed()) {
+        fmt::print("{}", pfsph_scene::describeScene(description, built));
+        return 0;
+      }
+      for (const auto& w : built.warnings) fmt::print("pfsph: warning: {}\n", w);
+      if (run->count("--end-time") == 0) options.endTime = description.endTime;
+      if (run->count("--snapshot-interval") == 0) options.snapshotInterval = description.outputInterval;
+      const std::string directory = run->count("--output") ? output : description.outputDirectory.string();
+      pfsph_io::SnapshotWriter writer(directory, description.name);
+      auto& solver = *built.solver;
+      std::size_t wallParticles = 0;
+      for (const auto& w : built.walls) wallParticles += w->size();
+      const auto choice = solver.chooseTimeStep();
+      fmt::print("pfsph: scene '{}', {} fluid and {} wall particles, dx = {:.4g} m, dt ~ {:.3e} s ({} limit), to t = {} s\n",
+                 description.name, solver.fluid().size(), wallParticles, description.dx, choice.dt,
+                 sph::toString(choice.limitedBy), options.endTime);
+      const auto summary = pfsph_app::runToEnd(solver, writer, options);
+      fmt::print("pfsph: {} steps in {:.1f} s ({:.3g} fluid particle-steps/s), {} snapshots, {} particles left the domain\n",
+                 summary.steps, summary.wallSeconds, summary.particleStepsPerSecond, summary.snapshots, solver.removedParticles());
+      fmt::print("pfsph: output in {} (open {} in ParaView)\n", std::filesystem::absolute(directory).string(),
+                 std::filesystem::absolute(writer.xdmfPath()).string());
+    } catch (const std::exception& e) {
+      std::cerr << "pfsph: error: " << e.what() << "\n";
+      return 1;
+    }
+    return 0;
+  }
 
   try {
     auto built = pfsph_app::makeDamBreak(scene);

@@ -1,0 +1,254 @@
+// Scene builder (scene_builder.hpp).
+#include "scene_builder.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <set>
+#include <tuple>
+
+#include <fmt/core.h>
+
+#include "scene_file.hpp"
+#include "sph/lattice.hpp"
+#include "sph/pairwise_force.hpp"
+
+namespace pfsph_scene {
+
+namespace {
+
+wall::TriangleSoup boxSoup(const Vec3& lo, const Vec3& hi) {
+  wall::TriangleSoup soup;
+  soup.surfaceNames = {"box"};
+  auto c = [&](int i) { return Vec3(i & 1 ? hi.x() : lo.x(), i & 2 ? hi.y() : lo.y(), i & 4 ? hi.z() : lo.z()); };
+  const int quads[6][4] = {{4, 5, 7, 6}, {0, 2, 3, 1}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+  for (const auto& q : quads) {
+    soup.add(c(q[0]), c(q[1]), c(q[2]), 0);
+    soup.add(c(q[0]), c(q[2]), c(q[3]), 0);
+  }
+  return soup;
+}
+
+std::string wallKey(std::size_t k) { return "walls[" + std::to_string(k) + "]"; }
+
+// Points of the global lattice (i + ½) dx inside a body.
+std::vector<std::array<long, 3>> bodyLattice(const BodySpec& b, Real dx) {
+  const Vec3 lo = b.shape == BodySpec::Shape::Sphere ? Vec3(b.centre.array() - 0.5 * b.diameter) : b.lower;
+  const Vec3 hi = b.shape == BodySpec::Shape::Sphere ? Vec3(b.centre.array() + 0.5 * b.diameter) : b.upper;
+  std::array<long, 3> first{}, last{};
+  for (int k = 0; k < 3; ++k) {
+    first[k] = static_cast<long>(std::ceil(lo[k] / dx - 0.5));
+    last[k] = static_cast<long>(std::floor(hi[k] / dx - 0.5));
+  }
+  std::vector<std::array<long, 3>> out;
+  for (long i = first[0]; i <= last[0]; ++i)
+    for (long j = first[1]; j <= last[1]; ++j)
+      for (long k = first[2]; k <= last[2]; ++k) {
+        const Vec3 p = dx * Vec3(i + 0.5, j + 0.5, k + 0.5);
+        if (b.shape == BodySpec::Shape::Sphere && (p - b.centre).norm() >= 0.5 * b.diameter) continue;
+        if (b.shape == BodySpec::Shape::Box && !((p.array() > b.lower.array()).all() && (p.array() < b.upper.array()).all())) continue;
+        out.push_back({i, j, k});
+      }
+  return out;
+}
+
+}  // namespace
+
+BuiltScene buildScene(const SceneDescription& s) {
+  BuiltScene built;
+  const Real dx = s.dx;
+  const FluidSpec& liquid = s.fluids.front();
+  auto fail = [&](int line, const std::string& key, const std::string& message) {
+    throw SceneError(sceneMessage(s.file, line, key, message));
+  };
+
+  // Walls as meshes first: fluid bodies are checked against them.
+  for (std::size_t k = 0; k < s.walls.size(); ++k) {
+    const WallSpec& w = s.walls[k];
+    wall::Placement place;
+    place.scale = w.scale;
+    place.rotation = Eigen::AngleAxisd(w.rotationDegrees * std::numbers::pi / 180, w.rotationAxis.normalized()).toRotationMatrix();
+    place.translation = w.translate;
+    try {
+      const wall::TriangleSoup soup = w.stl.empty() ? boxSoup(w.boxLower, w.boxUpper) : wall::readStl(w.stl);
+      built.meshes.push_back(std::make_unique<wall::WallMesh>(soup, place, w.stl.empty() ? w.name : w.stl.string()));
+    } catch (const std::exception& e) {
+      fail(w.line, wallKey(k) + (w.stl.empty() ? ".box" : ".stl"), e.what());
+    }
+    const auto& mesh = *built.meshes.back();
+    if (!mesh.isClosed() && !(w.thickness > 0))
+      fail(w.line, wallKey(k) + ".thickness", "the part is open (not watertight): give the sheet's wall thickness");
+    for (const auto& [surface, angle] : w.surfaceContactAngleDegrees) {
+      (void)angle;
+      const auto& names = mesh.surfaceNames();
+      if (std::find(names.begin(), names.end(), surface) == names.end())
+        fail(w.line, wallKey(k) + ".surfaces." + surface, "the part has no surface of that name (it has: " +
+                                                             [&] { std::string l; for (const auto& n : names) l += (l.empty() ? "" : ", ") + n; return l; }() + ")");
+    }
+  }
+
+  // Fluid particles on the global lattice; overlapping bodies share their common points.
+  std::set<std::array<long, 3>> taken;
+  struct Seed {
+    Vec3 x, u;
+    int body;
+  };
+  std::vector<Seed> seeds;
+  for (std::size_t b = 0; b < s.bodies.size(); ++b) {
+    std::size_t count = 0, inWall = 0;
+    std::string wallName;
+    for (const auto& idx : bodyLattice(s.bodies[b], dx)) {
+      const Vec3 p = dx * Vec3(idx[0] + 0.5, idx[1] + 0.5, idx[2] + 0.5);
+      // Symmetry planes: the mirror images stand for the other side.
+      if (std::any_of(s.symmetry.begin(), s.symmetry.end(), [&](const SymmetrySpec& q) { return q.fluidSide * (p[q.axis] - q.position) <= 0; }))
+        continue;
+      if (!taken.insert(idx).second) continue;
+      for (std::size_t k = 0; k < s.walls.size(); ++k) {
+        const auto& mesh = *built.meshes[k];
+        const bool solid = mesh.isClosed() ? mesh.inside(p) != s.walls[k].fluidInside : false;
+        if (solid || mesh.nearest(p).distance < 0.5 * dx) {
+          ++inWall;
+          wallName = s.walls[k].name;
+        }
+      }
+      seeds.push_back({p, s.bodies[b].velocity, static_cast<int>(b)});
+      ++count;
+    }
+    const std::string key = "bodies[" + std::to_string(b) + "]";
+    if (inWall > 0)
+      fail(s.bodies[b].line, key, std::to_string(inWall) + " of its " + std::to_string(count) +
+                                      " particles lie inside wall '" + wallName + "' or within dx/2 of its surface; move it clear");
+    if (count == 0) fail(s.bodies[b].line, key, "holds no particle at dx = " + std::to_string(dx) + " m (too small for the resolution)");
+    built.fluidParticlesPerBody.push_back(count);
+  }
+
+  // Dimensionless numbers of the first droplet.
+  SceneNumbers& num = built.numbers;
+  for (const auto& b : s.bodies) {
+    if (b.shape != BodySpec::Shape::Sphere) continue;
+    num.haveDroplet = true;
+    num.diameter = b.diameter;
+    num.speed = b.velocity.norm();
+    num.particlesPerRadius = 0.5 * b.diameter / dx;
+    const Real rho = liquid.density, mu = liquid.viscosity, sigma = liquid.surfaceTension, D = b.diameter, U = num.speed;
+    if (sigma > 0) {
+      num.weber = rho * U * U * D / sigma;
+      num.ohnesorge = mu / std::sqrt(rho * sigma * D);
+      num.bond = rho * s.gravity.norm() * D * D / sigma;
+      num.capillary = mu * U / sigma;
+    }
+    num.reynolds = mu > 0 ? rho * U * D / mu : 0;
+    break;
+  }
+  if (num.haveDroplet && num.particlesPerRadius < 10)
+    built.warnings.push_back(fmt::format("the droplet has {:.1f} particles per radius; surface tension and contact angles "
+                                         "need about 10 or more", num.particlesPerRadius));
+
+  // Domain: given, or the bodies and walls grown by 10 dx; particles leaving it are removed (a splash).
+  sph::Domain domain;
+  Eigen::AlignedBox3d box;
+  for (const auto& seed : seeds) box.extend(seed.x);
+  for (const auto& m : built.meshes) box.extend(m->bounds());
+  domain.lower = s.domainLower ? *s.domainLower : Vec3(box.min().array() - 10 * dx);
+  domain.upper = s.domainUpper ? *s.domainUpper : Vec3(box.max().array() + 10 * dx);
+  domain.removeOutside = true;
+  for (const auto& p : s.symmetry) domain.symmetryPlanes.push_back({p.axis, p.position, p.fluidSide});
+
+  // Numerical sound speed: ten times the fastest speed the scene can produce.
+  sph::Material water;
+  water.name = liquid.name;
+  water.referenceDensity = liquid.density;
+  water.dynamicViscosity = liquid.viscosity;
+  water.artificialViscosity = liquid.artificialViscosity;
+  water.bordersVacuum = true;
+  Real fastest = 0;
+  std::string reason;
+  auto consider = [&](Real speed, const std::string& what) {
+    if (speed > fastest) fastest = speed, reason = what;
+  };
+  for (const auto& b : s.bodies) consider(b.velocity.norm(), "the bodies' initial speed");
+  consider(std::sqrt(2 * s.gravity.norm() * (domain.upper - domain.lower).dot(s.gravity.normalized().cwiseAbs())),
+           "the free-fall speed over the domain's height");
+  if (liquid.surfaceTension > 0 && num.haveDroplet)
+    consider(std::sqrt(2 * liquid.surfaceTension / (liquid.density * 0.5 * num.diameter)), "the capillary speed sqrt(2 sigma/(rho R))");
+  if (liquid.soundSpeed) {
+    water.soundSpeed = *liquid.soundSpeed;
+    built.soundSpeedReason = "given in the scene";
+  } else {
+    water.soundSpeed = 10 * std::max(fastest, Real(0.1));
+    built.soundSpeedReason = "10 x " + reason;
+  }
+
+  sph::SolverSettings settings;
+  settings.dimension = 3;
+  settings.particleSpacing = dx;
+  settings.smoothingLengthRatio = s.smoothingLengthRatio;
+  settings.gravity = s.gravity;
+  // Without cohesion the free surface is best served by continuity density; PF-SPH runs use the
+  // seed's summation (eq. 4), the path its validation measured (docs/ARCHITECTURE.md, "Density").
+  settings.densityUpdate = liquid.surfaceTension > 0 ? sph::DensityUpdate::Summation : sph::DensityUpdate::Continuity;
+
+  // Surfaces: one global id per (wall, STL surface), each with its contact angle.
+  std::vector<Real> angles;
+  for (std::size_t k = 0; k < s.walls.size(); ++k) {
+    const auto& mesh = *built.meshes[k];
+    for (std::size_t m = 0; m < mesh.surfaceNames().size(); ++m) {
+      const std::string& surface = mesh.surfaceNames()[m];
+      built.surfaceNames.push_back(s.walls[k].name + "/" + surface);
+      built.surfaceAreas.push_back(mesh.area(static_cast<int>(m)));
+      const auto it = s.walls[k].surfaceContactAngleDegrees.find(surface);
+      std::optional<Real> angle = it != s.walls[k].surfaceContactAngleDegrees.end() ? std::optional<Real>(it->second)
+                                                                                       : s.walls[k].contactAngleDegrees;
+      if (!angle && liquid.surfaceTension > 0)
+        fail(s.walls[k].line, wallKey(k) + ".contact_angle",
+             "surface '" + surface + "' needs a contact angle (the liquid has surface tension)");
+      angles.push_back((angle ? *angle : 90.0) * std::numbers::pi / 180);
+    }
+  }
+  if (liquid.surfaceTension > 0) {
+    sph::WettingInputs in;
+    in.dimension = 3;
+    in.cutoff = s.pairwiseCutoffRatio * dx;
+    in.surfaceTension = liquid.surfaceTension;
+    in.liquidNumberDensity = 1 / (dx * dx * dx);
+    in.contactAngles = angles;
+    in.wallNumberDensity.assign(angles.size(), 1 / (dx * dx * dx));
+    in.lambda = sph::pairwiseForceLambda(3, in.cutoff);
+    settings.pairwise = sph::wettingTable(in);
+  }
+
+  built.solver = std::make_unique<sph::Solver>(settings, sph::MaterialTable({water}), domain);
+  const Real mass = sph::latticeParticleMass(liquid.density, dx, 3);
+  sph::GlobalId id = 0;
+  for (const auto& seed : seeds) built.solver->fluid().add(seed.x, seed.u, mass, 0, id++);
+
+  const int layers = static_cast<int>(std::ceil(std::max(built.solver->kernel().supportRadius(), settings.pairwise.cutoff()) / dx));
+  int surfaceOffset = 0;
+  for (std::size_t k = 0; k < s.walls.size(); ++k) {
+    const WallSpec& w = s.walls[k];
+    auto particles = std::make_unique<wall::ParticleWall>(w.name);
+    wall::MeshWallOptions o;
+    o.spacing = dx;
+    o.layers = layers;
+    o.fluidSide = w.fluidInside ? wall::MeshWallOptions::FluidSide::Inside : wall::MeshWallOptions::FluidSide::Outside;
+    o.openThickness = w.thickness;
+    o.regionOfInterest = Eigen::AlignedBox3d(domain.lower, domain.upper);
+    o.surfaceOffset = surfaceOffset;
+    const auto count = wall::addMeshWall(*particles, *built.meshes[k], o);
+    if (count.particles == 0) built.warnings.push_back("wall '" + w.name + "' has no particle inside the domain");
+    surfaceOffset += static_cast<int>(built.meshes[k]->surfaceNames().size());
+    switch (w.motion.kind) {
+      case MotionSpec::Kind::None: break;
+      case MotionSpec::Kind::ConstantVelocity: particles->setMotion(std::make_shared<wall::ConstantVelocity>(w.motion.vector)); break;
+      case MotionSpec::Kind::Harmonic: particles->setMotion(std::make_shared<wall::HarmonicTranslation>(w.motion.vector, w.motion.rate)); break;
+      case MotionSpec::Kind::Rotation:
+        particles->setMotion(std::make_shared<wall::SteadyRotation>(w.motion.centre, w.motion.vector, w.motion.rate));
+        break;
+    }
+    built.solver->addWall(*particles);
+    built.walls.push_back(std::move(particles));
+  }
+  return built;
+}
+
+}  // namespace pfsph_scene

@@ -1,0 +1,36 @@
+#pragma once
+//! Builds a solver and its walls from a checked SceneDescription (docs/scenes.md says which model each
+//! key selects). Faults only the geometry can reveal (a droplet inside a wall, an STL that cannot be
+//! repaired, a surface without a contact angle) raise SceneError naming the file, line and key.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "scene_description.hpp"
+#include "sph/solver.hpp"
+#include "wall/mesh_wall.hpp"
+
+namespace pfsph_scene {
+
+//! The dimensionless numbers of the first droplet (sphere body): D its diameter, U its speed.
+struct SceneNumbers {
+  bool haveDroplet = false;
+  Real diameter = 0, speed = 0, particlesPerRadius = 0;
+  Real weber = 0, reynolds = 0, ohnesorge = 0, bond = 0, capillary = 0;
+};
+
+struct BuiltScene {
+  std::unique_ptr<sph::Solver> solver;
+  std::vector<std::unique_ptr<wall::WallMesh>> meshes;      //!< one per wall, same order as the scene
+  std::vector<std::unique_ptr<wall::ParticleWall>> walls;   //!< coupled to the solver
+  std::vector<std::string> surfaceNames;   //!< "wall/surface" for each global surface id
+  std::vector<Real> surfaceAreas;          //!< [m²] for each global surface id
+  std::vector<std::size_t> fluidParticlesPerBody;
+  std::string soundSpeedReason;            //!< how c0 was chosen
+  SceneNumbers numbers;
+  std::vector<std::string> warnings;
+};
+
+BuiltScene buildScene(const SceneDescription& scene);
+
+}  // namespace pfsph_scene

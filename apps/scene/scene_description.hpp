@@ -1,0 +1,80 @@
+#pragma once
+//! A scene as the user wrote it (docs/scenes.md), checked but not yet built: SI units throughout.
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sph/types.hpp"
+
+namespace pfsph_scene {
+
+using sph::Real;
+using sph::Vec3;
+
+struct FluidSpec {
+  std::string name;
+  Real density = 0, viscosity = 0, surfaceTension = 0;  //!< ρ [kg/m³], μ [Pa s], σ [N/m]
+  std::string source;                                   //!< where preset values come from
+  std::optional<Real> soundSpeed;                       //!< c0 [m/s]; default from the scene's speeds
+  Real artificialViscosity = 0;
+};
+
+struct BodySpec {
+  enum class Shape { Sphere, Box } shape = Shape::Sphere;
+  int fluid = 0;                          //!< index into fluids
+  Vec3 centre = Vec3::Zero();             //!< sphere
+  Real diameter = 0;                      //!< sphere
+  Vec3 lower = Vec3::Zero(), upper = Vec3::Zero();  //!< box
+  Vec3 velocity = Vec3::Zero();
+  int line = 0;                           //!< for messages
+};
+
+struct MotionSpec {
+  enum class Kind { None, ConstantVelocity, Harmonic, Rotation } kind = Kind::None;
+  Vec3 vector = Vec3::Zero();   //!< velocity, amplitude or axis
+  Vec3 centre = Vec3::Zero();   //!< rotation centre
+  Real rate = 0;                //!< frequency [Hz] or angular speed [rad/s]
+};
+
+struct WallSpec {
+  std::string name;
+  std::filesystem::path stl;             //!< resolved path; empty for a box primitive
+  Vec3 boxLower = Vec3::Zero(), boxUpper = Vec3::Zero();
+  Real scale = 1;
+  Vec3 translate = Vec3::Zero();
+  Vec3 rotationAxis = Vec3::UnitZ();
+  Real rotationDegrees = 0;
+  bool fluidInside = false;              //!< a vessel the fluid fills
+  Real thickness = 0;                    //!< open sheets
+  std::optional<Real> contactAngleDegrees;                 //!< every surface unless listed below
+  std::map<std::string, Real> surfaceContactAngleDegrees;  //!< by STL solid name
+  MotionSpec motion;
+  int line = 0;
+};
+
+struct SymmetrySpec {
+  int axis = 0;
+  Real position = 0;
+  int fluidSide = +1;
+};
+
+struct SceneDescription {
+  std::filesystem::path file;
+  std::string name;
+  std::vector<FluidSpec> fluids;
+  std::vector<BodySpec> bodies;
+  std::vector<WallSpec> walls;
+  std::vector<SymmetrySpec> symmetry;
+  Real dx = 0;                           //!< resolved from dx or particles_per_radius
+  Real smoothingLengthRatio = 1.4;       //!< h/dx
+  Real pairwiseCutoffRatio = 4;          //!< H_pf/dx
+  Vec3 gravity = Vec3(0, 0, -9.81);
+  Real endTime = 0;
+  std::filesystem::path outputDirectory;
+  Real outputInterval = 0;
+  std::optional<Vec3> domainLower, domainUpper;
+};
+
+}  // namespace pfsph_scene

@@ -1,0 +1,321 @@
+// Scene-file reader (scene_file.hpp). yaml-cpp parses; this file checks every key and value and
+// turns the tree into a SceneDescription.
+#include "scene_file.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <initializer_list>
+#include <set>
+
+namespace pfsph_scene {
+
+std::string sceneMessage(const std::filesystem::path& file, int line, const std::string& key, const std::string& message) {
+  std::string s = file.string();
+  if (line > 0) s += ":" + std::to_string(line);
+  s += ": ";
+  if (!key.empty()) s += key + ": ";
+  return s + message;
+}
+
+namespace {
+
+// Fluid presets: physics.md §9 (σ from IAPWS R1-76; ρ, μ steam-table values to be checked against IF97).
+struct Preset {
+  const char* name;
+  Real density, viscosity, surfaceTension;
+  const char* source;
+};
+constexpr Preset kPresets[] = {
+    {"water_20C", 998.2, 1.002e-3, 0.07274, "water at 20 C, 1 atm (IAPWS R1-76 for sigma; refs/physics.md section 9)"},
+    {"water_25C", 997.0, 0.890e-3, 0.07197, "water at 25 C, 1 atm (IAPWS R1-76 for sigma; refs/physics.md section 9)"},
+    {"saturated_water_7MPa", 739.7, 9.1e-5, 0.01763, "saturated water at 7 MPa, 285.8 C, BWR (refs/physics.md section 9)"},
+    {"saturated_water_15.5MPa", 595.0, 6.6e-5, 0.00467,
+     "saturated water at 15.5 MPa, 344.8 C, PWR system pressure (refs/physics.md section 9)"},
+};
+
+class Reader {
+ public:
+  explicit Reader(std::filesystem::path file) : file_(std::move(file)) {}
+
+  [[noreturn]] void fail(const YAML::Node& at, const std::string& key, const std::string& message) const {
+    const int line = at.IsDefined() ? at.Mark().line + 1 : 0;
+    throw SceneError(sceneMessage(file_, line, key, message));
+  }
+
+  void requireMap(const YAML::Node& n, const std::string& key) const {
+    if (!n.IsMap()) fail(n, key, "must be a mapping of keys to values");
+  }
+
+  void allowOnly(const YAML::Node& map, const std::string& where, std::initializer_list<const char*> keys) const {
+    requireMap(map, where);
+    for (const auto& kv : map) {
+      const std::string k = kv.first.as<std::string>();
+      if (std::none_of(keys.begin(), keys.end(), [&](const char* a) { return k == a; })) {
+        std::string list;
+        for (const char* a : keys) list += std::string(list.empty() ? "" : ", ") + a;
+        fail(kv.first, join(where, k), "unknown key (expected one of: " + list + ")");
+      }
+    }
+  }
+
+  static std::string join(const std::string& where, const std::string& key) { return where.empty() ? key : where + "." + key; }
+
+  Real number(const YAML::Node& n, const std::string& key) const {
+    if (!n.IsScalar()) fail(n, key, "must be a number");
+    try {
+      const Real v = n.as<double>();
+      if (!std::isfinite(v)) fail(n, key, "must be a finite number");
+      return v;
+    } catch (const YAML::BadConversion&) {
+      fail(n, key, "must be a number, got '" + n.Scalar() + "'");
+    }
+  }
+  Real positive(const YAML::Node& n, const std::string& key) const {
+    const Real v = number(n, key);
+    if (!(v > 0)) fail(n, key, "must be greater than zero, got " + n.Scalar());
+    return v;
+  }
+  Real nonNegative(const YAML::Node& n, const std::string& key) const {
+    const Real v = number(n, key);
+    if (v < 0) fail(n, key, "must not be negative, got " + n.Scalar());
+    return v;
+  }
+  Real angle(const YAML::Node& n, const std::string& key) const {
+    const Real v = number(n, key);
+    if (v < 0 || v > 180) fail(n, key, "a contact angle lies between 0 and 180 degrees, got " + n.Scalar());
+    return v;
+  }
+  Vec3 vector3(const YAML::Node& n, const std::string& key) const {
+    if (!n.IsSequence() || n.size() != 3) fail(n, key, "must be a list of three numbers [x, y, z]");
+    return Vec3(number(n[0], key + "[0]"), number(n[1], key + "[1]"), number(n[2], key + "[2]"));
+  }
+  std::string text(const YAML::Node& n, const std::string& key) const {
+    if (!n.IsScalar()) fail(n, key, "must be a text value");
+    return n.Scalar();
+  }
+  const YAML::Node required(const YAML::Node& map, const char* key, const std::string& where) const {
+    const YAML::Node n = map[key];
+    if (!n) fail(map, join(where, key), "is required");
+    return n;
+  }
+
+  const std::filesystem::path& file() const { return file_; }
+
+ private:
+  std::filesystem::path file_;
+};
+
+FluidSpec readFluid(const Reader& r, const YAML::Node& n, const std::string& where) {
+  r.allowOnly(n, where, {"name", "preset", "density", "viscosity", "surface_tension", "sound_speed", "artificial_viscosity"});
+  FluidSpec f;
+  f.name = r.text(r.required(n, "name", where), where + ".name");
+  if (const auto p = n["preset"]) {
+    const std::string name = r.text(p, where + ".preset");
+    const auto* it = std::find_if(std::begin(kPresets), std::end(kPresets), [&](const Preset& q) { return name == q.name; });
+    if (it == std::end(kPresets)) {
+      std::string list;
+      for (const auto& q : kPresets) list += std::string(list.empty() ? "" : ", ") + q.name;
+      r.fail(p, where + ".preset", "unknown preset '" + name + "' (known: " + list + ")");
+    }
+    f.density = it->density;
+    f.viscosity = it->viscosity;
+    f.surfaceTension = it->surfaceTension;
+    f.source = it->source;
+  }
+  if (const auto v = n["density"]) f.density = r.positive(v, where + ".density");
+  if (const auto v = n["viscosity"]) f.viscosity = r.nonNegative(v, where + ".viscosity");
+  if (const auto v = n["surface_tension"]) f.surfaceTension = r.nonNegative(v, where + ".surface_tension");
+  if (const auto v = n["sound_speed"]) f.soundSpeed = r.positive(v, where + ".sound_speed");
+  if (const auto v = n["artificial_viscosity"]) f.artificialViscosity = r.nonNegative(v, where + ".artificial_viscosity");
+  if (!(f.density > 0)) r.fail(n, where, "needs a density (or a preset)");
+  return f;
+}
+
+int fluidIndex(const Reader& r, const SceneDescription& s, const YAML::Node& n, const std::string& key) {
+  const std::string name = r.text(n, key);
+  for (std::size_t k = 0; k < s.fluids.size(); ++k)
+    if (s.fluids[k].name == name) return static_cast<int>(k);
+  r.fail(n, key, "no fluid named '" + name + "' in 'fluids'");
+}
+
+BodySpec readBody(const Reader& r, const SceneDescription& s, const YAML::Node& n, const std::string& where) {
+  BodySpec b;
+  b.line = n.Mark().line + 1;
+  r.requireMap(n, where);
+  const std::string shape = r.text(r.required(n, "shape", where), where + ".shape");
+  if (shape == "sphere") {
+    r.allowOnly(n, where, {"shape", "fluid", "diameter", "centre", "velocity"});
+    b.shape = BodySpec::Shape::Sphere;
+    b.diameter = r.positive(r.required(n, "diameter", where), where + ".diameter");
+    b.centre = r.vector3(r.required(n, "centre", where), where + ".centre");
+  } else if (shape == "box") {
+    r.allowOnly(n, where, {"shape", "fluid", "lower", "upper", "velocity"});
+    b.shape = BodySpec::Shape::Box;
+    b.lower = r.vector3(r.required(n, "lower", where), where + ".lower");
+    b.upper = r.vector3(r.required(n, "upper", where), where + ".upper");
+    if (!((b.upper - b.lower).array() > 0).all()) r.fail(n["upper"], where + ".upper", "must exceed 'lower' on every axis");
+  } else {
+    r.fail(n["shape"], where + ".shape", "unknown shape '" + shape + "' (expected sphere or box)");
+  }
+  b.fluid = fluidIndex(r, s, r.required(n, "fluid", where), where + ".fluid");
+  if (const auto v = n["velocity"]) b.velocity = r.vector3(v, where + ".velocity");
+  return b;
+}
+
+MotionSpec readMotion(const Reader& r, const YAML::Node& n, const std::string& where) {
+  r.requireMap(n, where);
+  MotionSpec m;
+  const std::string type = r.text(r.required(n, "type", where), where + ".type");
+  if (type == "constant_velocity") {
+    r.allowOnly(n, where, {"type", "velocity"});
+    m.kind = MotionSpec::Kind::ConstantVelocity;
+    m.vector = r.vector3(r.required(n, "velocity", where), where + ".velocity");
+  } else if (type == "harmonic") {
+    r.allowOnly(n, where, {"type", "amplitude", "frequency"});
+    m.kind = MotionSpec::Kind::Harmonic;
+    m.vector = r.vector3(r.required(n, "amplitude", where), where + ".amplitude");
+    m.rate = r.positive(r.required(n, "frequency", where), where + ".frequency");
+  } else if (type == "rotation") {
+    r.allowOnly(n, where, {"type", "centre", "axis", "angular_speed"});
+    m.kind = MotionSpec::Kind::Rotation;
+    m.centre = r.vector3(r.required(n, "centre", where), where + ".centre");
+    m.vector = r.vector3(r.required(n, "axis", where), where + ".axis");
+    if (!(m.vector.norm() > 0)) r.fail(n["axis"], where + ".axis", "must not be the zero vector");
+    m.rate = r.number(r.required(n, "angular_speed", where), where + ".angular_speed");
+  } else {
+    r.fail(n["type"], where + ".type", "unknown motion '" + type + "' (expected constant_velocity, harmonic or rotation)");
+  }
+  return m;
+}
+
+WallSpec readWall(const Reader& r, const YAML::Node& n, const std::string& where) {
+  r.allowOnly(n, where, {"name", "stl", "box", "scale", "translate", "rotate", "fluid_side", "thickness", "contact_angle",
+                         "surfaces", "motion"});
+  WallSpec w;
+  w.line = n.Mark().line + 1;
+  w.name = r.text(r.required(n, "name", where), where + ".name");
+  const auto stl = n["stl"], box = n["box"];
+  if (bool(stl) == bool(box)) r.fail(n, where, "give exactly one of 'stl' (a file) or 'box' (a primitive)");
+  if (stl) {
+    const std::filesystem::path given = r.text(stl, where + ".stl");
+    // Relative paths are looked up next to the scene file first, then from the working directory.
+    const std::filesystem::path nextToScene = r.file().parent_path() / given;
+    w.stl = given.is_absolute() ? given : (std::filesystem::exists(nextToScene) ? nextToScene : given);
+    if (!std::filesystem::exists(w.stl))
+      r.fail(stl, where + ".stl", "file '" + given.string() + "' not found (looked next to the scene file and in the working directory)");
+  } else {
+    r.allowOnly(box, where + ".box", {"lower", "upper"});
+    w.boxLower = r.vector3(r.required(box, "lower", where + ".box"), where + ".box.lower");
+    w.boxUpper = r.vector3(r.required(box, "upper", where + ".box"), where + ".box.upper");
+    if (!((w.boxUpper - w.boxLower).array() > 0).all()) r.fail(box["upper"], where + ".box.upper", "must exceed 'lower' on every axis");
+  }
+  if (const auto v = n["scale"]) w.scale = r.positive(v, where + ".scale");
+  if (const auto v = n["translate"]) w.translate = r.vector3(v, where + ".translate");
+  if (const auto v = n["rotate"]) {
+    r.allowOnly(v, where + ".rotate", {"axis", "degrees"});
+    w.rotationAxis = r.vector3(r.required(v, "axis", where + ".rotate"), where + ".rotate.axis");
+    if (!(w.rotationAxis.norm() > 0)) r.fail(v["axis"], where + ".rotate.axis", "must not be the zero vector");
+    w.rotationDegrees = r.number(r.required(v, "degrees", where + ".rotate"), where + ".rotate.degrees");
+  }
+  if (const auto v = n["fluid_side"]) {
+    const std::string side = r.text(v, where + ".fluid_side");
+    if (side != "outside" && side != "inside") r.fail(v, where + ".fluid_side", "must be 'outside' (an obstacle) or 'inside' (a vessel)");
+    w.fluidInside = side == "inside";
+  }
+  if (const auto v = n["thickness"]) w.thickness = r.positive(v, where + ".thickness");
+  if (const auto v = n["contact_angle"]) w.contactAngleDegrees = r.angle(v, where + ".contact_angle");
+  if (const auto v = n["surfaces"]) {
+    r.requireMap(v, where + ".surfaces");
+    for (const auto& kv : v) {
+      const std::string surface = kv.first.as<std::string>(), key = where + ".surfaces." + surface;
+      r.allowOnly(kv.second, key, {"contact_angle"});
+      w.surfaceContactAngleDegrees[surface] = r.angle(r.required(kv.second, "contact_angle", key), key + ".contact_angle");
+    }
+  }
+  if (const auto v = n["motion"]) w.motion = readMotion(r, v, where + ".motion");
+  return w;
+}
+
+}  // namespace
+
+SceneDescription loadScene(const std::filesystem::path& file) {
+  if (!std::filesystem::exists(file)) throw SceneError(sceneMessage(file, 0, "", "scene file not found"));
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(file.string());
+  } catch (const YAML::Exception& e) {
+    throw SceneError(sceneMessage(file, e.mark.line + 1, "", "YAML syntax error: " + e.msg));
+  }
+  const Reader r(file);
+  if (!root.IsMap()) throw SceneError(sceneMessage(file, 0, "", "a scene file is a mapping of keys (docs/scenes.md)"));
+  r.allowOnly(root, "", {"name", "fluids", "bodies", "walls", "symmetry", "resolution", "gravity", "end_time", "output", "domain"});
+  SceneDescription s;
+  s.file = file;
+  s.name = root["name"] ? r.text(root["name"], "name") : file.stem().string();
+
+  const auto fluids = r.required(root, "fluids", "");
+  if (!fluids.IsSequence() || fluids.size() == 0) r.fail(fluids, "fluids", "must be a non-empty list");
+  if (fluids.size() > 1) r.fail(fluids, "fluids", "scene files take one liquid for now (air and several liquids: issue #5 follow-up)");
+  for (std::size_t k = 0; k < fluids.size(); ++k) s.fluids.push_back(readFluid(r, fluids[k], "fluids[" + std::to_string(k) + "]"));
+
+  const auto bodies = r.required(root, "bodies", "");
+  if (!bodies.IsSequence() || bodies.size() == 0) r.fail(bodies, "bodies", "must be a non-empty list of fluid bodies");
+  for (std::size_t k = 0; k < bodies.size(); ++k) s.bodies.push_back(readBody(r, s, bodies[k], "bodies[" + std::to_string(k) + "]"));
+
+  if (const auto walls = root["walls"]) {
+    if (!walls.IsSequence()) r.fail(walls, "walls", "must be a list");
+    std::set<std::string> names;
+    for (std::size_t k = 0; k < walls.size(); ++k) {
+      s.walls.push_back(readWall(r, walls[k], "walls[" + std::to_string(k) + "]"));
+      if (!names.insert(s.walls.back().name).second) r.fail(walls[k]["name"], "walls[" + std::to_string(k) + "].name", "a wall of that name exists already");
+    }
+  }
+  if (const auto sym = root["symmetry"]) {
+    if (!sym.IsSequence()) r.fail(sym, "symmetry", "must be a list of planes");
+    for (std::size_t k = 0; k < sym.size(); ++k) {
+      const std::string where = "symmetry[" + std::to_string(k) + "]";
+      r.allowOnly(sym[k], where, {"axis", "at", "fluid_side"});
+      SymmetrySpec p;
+      const std::string axis = r.text(r.required(sym[k], "axis", where), where + ".axis");
+      if (axis != "x" && axis != "y" && axis != "z") r.fail(sym[k]["axis"], where + ".axis", "must be x, y or z");
+      p.axis = axis[0] - 'x';
+      p.position = r.number(r.required(sym[k], "at", where), where + ".at");
+      const std::string side = r.text(r.required(sym[k], "fluid_side", where), where + ".fluid_side");
+      if (side != "+" && side != "-") r.fail(sym[k]["fluid_side"], where + ".fluid_side", "must be '+' or '-' (the side the fluid is on)");
+      p.fluidSide = side == "+" ? +1 : -1;
+      s.symmetry.push_back(p);
+    }
+  }
+
+  const auto res = r.required(root, "resolution", "");
+  r.allowOnly(res, "resolution", {"dx", "particles_per_radius", "smoothing_length_ratio", "pairwise_cutoff_ratio"});
+  if (bool(res["dx"]) == bool(res["particles_per_radius"])) r.fail(res, "resolution", "give exactly one of 'dx' or 'particles_per_radius'");
+  if (res["dx"]) {
+    s.dx = r.positive(res["dx"], "resolution.dx");
+  } else {
+    const Real perRadius = r.positive(res["particles_per_radius"], "resolution.particles_per_radius");
+    const auto sphere = std::find_if(s.bodies.begin(), s.bodies.end(), [](const BodySpec& b) { return b.shape == BodySpec::Shape::Sphere; });
+    if (sphere == s.bodies.end()) r.fail(res["particles_per_radius"], "resolution.particles_per_radius", "needs a sphere body to measure the radius by");
+    s.dx = 0.5 * sphere->diameter / perRadius;
+  }
+  if (const auto v = res["smoothing_length_ratio"]) s.smoothingLengthRatio = r.positive(v, "resolution.smoothing_length_ratio");
+  if (const auto v = res["pairwise_cutoff_ratio"]) s.pairwiseCutoffRatio = r.positive(v, "resolution.pairwise_cutoff_ratio");
+
+  if (const auto v = root["gravity"]) s.gravity = r.vector3(v, "gravity");
+  s.endTime = r.positive(r.required(root, "end_time", ""), "end_time");
+  const auto out = r.required(root, "output", "");
+  r.allowOnly(out, "output", {"directory", "interval"});
+  s.outputDirectory = r.text(r.required(out, "directory", "output"), "output.directory");
+  s.outputInterval = r.positive(r.required(out, "interval", "output"), "output.interval");
+  if (const auto d = root["domain"]) {
+    r.allowOnly(d, "domain", {"lower", "upper"});
+    s.domainLower = r.vector3(r.required(d, "lower", "domain"), "domain.lower");
+    s.domainUpper = r.vector3(r.required(d, "upper", "domain"), "domain.upper");
+    if (!((*s.domainUpper - *s.domainLower).array() > 0).all()) r.fail(d["upper"], "domain.upper", "must exceed 'lower' on every axis");
+  }
+  return s;
+}
+
+}  // namespace pfsph_scene

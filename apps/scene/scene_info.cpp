@@ -1,0 +1,60 @@
+#include "scene_info.hpp"
+
+#include <fmt/core.h>
+
+#include <cmath>
+#include <numbers>
+
+namespace pfsph_scene {
+
+std::string describeScene(const SceneDescription& s, BuiltScene& b) {
+  auto& solver = *b.solver;
+  std::string out = fmt::format("scene '{}' ({})\n", s.name, s.file.string());
+  const auto& m = solver.materials()[0];
+  out += fmt::format("  liquid '{}': rho = {} kg/m3, mu = {} Pa s, sigma = {} N/m{}\n", m.name, m.referenceDensity,
+                     m.dynamicViscosity, s.fluids[0].surfaceTension,
+                     s.fluids[0].source.empty() ? "" : " (" + s.fluids[0].source + ")");
+  out += fmt::format("  sound speed c0 = {:.3g} m/s ({}); density by {}\n", m.soundSpeed, b.soundSpeedReason,
+                     solver.settings().densityUpdate == sph::DensityUpdate::Continuity ? "the continuity equation"
+                                                                                        : "summation (seed eq. 4)");
+  out += fmt::format("  resolution dx = {:.4g} m, h = {:.4g} m", s.dx, solver.kernel().smoothingLength());
+  if (solver.settings().pairwise.enabled()) out += fmt::format(", pairwise-force cutoff H = {:.4g} m", solver.settings().pairwise.cutoff());
+  out += "\n";
+  std::size_t wallTotal = 0;
+  out += fmt::format("  fluid particles: {}", solver.fluid().ownedCount());
+  for (std::size_t k = 0; k < b.fluidParticlesPerBody.size(); ++k) out += fmt::format("{}body {} {}", k ? ", " : " (", k, b.fluidParticlesPerBody[k]);
+  out += b.fluidParticlesPerBody.empty() ? "\n" : ")\n";
+  for (const auto& w : b.walls) {
+    out += fmt::format("  wall '{}': {} particles\n", w->name(), w->size());
+    wallTotal += w->size();
+  }
+  for (std::size_t k = 0; k < b.surfaceNames.size(); ++k)
+    out += fmt::format("    surface {} '{}': area {:.4g} m2\n", k, b.surfaceNames[k], b.surfaceAreas[k]);
+  // Memory: per-particle fields and integrator copies (~170 B), plus the Verlet neighbour list: the
+  // lattice points within the list radius (interaction radius + skin), one index each.
+  const double radius = std::max(solver.kernel().supportRadius(), solver.settings().pairwise.cutoff()) *
+                        (1 + solver.settings().neighbourSkinRatio);
+  const double neighbours = 4.0 / 3.0 * std::numbers::pi * std::pow(radius / s.dx, 3);
+  const double bytes = solver.fluid().ownedCount() * (170 + neighbours * sizeof(sph::Index) * (b.walls.empty() ? 1 : 1.5)) +
+                       wallTotal * (140 + 0.5 * neighbours * sizeof(sph::Index));
+  out += fmt::format("  memory estimate: {:.0f} MB\n", bytes / 1e6);
+  solver.evaluate();
+  const auto choice = solver.chooseTimeStep();
+  out += fmt::format("  time step ~ {:.3e} s, set by the {} limit; {} s of simulated time ~ {:.0f} steps\n", choice.dt,
+                     sph::toString(choice.limitedBy), s.endTime, s.endTime / choice.dt);
+  const auto& n = b.numbers;
+  if (n.haveDroplet) {
+    out += fmt::format("  droplet D = {:.4g} m at U = {:.4g} m/s, {:.1f} particles per radius\n", n.diameter, n.speed, n.particlesPerRadius);
+    out += fmt::format("    We = {:.3g}, Re = {:.3g}, Oh = {:.3g}, Bo = {:.3g}, Ca = {:.3g}\n", n.weber, n.reynolds, n.ohnesorge,
+                       n.bond, n.capillary);
+  }
+  for (const auto& w : b.warnings) out += "  warning: " + w + "\n";
+  out += "  not modelled: weak compressibility (c0 far below water's real sound speed, so water-hammer peaks rho c U\n"
+         "    are not reproduced); a static contact angle without hysteresis; no heat transfer, phase change or roughness\n";
+  if (s.fluids[0].surfaceTension > 0)
+    out += "  note: PF-SPH surface tension and contact angles are not yet validated to the seed paper's tolerances\n"
+           "    (Laplace jump 1.17-1.20 x 2 sigma/R at R/dx 10-16; angles biased hydrophobic; README, 'What is modelled')\n";
+  return out;
+}
+
+}  // namespace pfsph_scene

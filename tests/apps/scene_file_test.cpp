@@ -1,0 +1,158 @@
+// Scene files (issue #5): every error class names the file, the line and the key before any work
+// starts, and a valid scene builds the solver and walls it describes.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <numbers>
+
+#include "scene_builder.hpp"
+#include "scene_file.hpp"
+
+using namespace pfsph_scene;
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kMeshes = PFSPH_MESH_DIR;
+
+// A valid droplet-on-plate scene; tests replace one line to break it.
+std::string validScene() {
+  return "name: drop\n"                                                  // 1
+         "fluids:\n"                                                     // 2
+         "  - name: water\n"                                             // 3
+         "    preset: water_20C\n"                                       // 4
+         "bodies:\n"                                                     // 5
+         "  - shape: sphere\n"                                           // 6
+         "    fluid: water\n"                                            // 7
+         "    diameter: 1.0e-3\n"                                        // 8
+         "    centre: [0.0, 0.0, 0.6e-3]\n"                              // 9
+         "walls:\n"                                                      // 10
+         "  - name: plate\n"                                             // 11
+         "    stl: " + kMeshes + "/plate_two_surfaces.stl\n"             // 12
+         "    surfaces:\n"                                               // 13
+         "      coated: {contact_angle: 120}\n"                          // 14
+         "      bare_metal: {contact_angle: 60}\n"                       // 15
+         "resolution:\n"                                                 // 16
+         "  particles_per_radius: 5\n"                                   // 17
+         "gravity: [0.0, 0.0, 0.0]\n"                                    // 18
+         "end_time: 1.0e-3\n"                                            // 19
+         "output:\n"                                                     // 20
+         "  directory: out/drop\n"                                       // 21
+         "  interval: 1.0e-4\n"                                          // 22
+         "domain:\n"                                                     // 23
+         "  lower: [-2.0e-3, -2.0e-3, -1.0e-3]\n"                        // 24
+         "  upper: [2.0e-3, 2.0e-3, 2.0e-3]\n";                          // 25
+}
+
+std::string replaceLine(const std::string& text, int line, const std::string& with) {
+  std::string out;
+  std::istringstream in(text);
+  std::string l;
+  for (int n = 1; std::getline(in, l); ++n) out += (n == line ? with : l) + "\n";
+  return out;
+}
+
+fs::path writeScene(const std::string& name, const std::string& text) {
+  const fs::path dir = fs::temp_directory_path() / "pfsph_scene_test";
+  fs::create_directories(dir);
+  std::ofstream(dir / name) << text;
+  return dir / name;
+}
+
+// The message of the SceneError that loading and building `text` raises ("" if none).
+std::string errorOf(const std::string& name, const std::string& text) {
+  const fs::path file = writeScene(name, text);
+  try {
+    const auto scene = loadScene(file);
+    buildScene(scene);
+  } catch (const SceneError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(SceneFile, ValidSceneBuildsWithAContactAnglePerSurface) {
+  const auto scene = loadScene(writeScene("valid.yaml", validScene()));
+  EXPECT_NEAR(scene.dx, 0.5e-3 / 5, 1e-15);  // particles per radius of the sphere
+  auto built = buildScene(scene);
+  EXPECT_GT(built.solver->fluid().size(), 200);
+  ASSERT_EQ(built.walls.size(), 1u);
+  EXPECT_GT(built.walls[0]->size(), 1000u);
+  EXPECT_EQ(built.surfaceNames, (std::vector<std::string>{"plate/coated", "plate/bare_metal"}));
+  // cos θ = 2 n_s s_ls / (n_l s_ll) − 1 with n_s = n_l: each surface gets its own strength.
+  const auto& table = built.solver->settings().pairwise;
+  const Real sll = table.fluidFluid(0, 0);
+  EXPECT_NEAR(2 * table.fluidWall(0, 0) / sll - 1, std::cos(120 * std::numbers::pi / 180), 1e-12);
+  EXPECT_NEAR(2 * table.fluidWall(0, 1) / sll - 1, std::cos(60 * std::numbers::pi / 180), 1e-12);
+  EXPECT_NEAR(built.solver->materials()[0].referenceDensity, 998.2, 1e-12);
+}
+
+TEST(SceneFile, YamlSyntaxErrorNamesTheLine) {
+  const auto e = errorOf("syntax.yaml", replaceLine(validScene(), 9, "    centre: [0.0, 0.0, 0.6e-3"));
+  EXPECT_NE(e.find("syntax.yaml:"), std::string::npos) << e;
+  EXPECT_NE(e.find("YAML syntax error"), std::string::npos) << e;
+}
+
+TEST(SceneFile, UnknownKeyIsNamedWithItsLine) {
+  const auto e = errorOf("unknown.yaml", replaceLine(validScene(), 8, "    diamter: 1.0e-3"));
+  EXPECT_NE(e.find("unknown.yaml:8: bodies[0].diamter: unknown key"), std::string::npos) << e;
+}
+
+TEST(SceneFile, WrongTypeIsNamed) {
+  const auto e = errorOf("type.yaml", replaceLine(validScene(), 8, "    diameter: large"));
+  EXPECT_NE(e.find("type.yaml:8: bodies[0].diameter: must be a number, got 'large'"), std::string::npos) << e;
+  const auto v = errorOf("vector.yaml", replaceLine(validScene(), 9, "    centre: [0.0, 0.6e-3]"));
+  EXPECT_NE(v.find("vector.yaml:9: bodies[0].centre: must be a list of three numbers"), std::string::npos) << v;
+}
+
+TEST(SceneFile, MissingFileIsNamed) {
+  const auto e = errorOf("missing.yaml", replaceLine(validScene(), 12, "    stl: no_such_part.stl"));
+  EXPECT_NE(e.find("missing.yaml:12: walls[0].stl: file 'no_such_part.stl' not found"), std::string::npos) << e;
+  EXPECT_NE(errorOf("none.yaml", "").find("none.yaml: a scene file is a mapping"), std::string::npos);
+  try {
+    loadScene("/nonexistent/scene.yaml");
+    ADD_FAILURE() << "no error for a missing scene file";
+  } catch (const SceneError& missing) {
+    EXPECT_NE(std::string(missing.what()).find("/nonexistent/scene.yaml: scene file not found"), std::string::npos)
+        << missing.what();
+  }
+}
+
+TEST(SceneFile, ImpossibleValuesAreRejected) {
+  std::string negative = replaceLine(validScene(), 4, "    preset: water_20C\n    viscosity: -1.0e-3");
+  EXPECT_NE(errorOf("viscosity.yaml", negative).find("viscosity.yaml:5: fluids[0].viscosity: must not be negative"),
+            std::string::npos);
+  const auto angle = errorOf("angle.yaml", replaceLine(validScene(), 14, "      coated: {contact_angle: 200}"));
+  EXPECT_NE(angle.find("angle.yaml:14: walls[0].surfaces.coated.contact_angle: a contact angle lies between 0 and 180"),
+            std::string::npos)
+      << angle;
+  const auto time = errorOf("time.yaml", replaceLine(validScene(), 19, "end_time: 0"));
+  EXPECT_NE(time.find("time.yaml:19: end_time: must be greater than zero"), std::string::npos) << time;
+}
+
+TEST(SceneFile, DropletInsideAWallIsRejected) {
+  const auto e = errorOf("inside.yaml", replaceLine(validScene(), 9, "    centre: [0.0, 0.0, -0.4e-3]"));
+  EXPECT_NE(e.find("inside.yaml:6: bodies[0]:"), std::string::npos) << e;
+  EXPECT_NE(e.find("lie inside wall 'plate'"), std::string::npos) << e;
+}
+
+TEST(SceneFile, MissingKeysAndReferencesAreNamed) {
+  const auto e = errorOf("required.yaml", replaceLine(validScene(), 19, ""));
+  EXPECT_NE(e.find("required.yaml:1: end_time: is required"), std::string::npos) << e;
+  const auto fluid = errorOf("fluid.yaml", replaceLine(validScene(), 7, "    fluid: oil"));
+  EXPECT_NE(fluid.find("fluid.yaml:7: bodies[0].fluid: no fluid named 'oil'"), std::string::npos) << fluid;
+  const auto preset = errorOf("preset.yaml", replaceLine(validScene(), 4, "    preset: mercury"));
+  EXPECT_NE(preset.find("preset.yaml:4: fluids[0].preset: unknown preset 'mercury'"), std::string::npos) << preset;
+  const auto surface = errorOf("surface.yaml", replaceLine(validScene(), 14, "      painted: {contact_angle: 120}"));
+  EXPECT_NE(surface.find("walls[0].surfaces.painted: the part has no surface of that name"), std::string::npos) << surface;
+  // With surface tension every surface needs a contact angle.
+  const auto noAngle = errorOf("no_angle.yaml", replaceLine(validScene(), 15, ""));
+  EXPECT_NE(noAngle.find("no_angle.yaml:11: walls[0].contact_angle: surface 'bare_metal' needs a contact angle"),
+            std::string::npos)
+      << noAngle;
+}
+
+}  // namespace
