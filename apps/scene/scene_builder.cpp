@@ -17,18 +17,6 @@ namespace pfsph_scene {
 
 namespace {
 
-wall::TriangleSoup boxSoup(const Vec3& lo, const Vec3& hi) {
-  wall::TriangleSoup soup;
-  soup.surfaceNames = {"box"};
-  auto c = [&](int i) { return Vec3(i & 1 ? hi.x() : lo.x(), i & 2 ? hi.y() : lo.y(), i & 4 ? hi.z() : lo.z()); };
-  const int quads[6][4] = {{4, 5, 7, 6}, {0, 2, 3, 1}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
-  for (const auto& q : quads) {
-    soup.add(c(q[0]), c(q[1]), c(q[2]), 0);
-    soup.add(c(q[0]), c(q[2]), c(q[3]), 0);
-  }
-  return soup;
-}
-
 std::string wallKey(std::size_t k) { return "walls[" + std::to_string(k) + "]"; }
 
 // Points of the global lattice (i + ½) dx inside a body.
@@ -70,7 +58,7 @@ BuiltScene buildScene(const SceneDescription& s) {
     place.rotation = Eigen::AngleAxisd(w.rotationDegrees * std::numbers::pi / 180, w.rotationAxis.normalized()).toRotationMatrix();
     place.translation = w.translate;
     try {
-      const wall::TriangleSoup soup = w.stl.empty() ? boxSoup(w.boxLower, w.boxUpper) : wall::readStl(w.stl);
+      const wall::TriangleSoup soup = w.stl.empty() ? wall::boxSoup(w.boxLower, w.boxUpper) : wall::readStl(w.stl);
       built.meshes.push_back(std::make_unique<wall::WallMesh>(soup, place, w.stl.empty() ? w.name : w.stl.string()));
     } catch (const std::exception& e) {
       fail(w.line, wallKey(k) + (w.stl.empty() ? ".box" : ".stl"), e.what());

@@ -109,6 +109,19 @@ void TriangleSoup::add(const sph::Vec3& a, const sph::Vec3& b, const sph::Vec3& 
   surface.push_back(s);
 }
 
+TriangleSoup boxSoup(const sph::Vec3& lo, const sph::Vec3& hi, const std::string& name) {
+  TriangleSoup soup;
+  soup.surfaceNames = {name};
+  auto corner = [&](int i) { return sph::Vec3(i & 1 ? hi.x() : lo.x(), i & 2 ? hi.y() : lo.y(), i & 4 ? hi.z() : lo.z()); };
+  // Faces as corner quads, counter-clockwise seen from outside; +z first.
+  const int quads[6][4] = {{4, 5, 7, 6}, {0, 2, 3, 1}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+  for (const auto& q : quads) {
+    soup.add(corner(q[0]), corner(q[1]), corner(q[2]), 0);
+    soup.add(corner(q[0]), corner(q[2]), corner(q[3]), 0);
+  }
+  return soup;
+}
+
 TriangleSoup readStl(const std::filesystem::path& file) {
   std::ifstream in(file, std::ios::binary);
   if (!in) throw StlError(where(file) + ": cannot be opened");

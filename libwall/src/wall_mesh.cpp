@@ -6,6 +6,10 @@
 // polygons without saying which, and each triangle's surface id must survive it.
 #include "wall/wall_mesh.hpp"
 
+// GCC's -Wmaybe-uninitialized misfires inside CGAL's Side_of_triangle_mesh (a boost::optional returned
+// empty) in optimised sanitizer builds; the warning is CGAL's, not this file's.
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>

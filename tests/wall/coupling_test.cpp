@@ -16,23 +16,9 @@
 using namespace sph;
 using wall::MeshWallOptions;
 using wall::ParticleWall;
-using wall::TriangleSoup;
 using wall::WallMesh;
 
 namespace {
-
-// The 12 outward triangles of the box [lo, hi].
-TriangleSoup boxSoup(const Vec3& lo, const Vec3& hi) {
-  TriangleSoup soup;
-  soup.surfaceNames = {"box"};
-  auto c = [&](int i) { return Vec3(i & 1 ? hi.x() : lo.x(), i & 2 ? hi.y() : lo.y(), i & 4 ? hi.z() : lo.z()); };
-  const int quads[6][4] = {{4, 5, 7, 6}, {0, 2, 3, 1}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
-  for (const auto& q : quads) {
-    soup.add(c(q[0]), c(q[1]), c(q[2]), 0);
-    soup.add(c(q[0]), c(q[2]), c(q[3]), 0);
-  }
-  return soup;
-}
 
 TEST(MeshWallCoupling, VesselFromAMeshCarriesTheWatersWeight) {
   // A closed box mesh 8 × 8 × 16 dx holding water 10 dx deep (the lid is out of the kernel's reach).
@@ -50,7 +36,7 @@ TEST(MeshWallCoupling, VesselFromAMeshCarriesTheWatersWeight) {
   GlobalId id = 0;
   for (const auto& p : latticePoints(Vec3::Zero(), Vec3(width, width, H), dx, 3))
     solver.fluid().add(p, Vec3::Zero(), mass, 0, id++);
-  const WallMesh vessel(boxSoup(Vec3::Zero(), Vec3(width, width, 16 * dx)), {}, "vessel");
+  const WallMesh vessel(wall::boxSoup(Vec3::Zero(), Vec3(width, width, 16 * dx)), {}, "vessel");
   ParticleWall walls("vessel");
   MeshWallOptions o;
   o.spacing = dx;

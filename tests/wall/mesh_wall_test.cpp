@@ -16,18 +16,6 @@ using namespace wall;
 
 namespace {
 
-TriangleSoup unitBox() {
-  TriangleSoup soup;
-  soup.surfaceNames = {"box"};
-  auto c = [](int i) { return Vec3(i & 1, (i >> 1) & 1, (i >> 2) & 1); };
-  const int quads[6][4] = {{4, 5, 7, 6}, {0, 2, 3, 1}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
-  for (const auto& q : quads) {
-    soup.add(c(q[0]), c(q[1]), c(q[2]), 0);
-    soup.add(c(q[0]), c(q[2]), c(q[3]), 0);
-  }
-  return soup;
-}
-
 Real distanceToUnitBox(const Vec3& p) { return (p - p.cwiseMax(Vec3::Zero()).cwiseMin(Vec3::Ones())).norm(); }
 
 // For the particles `check` selects: not half-way through a thin wall, nor next to one of its edges,
@@ -47,7 +35,7 @@ void expectNormalsTowardsTheSurface(const ParticleWall& w, const WallMesh& mesh,
 }
 
 TEST(MeshWall, ObstacleBoxGivesTheInnerShell) {
-  const WallMesh box(unitBox(), {}, "unit box");
+  const WallMesh box(boxSoup(Vec3::Zero(), Vec3::Ones()), {}, "unit box");
   ParticleWall w;
   MeshWallOptions o;
   o.spacing = 0.1;
@@ -69,7 +57,7 @@ TEST(MeshWall, ObstacleBoxGivesTheInnerShell) {
 }
 
 TEST(MeshWall, VesselBoxGivesTheOuterShellAndTheRegionOfInterestCutsIt) {
-  const WallMesh box(unitBox(), {}, "unit vessel");
+  const WallMesh box(boxSoup(Vec3::Zero(), Vec3::Ones()), {}, "unit vessel");
   MeshWallOptions o;
   o.spacing = 0.1;
   o.layers = 3;

@@ -22,18 +22,11 @@ fs::path scratch(const std::string& name) {
   return dir / name;
 }
 
-// The 12 outward triangles of the box [lo, hi], surface 0 for the top (+z) face and 1 for the rest.
-TriangleSoup boxSoup(const Vec3& lo, const Vec3& hi) {
-  TriangleSoup soup;
+// The box [lo, hi] with two surfaces: 0 for the top (+z) face (boxSoup's first two triangles), 1 for the rest.
+TriangleSoup twoSurfaceBox(const Vec3& lo, const Vec3& hi) {
+  TriangleSoup soup = boxSoup(lo, hi);
   soup.surfaceNames = {"top", "sides"};
-  auto corner = [&](int i) { return Vec3(i & 1 ? hi.x() : lo.x(), i & 2 ? hi.y() : lo.y(), i & 4 ? hi.z() : lo.z()); };
-  // Faces as corner quads, counter-clockwise seen from outside.
-  const int quads[6][4] = {{4, 5, 7, 6}, {0, 2, 3, 1}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
-  for (int f = 0; f < 6; ++f) {
-    const auto& q = quads[f];
-    soup.add(corner(q[0]), corner(q[1]), corner(q[2]), f == 0 ? 0 : 1);
-    soup.add(corner(q[0]), corner(q[2]), corner(q[3]), f == 0 ? 0 : 1);
-  }
+  for (std::size_t t = 2; t < soup.size(); ++t) soup.surface[t] = 1;
   return soup;
 }
 
@@ -49,7 +42,7 @@ std::string errorOf(const std::function<void()>& f) {
 }
 
 TEST(StlFile, BinaryAndAsciiRoundTrip) {
-  const TriangleSoup box = boxSoup(Vec3(0, 0, 0), Vec3(1, 0.5, 0.25));  // exact in float
+  const TriangleSoup box = twoSurfaceBox(Vec3(0, 0, 0), Vec3(1, 0.5, 0.25));  // exact in float
   const fs::path bin = scratch("box_binary.stl"), ascii = scratch("box_ascii.stl");
   writeBinaryStl(bin, box);
   writeAsciiStl(ascii, box);
@@ -69,7 +62,7 @@ TEST(StlFile, BinaryAndAsciiRoundTrip) {
 
 TEST(StlFile, AsciiSurfaceIdsCarryIntoTheMesh) {
   const fs::path file = scratch("box_two_surfaces.stl");
-  writeAsciiStl(file, boxSoup(Vec3(0, 0, 0), Vec3(2, 1, 1)));
+  writeAsciiStl(file, twoSurfaceBox(Vec3(0, 0, 0), Vec3(2, 1, 1)));
   const WallMesh mesh = WallMesh::fromFile(file);
   ASSERT_TRUE(mesh.isClosed());
   EXPECT_EQ(mesh.surfaceNames(), (std::vector<std::string>{"top", "sides"}));
@@ -83,7 +76,7 @@ TEST(StlFile, AsciiSurfaceIdsCarryIntoTheMesh) {
 }
 
 TEST(WallMesh, RepairsFlippedDuplicatedAndDegenerateTriangles) {
-  TriangleSoup soup = boxSoup(Vec3(0, 0, 0), Vec3(1, 1, 1));
+  TriangleSoup soup = twoSurfaceBox(Vec3(0, 0, 0), Vec3(1, 1, 1));
   std::swap(soup.vertices[1], soup.vertices[2]);                              // flip triangle 0
   soup.add(soup.vertices[9], soup.vertices[10], soup.vertices[11], 1);         // duplicate triangle 3
   soup.add(Vec3(0, 0, 0), Vec3(0.5, 0, 0), Vec3(1, 0, 0), 1);                 // zero area (collinear)
@@ -100,7 +93,7 @@ TEST(WallMesh, RepairsFlippedDuplicatedAndDegenerateTriangles) {
 }
 
 TEST(WallMesh, InsideOutBoxIsTurnedOutward) {
-  TriangleSoup soup = boxSoup(Vec3(0, 0, 0), Vec3(1, 2, 3));
+  TriangleSoup soup = twoSurfaceBox(Vec3(0, 0, 0), Vec3(1, 2, 3));
   for (auto& t : soup.triangles) std::swap(t[1], t[2]);
   const WallMesh mesh(soup, {}, "inverted box");
   EXPECT_NEAR(mesh.volume(), 6.0, 1e-12);
@@ -114,7 +107,7 @@ TEST(WallMesh, ScaleAndPlacementAreApplied) {
   place.scale = 1e-3;
   place.rotation = Eigen::AngleAxisd(std::numbers::pi / 2, Vec3::UnitZ()).toRotationMatrix();
   place.translation = Vec3(1, 2, 3);
-  const WallMesh mesh(boxSoup(Vec3(0, 0, 0), Vec3(10, 20, 30)), place, "mm box");
+  const WallMesh mesh(twoSurfaceBox(Vec3(0, 0, 0), Vec3(10, 20, 30)), place, "mm box");
   EXPECT_NEAR(mesh.volume(), 6e-6, 1e-15);
   const auto b = mesh.bounds();
   EXPECT_NEAR(b.min().x(), 1 - 0.020, 1e-12);
@@ -123,7 +116,7 @@ TEST(WallMesh, ScaleAndPlacementAreApplied) {
   EXPECT_NEAR(b.max().z(), 3.030, 1e-12);
   Placement mirror;
   mirror.rotation = Eigen::Vector3d(1, 1, -1).asDiagonal();
-  EXPECT_THROW(WallMesh(boxSoup(Vec3(0, 0, 0), Vec3(1, 1, 1)), mirror, "mirrored"), MeshError);
+  EXPECT_THROW(WallMesh(twoSurfaceBox(Vec3(0, 0, 0), Vec3(1, 1, 1)), mirror, "mirrored"), MeshError);
 }
 
 TEST(StlFile, MalformedFilesGiveErrorsNamingFileAndFault) {
@@ -134,7 +127,7 @@ TEST(StlFile, MalformedFilesGiveErrorsNamingFileAndFault) {
 
   // Binary whose header promises more triangles than the file holds.
   const fs::path whole = scratch("whole.stl"), truncated = scratch("truncated.stl");
-  writeBinaryStl(whole, boxSoup(Vec3(0, 0, 0), Vec3(1, 1, 1)));
+  writeBinaryStl(whole, twoSurfaceBox(Vec3(0, 0, 0), Vec3(1, 1, 1)));
   fs::copy_file(whole, truncated, fs::copy_options::overwrite_existing);
   fs::resize_file(truncated, fs::file_size(whole) - 30);
   const std::string cut = errorOf([&] { readStl(truncated); });
@@ -171,8 +164,8 @@ TEST(WallMesh, IrreparableMeshesAreRejectedWithTheFault) {
   EXPECT_NE(nonManifold.find("'fin.stl': non-manifold"), std::string::npos) << nonManifold;
 
   // Two boxes that overlap: self-intersecting.
-  TriangleSoup two = boxSoup(Vec3(0, 0, 0), Vec3(1, 1, 1));
-  const TriangleSoup other = boxSoup(Vec3(0.5, 0.5, 0.5), Vec3(1.5, 1.5, 1.5));
+  TriangleSoup two = twoSurfaceBox(Vec3(0, 0, 0), Vec3(1, 1, 1));
+  const TriangleSoup other = twoSurfaceBox(Vec3(0.5, 0.5, 0.5), Vec3(1.5, 1.5, 1.5));
   for (std::size_t t = 0; t < other.size(); ++t)
     two.add(other.vertices[other.triangles[t][0]], other.vertices[other.triangles[t][1]],
             other.vertices[other.triangles[t][2]], 1);

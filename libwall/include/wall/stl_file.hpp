@@ -32,6 +32,10 @@ struct TriangleSoup {
   void add(const sph::Vec3& a, const sph::Vec3& b, const sph::Vec3& c, int s);
 };
 
+//! The closed box [lower, upper] as 12 outward triangles of one surface `name`; the first two are the
+//! top (+z) face. Box walls in scenes and tests are built from it, through the same path as an STL.
+TriangleSoup boxSoup(const sph::Vec3& lower, const sph::Vec3& upper, const std::string& name = "box");
+
 //! Reads a binary or ASCII STL. Binary is recognised by its size (84 + 50 × count bytes), so a
 //! binary header that happens to start with "solid" is still read as binary.
 TriangleSoup readStl(const std::filesystem::path& file);
