@@ -10,10 +10,17 @@ target_link_libraries(pfsph_io PUBLIC pfsph::sph PRIVATE hdf5::hdf5)
 pfsph_project_options(pfsph_io)
 
 # Scene files (YAML): reading, checking, building the solver and its walls, the info report.
-add_library(pfsph_scene scene/scene_file.cpp scene/scene_builder.cpp scene/scene_info.cpp)
+add_library(pfsph_scene scene/scene_file.cpp scene/scene_builder.cpp scene/scene_info.cpp scene/run_series.cpp)
 target_include_directories(pfsph_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/scene)
 target_link_libraries(pfsph_scene PUBLIC pfsph::sph pfsph::wall fmt::fmt PRIVATE yaml-cpp)
 pfsph_project_options(pfsph_scene)
+# Provenance: the git commit the program was built from goes into every time series.
+execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                OUTPUT_VARIABLE PFSPH_GIT_HASH OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT PFSPH_GIT_HASH)
+  set(PFSPH_GIT_HASH "unknown")
+endif()
+set_source_files_properties(scene/run_series.cpp PROPERTIES COMPILE_DEFINITIONS PFSPH_VERSION="${PROJECT_VERSION}-${PFSPH_GIT_HASH}")
 
 add_executable(pfsph pfsph/main.cpp pfsph/dam_break_scene.cpp pfsph/run_loop.cpp)
 target_link_libraries(pfsph PRIVATE pfsph::sph pfsph::wall pfsph_io pfsph_scene CLI11::CLI11 fmt::fmt)

@@ -13,6 +13,7 @@
 #include "dam_break_scene.hpp"
 #include "scene_builder.hpp"
 #include "scene_file.hpp"
+#include "run_series.hpp"
 #include "scene_info.hpp"
 #include "pfsph_io/snapshot_writer.hpp"
 #include "run_loop.hpp"
@@ -75,6 +76,10 @@ int main(int argc, char** argv) {
       if (run->count("--snapshot-interval") == 0) options.snapshotInterval = description.outputInterval;
       const std::string directory = run->count("--output") ? output : description.outputDirectory.string();
       pfsph_io::SnapshotWriter writer(directory, description.name);
+      std::string commandLine;
+      for (int k = 0; k < argc; ++k) commandLine += std::string(k ? " " : "") + argv[k];
+      pfsph_scene::RunSeries series(directory, description, built, commandLine);
+      options.afterSnapshot = [&](double dt, long long steps) { series.sample(dt, steps); };
       auto& solver = *built.solver;
       std::size_t wallParticles = 0;
       for (const auto& w : built.walls) wallParticles += w->size();
@@ -85,8 +90,8 @@ int main(int argc, char** argv) {
       const auto summary = pfsph_app::runToEnd(solver, writer, options);
       fmt::print("pfsph: {} steps in {:.1f} s ({:.3g} fluid particle-steps/s), {} snapshots, {} particles left the domain\n",
                  summary.steps, summary.wallSeconds, summary.particleStepsPerSecond, summary.snapshots, solver.removedParticles());
-      fmt::print("pfsph: output in {} (open {} in ParaView)\n", std::filesystem::absolute(directory).string(),
-                 std::filesystem::absolute(writer.xdmfPath()).string());
+      fmt::print("pfsph: output in {} (open {} in ParaView; time series {})\n", std::filesystem::absolute(directory).string(),
+                 std::filesystem::absolute(writer.xdmfPath()).string(), std::filesystem::absolute(series.path()).string());
     } catch (const std::exception& e) {
       std::cerr << "pfsph: error: " << e.what() << "\n";
       return 1;

@@ -21,9 +21,11 @@ RunSummary runToEnd(sph::Solver& solver, pfsph_io::SnapshotWriter& writer, const
   double nextSnapshot = solver.time();
   const long long fluidCount = solver.fluid().ownedCount();
 
+  double lastDt = 0;
   auto snapshot = [&] {
     solver.updateOutputFields();
     writer.write(solver);
+    if (options.afterSnapshot) options.afterSnapshot(lastDt, summary.steps);
     nextSnapshot += options.snapshotInterval;
   };
   snapshot();
@@ -35,6 +37,7 @@ RunSummary runToEnd(sph::Solver& solver, pfsph_io::SnapshotWriter& writer, const
     // The solver's stability guard throws sph::UnstableRunError (step, particle, cause); the
     // snapshots written so far stay on disk and the XDMF index stays valid.
     solver.step(dt);
+    lastDt = dt;
     ++summary.steps;
     if (solver.time() >= nextSnapshot - 1e-12) snapshot();
     const auto now = clock::now();

@@ -12,6 +12,8 @@ struct RunOptions {
   double endTime = 0.4;
   double snapshotInterval = 0.05;
   bool quiet = false;
+  //! Called after each snapshot with the last Δt and the steps so far (e.g. a CSV time series row).
+  std::function<void(double lastTimeStep, long long steps)> afterSnapshot;
 };
 
 struct RunSummary {

@@ -2,12 +2,15 @@
 // starts, and a valid scene builds the solver and walls it describes.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <sstream>
 #include <filesystem>
 #include <fstream>
 #include <functional>
 #include <numbers>
 
+#include "run_series.hpp"
 #include "scene_builder.hpp"
 #include "scene_file.hpp"
 
@@ -155,4 +158,53 @@ TEST(SceneFile, MissingKeysAndReferencesAreNamed) {
       << noAngle;
 }
 
+TEST(RunSeries, WettedAreaForceAndProvenance) {
+  // A 1 × 1 mm film 0.3 mm thick resting on the flat plate (top face z = 0) at dx = 0.1 mm: its first
+  // layer (z = dx/2) wets exactly 10 × 10 particles, 1 mm², contact radius √(1 mm²/π).
+  const std::string text = "name: film\n"
+                           "fluids:\n  - name: water\n    density: 1000\n    viscosity: 1.0e-3\n"
+                           "bodies:\n  - shape: box\n    fluid: water\n    lower: [0, 0, 0]\n    upper: [1.0e-3, 1.0e-3, 0.3e-3]\n"
+                           "walls:\n  - name: plate\n    stl: " + kMeshes + "/flat_plate.stl\n"
+                           "resolution:\n  dx: 1.0e-4\n"
+                           "end_time: 1.0e-4\n"
+                           "output:\n  directory: out\n  interval: 1.0e-4\n"
+                           "domain:\n  lower: [-1.0e-3, -1.0e-3, -1.0e-3]\n  upper: [2.0e-3, 2.0e-3, 1.0e-3]\n";
+  const auto scene = loadScene(writeScene("film.yaml", text));
+  auto built = buildScene(scene);
+  const fs::path dir = fs::temp_directory_path() / "pfsph_series_test";
+  RunSeries series(dir, scene, built, "pfsph run film.yaml");
+  built.solver->evaluate();  // the forces of the start-up evaluation reach the wall
+  built.solver->updateOutputFields();
+  series.sample(0, 0);
+  std::ifstream in(series.path());
+  std::string provenance, sceneLine, command, header, row;
+  std::getline(in, provenance);
+  std::getline(in, sceneLine);
+  std::getline(in, command);
+  std::getline(in, header);
+  std::getline(in, row);
+  EXPECT_EQ(provenance.rfind("# pfsph ", 0), 0u);
+  EXPECT_NE(sceneLine.find("film.yaml (FNV-1a " + fileHash(scene.file) + ")"), std::string::npos) << sceneLine;
+  EXPECT_EQ(command, "# command pfsph run film.yaml");
+  auto split = [](const std::string& line) {
+    std::vector<std::string> cells;
+    std::stringstream ss(line);
+    for (std::string c; std::getline(ss, c, ',');) cells.push_back(c);
+    return cells;
+  };
+  const auto names = split(header), values = split(row);
+  ASSERT_EQ(names.size(), values.size());
+  auto column = [&](const std::string& name) {
+    const auto it = std::find(names.begin(), names.end(), name);
+    EXPECT_NE(it, names.end()) << name;
+    return std::stod(values[static_cast<std::size_t>(it - names.begin())]);
+  };
+  EXPECT_EQ(column("fluid_particles"), 300);
+  EXPECT_NEAR(column("plate/flat_plate:wetted_area_m2"), 1e-6, 1e-12);
+  EXPECT_NEAR(column("plate/flat_plate:contact_radius_m"), std::sqrt(1e-6 / std::numbers::pi), 1e-12);
+  // The film presses on the plate: the force on it points down (gravity is on by default).
+  EXPECT_LT(column("plate/flat_plate:force_z_N"), 0);
+}
+
 }  // namespace
+

@@ -1,0 +1,76 @@
+#include "run_series.hpp"
+
+#include <fmt/core.h>
+
+#include <cmath>
+#include <cstdint>
+#include <numbers>
+#include <stdexcept>
+
+#include "sph/diagnostics.hpp"
+
+#ifndef PFSPH_VERSION
+#define PFSPH_VERSION "unknown"
+#endif
+
+namespace pfsph_scene {
+
+std::string fileHash(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::uint64_t h = 1469598103934665603ull;
+  char c;
+  while (in.get(c)) {
+    h ^= static_cast<unsigned char>(c);
+    h *= 1099511628211ull;
+  }
+  return fmt::format("{:016x}", h);
+}
+
+RunSeries::RunSeries(const std::filesystem::path& directory, const SceneDescription& scene, const BuiltScene& built,
+                     const std::string& commandLine)
+    : scene_(scene), built_(built), path_(directory / (scene.name + "_series.csv")) {
+  std::filesystem::create_directories(directory);
+  out_.open(path_);
+  if (!out_) throw std::runtime_error("cannot write the time series '" + path_.string() + "'");
+  out_ << "# pfsph " << PFSPH_VERSION << "\n# scene " << scene.file.string() << " (FNV-1a " << fileHash(scene.file) << ")\n"
+       << "# command " << commandLine << "\n";
+  out_ << "time_s,dt_s,steps,kinetic_energy_J,max_speed_m_s,fluid_particles,removed_particles";
+  for (const auto& s : built.surfaceNames)
+    out_ << fmt::format(",{0}:force_x_N,{0}:force_y_N,{0}:force_z_N,{0}:mean_normal_stress_Pa,{0}:wetted_area_m2,"
+                        "{0}:contact_radius_m,{0}:spreading_ratio",
+                        s);
+  out_ << "\n";
+}
+
+void RunSeries::sample(Real dt, long long steps) {
+  const auto& solver = *built_.solver;
+  const auto& f = solver.fluid();
+  const Real dx = scene_.dx;
+  out_ << fmt::format("{:.9g},{:.9g},{},{:.9g},{:.9g},{},{}", solver.time(), dt, steps, sph::kineticEnergy(f), sph::maxSpeed(f),
+                      f.ownedCount(), solver.removedParticles());
+  // Wetted area: fluid particles within one dx of the surface (the first fluid layer sits dx/2 off
+  // it), dx² each; contact radius from that area as a disc, r_c = √(A/π).
+  const Real D0 = built_.numbers.haveDroplet ? built_.numbers.diameter : 0;
+  int surface = 0;
+  for (std::size_t k = 0; k < built_.walls.size(); ++k) {
+    const auto& mesh = *built_.meshes[k];
+    const auto& wall = *built_.walls[k];
+    std::vector<std::size_t> wetted(mesh.surfaceNames().size(), 0);
+    for (sph::Index i = 0; i < f.ownedCount(); ++i) {
+      const auto near = mesh.nearest(f.position[i]);
+      if (near.distance < dx) ++wetted[static_cast<std::size_t>(near.surface)];
+    }
+    for (std::size_t m = 0; m < wetted.size(); ++m, ++surface) {
+      const Vec3 F = wall.totalFluidForce(surface);
+      const Real area = wetted[m] * dx * dx, radius = std::sqrt(area / std::numbers::pi);
+      out_ << fmt::format(",{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g}", F.x(), F.y(), F.z(),
+                          wall.meanNormalStress(surface, built_.surfaceAreas[static_cast<std::size_t>(surface)]), area, radius,
+                          D0 > 0 ? 2 * radius / D0 : 0.0);
+    }
+  }
+  out_ << "\n";
+  out_.flush();
+  if (!out_) throw std::runtime_error("writing the time series '" + path_.string() + "' failed (disk full?)");
+}
+
+}  // namespace pfsph_scene

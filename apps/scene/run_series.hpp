@@ -1,0 +1,34 @@
+#pragma once
+//! The CSV time series of a scene run (one row per snapshot): what an engineer plots first. Columns:
+//! time, Δt, steps, kinetic energy, max speed, fluid particles, particles removed from the domain, then
+//! per wall surface: force on it (x, y, z), mean normal stress, wetted area and contact radius, and
+//! the spreading ratio D/D0 = 2 r_c / D0 of the first droplet on it. Provenance (pfsph version, scene
+//! hash, command line) heads the file as `#` comment lines.
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "scene_builder.hpp"
+
+namespace pfsph_scene {
+
+class RunSeries {
+ public:
+  //! Opens DIR/NAME_series.csv; throws std::runtime_error naming the file if it cannot be written.
+  RunSeries(const std::filesystem::path& directory, const SceneDescription& scene, const BuiltScene& built,
+            const std::string& commandLine);
+  //! One row at the solver's current state (fields must be current: call after updateOutputFields).
+  void sample(Real lastTimeStep, long long steps);
+  const std::filesystem::path& path() const { return path_; }
+
+ private:
+  const SceneDescription& scene_;
+  const BuiltScene& built_;
+  std::filesystem::path path_;
+  std::ofstream out_;
+};
+
+//! FNV-1a 64-bit hash of a file's bytes, as 16 hex digits: which scene produced an output.
+std::string fileHash(const std::filesystem::path& file);
+
+}  // namespace pfsph_scene
