@@ -12,13 +12,7 @@ using testsupport::LatticeFluid;
 
 namespace {
 
-Material water() {
-  Material m;
-  m.referenceDensity = 1000;
-  m.soundSpeed = 20;
-  m.bordersVacuum = false;
-  return m;
-}
+Material water() { return testsupport::enclosedWater(); }
 
 LatticeFluid periodicLattice(int dim, Real dx) {
   Domain domain;

@@ -13,14 +13,7 @@ using testsupport::LatticeFluid;
 
 namespace {
 
-Material water() {
-  Material m;
-  m.referenceDensity = 1000;
-  m.dynamicViscosity = 1e-3;
-  m.soundSpeed = 20;
-  m.bordersVacuum = false;
-  return m;
-}
+Material water() { return testsupport::enclosedWater(); }
 
 TEST(DensitySummation, PeriodicLatticeGivesReferenceTimesLatticeSum) {
   for (const int dim : {2, 3}) {

@@ -5,11 +5,22 @@
 
 #include "sph/fluid_equations.hpp"
 #include "sph/lattice.hpp"
+#include "sph/material.hpp"
 #include "sph/solver.hpp"
 
 namespace testsupport {
 
 using namespace sph;
+
+//! Water (ρ0 = 1000, μ = 1e-3, c0 = 20) filling its kernels on all sides (no free-surface treatment).
+inline Material enclosedWater() {
+  Material m;
+  m.referenceDensity = 1000;
+  m.dynamicViscosity = 1e-3;
+  m.soundSpeed = 20;
+  m.bordersVacuum = false;
+  return m;
+}
 
 struct LatticeFluid {
   LatticeFluid(int dim, Real dx, const Vec3& lower, const Vec3& upper, const Domain& dom, const Material& water,
