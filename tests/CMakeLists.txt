@@ -30,6 +30,7 @@ pfsph_add_test(NAME sph_unit_tests LABEL unit SOURCES
   sph/droplet_shape_test.cpp
   sph/multiphase_density_test.cpp
   sph/continuity_density_test.cpp
+  sph/checkpoint_test.cpp
 )
 pfsph_add_test(NAME wall_unit_tests LABEL unit SOURCES
   wall/primitives_test.cpp

@@ -279,6 +279,53 @@ void Solver::checkStability() const {
   }
 }
 
+SolverCheckpoint Solver::checkpoint() {
+  if (!evaluated_) evaluate();  // the stored acceleration must be the one the next step predicts with
+  SolverCheckpoint c;
+  c.time = time_;
+  c.steps = steps_;
+  c.lastReorderStep = lastReorderStep_;
+  c.removed = removed_;
+  const auto n = static_cast<std::size_t>(fluid_.ownedCount());
+  auto owned = [n](const auto& field) { return std::vector(field.begin(), field.begin() + static_cast<std::ptrdiff_t>(n)); };
+  c.position = owned(fluid_.position);
+  c.velocity = owned(fluid_.velocity);
+  c.acceleration = owned(fluid_.acceleration);
+  c.density = owned(fluid_.density);
+  c.densityRate = owned(fluid_.densityRate);
+  c.mass = owned(fluid_.mass);
+  c.phase = owned(fluid_.phase);
+  c.id = owned(fluid_.id);
+  dropMirrorHalo();
+  positionsAtBuild_.clear();
+  return c;
+}
+
+void Solver::restore(const SolverCheckpoint& c) {
+  const std::size_t n = c.position.size();
+  for (const std::size_t size : {c.velocity.size(), c.acceleration.size(), c.density.size(), c.densityRate.size(),
+                                 c.mass.size(), c.phase.size(), c.id.size()})
+    if (size != n) throw std::invalid_argument("checkpoint: per-particle arrays differ in length");
+  for (std::size_t i = 0; i < n; ++i)
+    if (c.phase[i] < 0 || c.phase[i] >= materials_.size())
+      throw std::invalid_argument("checkpoint: particle " + std::to_string(c.id[i]) + " has phase " +
+                                  std::to_string(c.phase[i]) + ", the run has " + std::to_string(materials_.size()));
+  dropMirrorHalo();
+  fluid_ = FluidParticles();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Index k = fluid_.add(c.position[i], c.velocity[i], c.mass[i], c.phase[i], c.id[i]);
+    fluid_.acceleration[k] = c.acceleration[i];
+    fluid_.density[k] = c.density[i];
+    fluid_.densityRate[k] = c.densityRate[i];
+  }
+  time_ = c.time;
+  steps_ = c.steps;
+  lastReorderStep_ = c.lastReorderStep;
+  removed_ = c.removed;
+  positionsAtBuild_.clear();
+  evaluated_ = true;
+}
+
 // The density rides the same predictor–corrector as the velocity: ρ* = ρ⁰ + Δt/2 ρ̇(previous), then
 // ρ¹ = ρ⁰ + Δt ρ̇½. Pressure is recomputed from it at the next evaluation.
 void Solver::predictDensity(Real dt) {

@@ -70,6 +70,21 @@ struct SolverSettings {
   Real densityDiffusion = 0.1;  //!< δ of the continuity equation's density diffusion
 };
 
+//! Everything a restart needs to continue a run bit for bit (docs/ARCHITECTURE.md, "A restart must
+//! store"): the owned fluid particles in their current order, the half-step acceleration and density
+//! rate the next predictor uses, and the clock. Walls with a prescribed motion need nothing more: they
+//! take their place from the time.
+struct SolverCheckpoint {
+  Real time = 0;
+  long long steps = 0;
+  long long lastReorderStep = -1;
+  long long removed = 0;
+  std::vector<Vec3> position, velocity, acceleration;
+  std::vector<Real> density, densityRate, mass;
+  std::vector<int> phase;
+  std::vector<GlobalId> id;
+};
+
 class Solver {
  public:
   Solver(const SolverSettings& settings, MaterialTable materials, Domain domain);
@@ -118,6 +133,13 @@ class Solver {
   long long stepCount() const { return steps_; }
   //! How many times the neighbour lists were built (they are reused while particles move < skin/2).
   long long neighbourBuilds() const { return neighbourBuilds_; }
+  //! The state a restart needs. Taking it also makes the next evaluation rebuild the neighbour lists,
+  //! as a restarted run must: both then sum their pairs in the same order, so the run continues
+  //! bit-identically whether or not it was restarted here.
+  SolverCheckpoint checkpoint();
+  //! Replaces the fluid particles and the clock with a checkpoint's (walls must be added already and
+  //! be the scene's own). The next step uses the stored accelerations; no start-up evaluation.
+  void restore(const SolverCheckpoint& state);
   //! Sets the clock (restart, or a scene that starts at t0).
   void setTime(Real t, long long steps) {
     time_ = t;
