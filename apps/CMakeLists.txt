@@ -4,7 +4,7 @@ find_package(fmt REQUIRED)
 find_package(yaml-cpp REQUIRED)
 
 # Output library: HDF5 snapshots with an XDMF index (files stay out of libsph).
-add_library(pfsph_io io/src/snapshot_writer.cpp)
+add_library(pfsph_io io/src/snapshot_writer.cpp io/src/checkpoint_file.cpp)
 target_include_directories(pfsph_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/io/include)
 target_link_libraries(pfsph_io PUBLIC pfsph::sph PRIVATE hdf5::hdf5)
 pfsph_project_options(pfsph_io)
@@ -22,7 +22,13 @@ if(NOT PFSPH_GIT_HASH)
 endif()
 set_source_files_properties(scene/run_series.cpp PROPERTIES COMPILE_DEFINITIONS PFSPH_VERSION="${PROJECT_VERSION}-${PFSPH_GIT_HASH}")
 
-add_executable(pfsph pfsph/main.cpp pfsph/dam_break_scene.cpp pfsph/run_loop.cpp)
-target_link_libraries(pfsph PRIVATE pfsph::sph pfsph::wall pfsph_io pfsph_scene CLI11::CLI11 fmt::fmt)
+# The run loop (progress, snapshots, checkpoints, signals), shared by the program and its tests.
+add_library(pfsph_run pfsph/run_loop.cpp)
+target_include_directories(pfsph_run PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/pfsph)
+target_link_libraries(pfsph_run PUBLIC pfsph::sph pfsph_io PRIVATE fmt::fmt)
+pfsph_project_options(pfsph_run)
+
+add_executable(pfsph pfsph/main.cpp pfsph/dam_break_scene.cpp)
+target_link_libraries(pfsph PRIVATE pfsph::sph pfsph::wall pfsph_io pfsph_scene pfsph_run CLI11::CLI11 fmt::fmt)
 pfsph_project_options(pfsph)
 install(TARGETS pfsph RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

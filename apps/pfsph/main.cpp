@@ -15,6 +15,7 @@
 #include "scene_file.hpp"
 #include "run_series.hpp"
 #include "scene_info.hpp"
+#include "pfsph_io/checkpoint_file.hpp"
 #include "pfsph_io/snapshot_writer.hpp"
 #include "run_loop.hpp"
 
@@ -48,6 +49,14 @@ int main(int argc, char** argv) {
   pfsph_app::RunOptions options;
   std::string output = "out/dam_break", sceneFile;
   run->add_option("scene", sceneFile, "scene file (YAML, docs/scenes.md); without it the default dam break runs");
+  std::string checkpointFile, restartFile;
+  run->add_option("--checkpoint", checkpointFile, "checkpoint file (default: OUTPUT/NAME_checkpoint.h5)");
+  run->add_option("--checkpoint-interval", options.checkpointInterval, "simulated time between checkpoints [s] (default: end time / 10)")
+      ->check(positive);
+  run->add_option("--checkpoint-minutes", options.checkpointWallSeconds, "wall-clock minutes between checkpoints")
+      ->default_val(10)
+      ->check(positive);
+  run->add_option("--restart", restartFile, "continue from this checkpoint (the same scene file)");
   auto* info = app.add_subcommand("info", "describe a scene file without running it");
   std::string infoFile;
   info->add_option("scene", infoFile, "scene file (YAML)")->required();
@@ -75,10 +84,26 @@ int main(int argc, char** argv) {
       if (run->count("--end-time") == 0) options.endTime = description.endTime;
       if (run->count("--snapshot-interval") == 0) options.snapshotInterval = description.outputInterval;
       const std::string directory = run->count("--output") ? output : description.outputDirectory.string();
-      pfsph_io::SnapshotWriter writer(directory, description.name);
+      options.checkpointWallSeconds *= 60;
+      if (run->count("--checkpoint-interval") == 0) options.checkpointInterval = options.endTime / 10;
+      options.checkpointFile = checkpointFile.empty() ? std::filesystem::path(directory) / (description.name + "_checkpoint.h5")
+                                                      : std::filesystem::path(checkpointFile);
+      // A restart writes its snapshots and series under a new name: nothing of the first run is overwritten.
+      std::string stem = description.name;
+      if (!restartFile.empty()) {
+        std::string provenance;
+        built.solver->restore(pfsph_io::readCheckpoint(restartFile, &provenance));
+        stem += fmt::format("_from_step_{}", built.solver->stepCount());
+        fmt::print("pfsph: restarting from {} at t = {} s, step {} ({})\n", restartFile, built.solver->time(),
+                   built.solver->stepCount(), provenance);
+      }
+      pfsph_io::SnapshotWriter writer(directory, stem);
       std::string commandLine;
       for (int k = 0; k < argc; ++k) commandLine += std::string(k ? " " : "") + argv[k];
-      pfsph_scene::RunSeries series(directory, description, built, commandLine);
+      pfsph_scene::RunSeries series(directory, description, built, commandLine, stem);
+      options.provenance = fmt::format("pfsph scene {} (FNV-1a {}); command {}", description.file.string(),
+                                       pfsph_scene::fileHash(description.file), commandLine);
+      pfsph_app::stopOnSignals();
       options.afterSnapshot = [&](double dt, long long steps) { series.sample(dt, steps); };
       auto& solver = *built.solver;
       std::size_t wallParticles = 0;
@@ -88,8 +113,14 @@ int main(int argc, char** argv) {
                  description.name, solver.fluid().size(), wallParticles, description.dx, choice.dt,
                  sph::toString(choice.limitedBy), options.endTime);
       const auto summary = pfsph_app::runToEnd(solver, writer, options);
-      fmt::print("pfsph: {} steps in {:.1f} s ({:.3g} fluid particle-steps/s), {} snapshots, {} particles left the domain\n",
-                 summary.steps, summary.wallSeconds, summary.particleStepsPerSecond, summary.snapshots, solver.removedParticles());
+      fmt::print("pfsph: {} steps in {:.1f} s ({:.3g} fluid particle-steps/s), {} snapshots, {} checkpoints, {} particles left the domain\n",
+                 summary.steps, summary.wallSeconds, summary.particleStepsPerSecond, summary.snapshots, summary.checkpoints,
+                 solver.removedParticles());
+      if (summary.interrupted) {
+        fmt::print("pfsph: stopped by a signal at t = {} s; continue with: pfsph run {} --restart {}\n", solver.time(), sceneFile,
+                   options.checkpointFile.string());
+        return 130;
+      }
       fmt::print("pfsph: output in {} (open {} in ParaView; time series {})\n", std::filesystem::absolute(directory).string(),
                  std::filesystem::absolute(writer.xdmfPath()).string(), std::filesystem::absolute(series.path()).string());
     } catch (const std::exception& e) {

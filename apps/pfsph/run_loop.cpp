@@ -5,12 +5,24 @@
 
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <stdexcept>
 
+#include "pfsph_io/checkpoint_file.hpp"
 #include "sph/diagnostics.hpp"
 
 namespace pfsph_app {
+
+namespace {
+volatile std::sig_atomic_t stopRequested = 0;
+void requestStop(int) { stopRequested = 1; }
+}  // namespace
+
+void stopOnSignals() {
+  std::signal(SIGINT, requestStop);
+  std::signal(SIGTERM, requestStop);
+}
 
 RunSummary runToEnd(sph::Solver& solver, pfsph_io::SnapshotWriter& writer, const RunOptions& options) {
   using clock = std::chrono::steady_clock;
@@ -28,8 +40,23 @@ RunSummary runToEnd(sph::Solver& solver, pfsph_io::SnapshotWriter& writer, const
     if (options.afterSnapshot) options.afterSnapshot(lastDt, summary.steps);
     nextSnapshot += options.snapshotInterval;
   };
+  const bool checkpointing = !options.checkpointFile.empty();
+  double nextCheckpoint = solver.time() + options.checkpointInterval;
+  auto lastCheckpoint = start;
+  auto checkpoint = [&] {
+    pfsph_io::writeCheckpoint(options.checkpointFile, solver.checkpoint(), options.provenance);
+    ++summary.checkpoints;
+    lastCheckpoint = clock::now();
+    nextCheckpoint += options.checkpointInterval;
+  };
   snapshot();
   while (solver.time() < options.endTime - 1e-12) {
+    if (stopRequested) {
+      stopRequested = 0;  // consumed: the caller decides what comes next
+      if (checkpointing) checkpoint();
+      summary.interrupted = true;
+      break;
+    }
     // Land exactly on snapshot times and on the end time.
     const double target = std::min(nextSnapshot, options.endTime);
     double dt = solver.chooseTimeStep().dt;
@@ -40,6 +67,10 @@ RunSummary runToEnd(sph::Solver& solver, pfsph_io::SnapshotWriter& writer, const
     lastDt = dt;
     ++summary.steps;
     if (solver.time() >= nextSnapshot - 1e-12) snapshot();
+    if (checkpointing && ((options.checkpointInterval > 0 && solver.time() >= nextCheckpoint - 1e-12) ||
+                          (options.checkpointWallSeconds > 0 &&
+                           std::chrono::duration<double>(clock::now() - lastCheckpoint).count() > options.checkpointWallSeconds)))
+      checkpoint();
     const auto now = clock::now();
     if (!options.quiet && std::chrono::duration<double>(now - lastReport).count() > (terminal ? 0.5 : 10.0)) {
       lastReport = now;

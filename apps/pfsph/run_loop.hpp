@@ -1,5 +1,6 @@
 #pragma once
 //! Advances a solver to an end time, writing snapshots at a fixed cadence and a progress line.
+#include <filesystem>
 #include <functional>
 #include <string>
 
@@ -14,6 +15,13 @@ struct RunOptions {
   bool quiet = false;
   //! Called after each snapshot with the last Δt and the steps so far (e.g. a CSV time series row).
   std::function<void(double lastTimeStep, long long steps)> afterSnapshot;
+  //! Checkpoints (empty path: none): every `checkpointInterval` of simulated time and every
+  //! `checkpointWallSeconds` of wall-clock time (0: not by that clock), and on SIGINT or SIGTERM,
+  //! after which the run stops. The file is replaced atomically (pfsph_io/checkpoint_file.hpp).
+  std::filesystem::path checkpointFile;
+  double checkpointInterval = 0;
+  double checkpointWallSeconds = 0;
+  std::string provenance;
 };
 
 struct RunSummary {
@@ -21,7 +29,13 @@ struct RunSummary {
   int snapshots = 0;
   double wallSeconds = 0;
   double particleStepsPerSecond = 0;  //!< fluid particle-steps per wall-clock second
+  int checkpoints = 0;
+  bool interrupted = false;  //!< stopped by SIGINT/SIGTERM (after writing a checkpoint)
 };
+
+//! Installs the SIGINT/SIGTERM handler that makes runToEnd checkpoint and stop. A signal is a process
+//! matter, so its flag is the one piece of global state, private to the run loop.
+void stopOnSignals();
 
 RunSummary runToEnd(sph::Solver& solver, pfsph_io::SnapshotWriter& writer, const RunOptions& options);
 

@@ -14,9 +14,10 @@ namespace pfsph_scene {
 
 class RunSeries {
  public:
-  //! Opens DIR/NAME_series.csv; throws std::runtime_error naming the file if it cannot be written.
+  //! Opens DIR/STEM_series.csv (STEM: the scene's name unless given); throws std::runtime_error
+  //! naming the file if it cannot be written.
   RunSeries(const std::filesystem::path& directory, const SceneDescription& scene, const BuiltScene& built,
-            const std::string& commandLine);
+            const std::string& commandLine, const std::string& stem = "");
   //! One row at the solver's current state (fields must be current: call after updateOutputFields).
   void sample(Real lastTimeStep, long long steps);
   const std::filesystem::path& path() const { return path_; }

@@ -1,0 +1,93 @@
+#pragma once
+// HDF5 helpers shared by the snapshot and checkpoint files (private to pfsph_io).
+#include <hdf5.h>
+
+#include <span>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "sph/types.hpp"
+
+namespace pfsph_io::detail {
+
+// RAII for HDF5 identifiers.
+class Handle {
+ public:
+  Handle(hid_t id, herr_t (*close)(hid_t), const std::string& what) : id_(id), close_(close) {
+    if (id_ < 0) throw std::runtime_error("HDF5: cannot " + what);
+  }
+  ~Handle() {
+    if (id_ >= 0) close_(id_);
+  }
+  Handle(const Handle&) = delete;
+  Handle& operator=(const Handle&) = delete;
+  operator hid_t() const { return id_; }
+
+ private:
+  hid_t id_;
+  herr_t (*close_)(hid_t);
+};
+
+inline void check(herr_t status, const std::string& what) {
+  if (status < 0) throw std::runtime_error("HDF5: cannot " + what);
+}
+
+template <class T>
+hid_t nativeType();
+template <>
+inline hid_t nativeType<double>() { return H5T_NATIVE_DOUBLE; }
+template <>
+inline hid_t nativeType<int>() { return H5T_NATIVE_INT; }
+template <>
+inline hid_t nativeType<long long>() { return H5T_NATIVE_LLONG; }
+
+template <class T>
+void writeDataset(hid_t group, const std::string& name, const T* data, hsize_t rows, hsize_t cols) {
+  hsize_t dims[2] = {rows, cols};
+  Handle space(H5Screate_simple(cols == 1 ? 1 : 2, dims, nullptr), H5Sclose, "create dataspace " + name);
+  Handle set(H5Dcreate2(group, name.c_str(), nativeType<T>(), space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Dclose,
+             "create dataset " + name);
+  if (rows > 0) check(H5Dwrite(set, nativeType<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, data), "write dataset " + name);
+}
+
+inline void writeVectors(hid_t group, const std::string& name, std::span<const sph::Vec3> v) {
+  writeDataset(group, name, v.empty() ? nullptr : v.front().data(), v.size(), 3);
+}
+
+template <class T>
+void writeAttribute(hid_t object, const std::string& name, T value) {
+  Handle space(H5Screate(H5S_SCALAR), H5Sclose, "create attribute space");
+  Handle attr(H5Acreate2(object, name.c_str(), nativeType<T>(), space, H5P_DEFAULT, H5P_DEFAULT), H5Aclose,
+              "create attribute " + name);
+  check(H5Awrite(attr, nativeType<T>(), &value), "write attribute " + name);
+}
+
+template <class T>
+std::vector<T> readDataset(hid_t group, const std::string& name, hsize_t& rows) {
+  Handle set(H5Dopen2(group, name.c_str(), H5P_DEFAULT), H5Dclose, "open dataset " + name);
+  Handle space(H5Dget_space(set), H5Sclose, "get dataspace " + name);
+  hsize_t dims[2] = {0, 1};
+  H5Sget_simple_extent_dims(space, dims, nullptr);
+  rows = dims[0];
+  const hsize_t cols = H5Sget_simple_extent_ndims(space) == 2 ? dims[1] : 1;
+  std::vector<T> out(static_cast<std::size_t>(rows * cols));
+  if (!out.empty()) check(H5Dread(set, nativeType<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()), "read " + name);
+  return out;
+}
+
+inline std::vector<sph::Vec3> toVectors(const std::vector<double>& flat) {
+  std::vector<sph::Vec3> v(flat.size() / 3);
+  for (std::size_t i = 0; i < v.size(); ++i) v[i] = sph::Vec3(flat[3 * i], flat[3 * i + 1], flat[3 * i + 2]);
+  return v;
+}
+
+template <class T>
+T readAttribute(hid_t object, const std::string& name) {
+  Handle attr(H5Aopen(object, name.c_str(), H5P_DEFAULT), H5Aclose, "open attribute " + name);
+  T value{};
+  check(H5Aread(attr, nativeType<T>(), &value), "read attribute " + name);
+  return value;
+}
+
+}  // namespace pfsph_io::detail
