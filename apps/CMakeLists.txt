@@ -30,5 +30,6 @@ pfsph_project_options(pfsph_run)
 
 add_executable(pfsph pfsph/main.cpp pfsph/dam_break_scene.cpp)
 target_link_libraries(pfsph PRIVATE pfsph::sph pfsph::wall pfsph_io pfsph_scene pfsph_run CLI11::CLI11 fmt::fmt)
+target_compile_definitions(pfsph PRIVATE PFSPH_SCRIPT_DIR="${PROJECT_SOURCE_DIR}/scripts")
 pfsph_project_options(pfsph)
 install(TARGETS pfsph RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -58,6 +58,11 @@ if(PFSPH_BUILD_APPS)
   pfsph_add_test(NAME io_tests LABEL unit SOURCES io/snapshot_test.cpp io/checkpoint_file_test.cpp LIBS pfsph_io pfsph_run)
   pfsph_add_test(NAME scene_tests LABEL unit SOURCES apps/scene_file_test.cpp LIBS pfsph_scene)
   target_compile_definitions(scene_tests PRIVATE PFSPH_MESH_DIR="${PROJECT_SOURCE_DIR}/meshes")
+  add_test(NAME pfsph_plot_series
+    COMMAND ${CMAKE_COMMAND} -DPFSPH=$<TARGET_FILE:pfsph> -DCSV=${CMAKE_CURRENT_SOURCE_DIR}/apps/data/series_example.csv
+      -DPNG=${CMAKE_CURRENT_BINARY_DIR}/series_example.png -DCHECK=${PROJECT_SOURCE_DIR}/scripts/check_png.py
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/apps/check_plot.cmake)
+  set_tests_properties(pfsph_plot_series PROPERTIES LABELS unit TIMEOUT 120)
 endif()
 
 # An outside CMake project finds the installed package and links pfsph::sph.

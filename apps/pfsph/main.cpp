@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 #include <fmt/core.h>
 
+#include <cstdlib>
 #include <exception>
 #include <filesystem>
 #include <string>
@@ -70,7 +71,29 @@ int main(int argc, char** argv) {
       ->check(nonNegative);
   run->add_option("-o,--output", output, "output directory")->capture_default_str();
   run->add_flag("-q,--quiet", options.quiet, "no progress lines");
+  auto* plot = app.add_subcommand("plot", "draw a run's time series (NAME_series.csv) to PNG (matplotlib)");
+  std::string plotCsv, plotPng;
+  plot->add_option("series", plotCsv, "the run's NAME_series.csv")->required()->check(CLI::ExistingFile);
+  plot->add_option("png", plotPng, "output picture (default: the CSV's name with .png)");
   CLI11_PARSE(app, argc, argv);
+
+  if (plot->parsed()) {
+    // The figure is drawn by scripts/plot_series.py with Debian's python3-matplotlib (Agg).
+    const std::filesystem::path script = std::filesystem::path(PFSPH_SCRIPT_DIR) / "plot_series.py";
+    if (plotPng.empty()) plotPng = std::filesystem::path(plotCsv).replace_extension(".png").string();
+    auto quoted = [](const std::string& s) {
+      std::string q = "'";
+      for (const char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+      return q + "'";
+    };
+    const std::string command = "/usr/bin/python3 " + quoted(script.string()) + " " + quoted(plotCsv) + " " + quoted(plotPng);
+    const int status = std::system(command.c_str());
+    if (status != 0) {
+      std::cerr << "pfsph: error: plotting failed (" << command << "); is python3-matplotlib installed?\n";
+      return 1;
+    }
+    return 0;
+  }
 
   if (info->parsed() || !sceneFile.empty()) {
     try {

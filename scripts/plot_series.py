@@ -1,0 +1,55 @@
+#!/usr/bin/python3
+"""Figure of a run's CSV time series (NAME_series.csv, written by `pfsph run SCENE.yaml`).
+
+Usage: scripts/plot_series.py SERIES.csv [out.png]
+Panels: kinetic energy and max speed over time; per wall surface the spreading ratio D/D0 (contact
+radius from the wetted area) and the mean normal stress. The provenance lines head the figure.
+"""
+import sys
+
+import matplotlib.pyplot as plt
+
+from csv_figure import paths, save
+
+
+def read_series(source):
+    """(provenance lines, columns by header name) of a series CSV; '#' lines are provenance."""
+    provenance, rows, header = [], [], None
+    with open(source) as f:
+        for line in f:
+            line = line.rstrip("\n")
+            if line.startswith("#"):
+                provenance.append(line[1:].strip())
+            elif header is None:
+                header = line.split(",")
+            elif line:
+                rows.append([float(v) for v in line.split(",")])
+    if header is None or not rows:
+        raise SystemExit(f"{source}: no data rows")
+    return provenance, {name: [r[k] for r in rows] for k, name in enumerate(header)}
+
+
+def main():
+    source, target_png = paths(sys.argv)
+    provenance, c = read_series(source)
+    t_ms = [1e3 * t for t in c["time_s"]]
+    surfaces = sorted({name.split(":")[0] for name in c if ":" in name})
+    fig, axes = plt.subplots(2, 2, figsize=(11, 7))
+    axes[0][0].plot(t_ms, c["kinetic_energy_J"])
+    axes[0][0].set(xlabel="t [ms]", ylabel="kinetic energy [J]")
+    axes[0][1].plot(t_ms, c["max_speed_m_s"])
+    axes[0][1].set(xlabel="t [ms]", ylabel="max |u| [m/s]")
+    for s in surfaces:
+        axes[1][0].plot(t_ms, c[f"{s}:spreading_ratio"], label=s)
+        axes[1][1].plot(t_ms, c[f"{s}:mean_normal_stress_Pa"], label=s)
+    axes[1][0].set(xlabel="t [ms]", ylabel="spreading ratio D/D0")
+    axes[1][1].set(xlabel="t [ms]", ylabel="mean normal stress [Pa]")
+    for ax in axes[1]:
+        if surfaces:
+            ax.legend(fontsize=8)
+    fig.suptitle("\n".join(p[:110] for p in provenance[:2]), fontsize=8)
+    save(fig, target_png)
+
+
+if __name__ == "__main__":
+    main()
