@@ -63,6 +63,11 @@ if(PFSPH_BUILD_APPS)
       -DPNG=${CMAKE_CURRENT_BINARY_DIR}/series_example.png -DCHECK=${PROJECT_SOURCE_DIR}/scripts/check_png.py
       -P ${CMAKE_CURRENT_SOURCE_DIR}/apps/check_plot.cmake)
   set_tests_properties(pfsph_plot_series PROPERTIES LABELS unit TIMEOUT 120)
+  add_test(NAME pfsph_render_impact
+    COMMAND ${CMAKE_COMMAND} -DPFSPH=$<TARGET_FILE:pfsph> -DSCENE=${PROJECT_SOURCE_DIR}/apps/scenes/impact_on_tube.yaml
+      -DNAME=impact_on_tube -DDIR=${CMAKE_CURRENT_BINARY_DIR}/render_impact -DCHECK=${PROJECT_SOURCE_DIR}/scripts/check_png.py
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/apps/check_render.cmake)
+  set_tests_properties(pfsph_render_impact PROPERTIES LABELS unit TIMEOUT 300)
 endif()
 
 # An outside CMake project finds the installed package and links pfsph::sph.

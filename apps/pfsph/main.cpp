@@ -2,6 +2,7 @@
 //   pfsph run SCENE.yaml [options]   runs a scene file (docs/scenes.md), writes HDF5/XDMF snapshots
 //   pfsph run [options]              runs the built-in default scene (a 3D dam break)
 //   pfsph info SCENE.yaml            counts, memory, time step, dimensionless numbers, warnings
+//   pfsph plot NAME_series.csv       time-series figure;  pfsph render NAME.h5: particle pictures
 #include <CLI/CLI.hpp>
 #include <fmt/core.h>
 
@@ -18,6 +19,7 @@
 #include "scene_info.hpp"
 #include "pfsph_io/checkpoint_file.hpp"
 #include "pfsph_io/snapshot_writer.hpp"
+#include "python_figure.hpp"
 #include "run_loop.hpp"
 
 namespace {
@@ -75,24 +77,25 @@ int main(int argc, char** argv) {
   std::string plotCsv, plotPng;
   plot->add_option("series", plotCsv, "the run's NAME_series.csv")->required()->check(CLI::ExistingFile);
   plot->add_option("png", plotPng, "output picture (default: the CSV's name with .png)");
+  auto* render = app.add_subcommand("render", "draw a run's particles (NAME.h5 snapshots) to PNG pictures (matplotlib)");
+  std::string renderH5, renderPrefix;
+  int renderEvery = 0;
+  render->add_option("snapshots", renderH5, "the run's NAME.h5")->required()->check(CLI::ExistingFile);
+  render->add_option("prefix", renderPrefix, "pictures are PREFIX_NNNN.png and PREFIX_sequence.png (default: DIR/pictures/NAME)");
+  render->add_option("--every", renderEvery, "draw every N-th snapshot (default: four frames over the run)")->check(CLI::PositiveNumber);
   CLI11_PARSE(app, argc, argv);
 
   if (plot->parsed()) {
-    // The figure is drawn by scripts/plot_series.py with Debian's python3-matplotlib (Agg).
-    const std::filesystem::path script = std::filesystem::path(PFSPH_SCRIPT_DIR) / "plot_series.py";
     if (plotPng.empty()) plotPng = std::filesystem::path(plotCsv).replace_extension(".png").string();
-    auto quoted = [](const std::string& s) {
-      std::string q = "'";
-      for (const char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-      return q + "'";
-    };
-    const std::string command = "/usr/bin/python3 " + quoted(script.string()) + " " + quoted(plotCsv) + " " + quoted(plotPng);
-    const int status = std::system(command.c_str());
-    if (status != 0) {
-      std::cerr << "pfsph: error: plotting failed (" << command << "); is python3-matplotlib installed?\n";
-      return 1;
-    }
-    return 0;
+    return pfsph_app::runFigureScript("plot_series.py", {plotCsv, plotPng});
+  }
+  if (render->parsed()) {
+    // Default: OUTPUT_DIR/pictures/NAME next to the run's NAME.h5.
+    const std::filesystem::path h5(renderH5);
+    if (renderPrefix.empty()) renderPrefix = (h5.parent_path() / "pictures" / h5.stem()).string();
+    std::vector<std::string> arguments{renderH5, renderPrefix};
+    if (renderEvery > 0) arguments.push_back(std::to_string(renderEvery));
+    return pfsph_app::runFigureScript("render_snapshot.py", arguments);
   }
 
   if (info->parsed() || !sceneFile.empty()) {

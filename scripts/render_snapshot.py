@@ -1,0 +1,120 @@
+#!/usr/bin/python3
+"""Pictures of a run's particles from its HDF5 snapshots (NAME.h5, written by `pfsph run`).
+
+Usage: scripts/render_snapshot.py RUN.h5 OUT_PREFIX [every]
+Writes OUT_PREFIX_NNNN.png for every `every`-th snapshot (default: 4 pictures spread over the run)
+and OUT_PREFIX_sequence.png, a strip of those frames. Each frame has a side view (x–z) and a top
+view (x–y): fluid coloured by speed, wall particles grey and drawn first. Only fluid particles within
+the middle third of the hidden axis are drawn in the side view, a slice, so that the inside of a
+splash is visible; the top view shows all of them.
+"""
+import os
+import sys
+
+import h5py
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+
+def snapshot_groups(h5):
+    """Step groups in time order."""
+    return sorted((name for name in h5 if name.startswith("step_")), key=lambda n: h5[n].attrs["time"])
+
+
+def walls_of(group):
+    return [group[name]["position"][...] for name in group if name.startswith("wall_")]
+
+
+def slab(points, axis, reference, fraction=1 / 3):
+    """Mask of the points in the middle `fraction` of the reference points' extent along `axis`."""
+    lo, hi = reference[:, axis].min(), reference[:, axis].max()
+    middle, half = 0.5 * (lo + hi), 0.5 * fraction * (hi - lo) + 1e-12
+    return np.abs(points[:, axis] - middle) <= half
+
+
+def inside(points, limits):
+    """Mask of the points inside the picture's limits [mm] on all three axes."""
+    mask = np.ones(len(points), bool)
+    for k, (lo, hi) in enumerate(limits):
+        mask &= (points[:, k] * 1e3 >= lo) & (points[:, k] * 1e3 <= hi)
+    return mask
+
+
+def draw_view(ax, fluid, speed, walls, horizontal, vertical, hidden, vmax, limits, cut):
+    marker = float(np.clip(3e4 / max(1, len(fluid)), 2, 25))  # small drops get visible dots
+    for w in walls:
+        w = w[inside(w, limits)]
+        if not len(w):
+            continue
+        keep = slab(w, hidden, fluid if len(fluid) else w) if cut else np.ones(len(w), bool)
+        ax.scatter(w[keep, horizontal] * 1e3, w[keep, vertical] * 1e3, s=0.5 * marker, c="0.75", linewidths=0)
+    keep = slab(fluid, hidden, fluid) if cut and len(fluid) else np.ones(len(fluid), bool)
+    order = np.argsort(fluid[keep, hidden])  # far particles first
+    sc = ax.scatter(fluid[keep][order, horizontal] * 1e3, fluid[keep][order, vertical] * 1e3, s=marker,
+                    c=speed[keep][order], cmap="viridis", vmin=0, vmax=vmax, linewidths=0)
+    names = "xyz"
+    ax.set(xlabel=f"{names[horizontal]} [mm]", ylabel=f"{names[vertical]} [mm]", aspect="equal")
+    ax.set_xlim(limits[horizontal])
+    ax.set_ylim(limits[vertical])
+    return sc
+
+
+def extent(h5, groups):
+    """Axis limits [mm] covering the fluid of every frame, with a margin; walls are drawn inside them."""
+    lo, hi = np.full(3, np.inf), np.full(3, -np.inf)
+    for name in groups:
+        x = h5[name]["fluid"]["position"][...]
+        if len(x):
+            lo, hi = np.minimum(lo, x.min(axis=0)), np.maximum(hi, x.max(axis=0))
+    margin = 0.35 * (hi - lo).max()  # enough to show the wall the fluid meets
+    return [((lo[k] - margin) * 1e3, (hi[k] + margin) * 1e3) for k in range(3)]
+
+
+def render(h5, name, limits, vmax, axes):
+    group = h5[name]
+    fluid = group["fluid"]["position"][...]
+    speed = np.linalg.norm(group["fluid"]["velocity"][...], axis=1) if len(fluid) else np.zeros(0)
+    walls = walls_of(group)
+    side = draw_view(axes[0], fluid, speed, walls, 0, 2, 1, vmax, limits, cut=True)
+    draw_view(axes[1], fluid, speed, walls, 0, 1, 2, vmax, limits, cut=False)
+    t = group.attrs["time"]
+    axes[0].set_title(f"t = {1e3 * t:.3f} ms, side (slice)", fontsize=9)
+    axes[1].set_title(f"{len(fluid)} fluid particles, top", fontsize=9)
+    return side
+
+
+def main():
+    if len(sys.argv) < 3:
+        raise SystemExit(f"usage: {sys.argv[0]} RUN.h5 OUT_PREFIX [every]")
+    source, prefix = sys.argv[1], sys.argv[2]
+    os.makedirs(os.path.dirname(prefix) or ".", exist_ok=True)
+    with h5py.File(source, "r") as h5:
+        groups = snapshot_groups(h5)
+        if not groups:
+            raise SystemExit(f"{source}: no snapshots")
+        every = int(sys.argv[3]) if len(sys.argv) > 3 else max(1, (len(groups) - 1) // 3)
+        chosen = groups[::every]
+        if groups[-1] not in chosen:
+            chosen.append(groups[-1])
+        limits = extent(h5, chosen)
+        vmax = max(1e-12, max(np.linalg.norm(h5[n]["fluid"]["velocity"][...], axis=1).max(initial=0) for n in chosen))
+        strip, strip_axes = plt.subplots(2, len(chosen), figsize=(3.2 * len(chosen), 6.4), squeeze=False)
+        for k, name in enumerate(chosen):
+            fig, axes = plt.subplots(1, 2, figsize=(10, 4.5))
+            sc = render(h5, name, limits, vmax, axes)
+            fig.colorbar(sc, ax=axes, label="|u| [m/s]", shrink=0.8)
+            target = f"{prefix}_{k:04d}.png"
+            fig.savefig(target, dpi=110)
+            plt.close(fig)
+            print(f"wrote {target}")
+            render(h5, name, limits, vmax, strip_axes[:, k])
+        strip.tight_layout()
+        strip.savefig(f"{prefix}_sequence.png", dpi=100)
+        print(f"wrote {prefix}_sequence.png")
+
+
+if __name__ == "__main__":
+    main()
