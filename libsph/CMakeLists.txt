@@ -15,6 +15,7 @@ add_library(pfsph_sph
   src/solver.cpp
   src/diagnostics.cpp
   src/pairwise_force.cpp
+  src/pairwise_calibration.cpp
   src/virial.cpp
   src/droplet_shape.cpp
 )

@@ -11,6 +11,7 @@
 
 #include "scene_file.hpp"
 #include "sph/lattice.hpp"
+#include "sph/pairwise_calibration.hpp"
 #include "sph/pairwise_force.hpp"
 
 namespace pfsph_scene {
@@ -172,8 +173,10 @@ BuiltScene buildScene(const SceneDescription& s) {
   settings.particleSpacing = dx;
   settings.smoothingLengthRatio = s.smoothingLengthRatio;
   settings.gravity = s.gravity;
-  // Without cohesion the free surface is best served by continuity density; PF-SPH runs use the
-  // seed's summation (eq. 4), the path its validation measured (docs/ARCHITECTURE.md, "Density").
+  // Without cohesion the free surface is best served by continuity density. PF-SPH runs keep the
+  // seed's summation (eq. 4): with continuity the Laplace jump is right once λ_eff is applied, but the
+  // contact angles move far towards non-wetting (90° → 106°, 120° → 156°, measured), while summation
+  // keeps them within a few degrees at 60°–90° (docs/ARCHITECTURE.md, "Surface tension").
   settings.densityUpdate = liquid.surfaceTension > 0 ? sph::DensityUpdate::Summation : sph::DensityUpdate::Continuity;
 
   // Surfaces: one global id per (wall, STL surface), each with its contact angle.
@@ -201,7 +204,15 @@ BuiltScene buildScene(const SceneDescription& s) {
     in.liquidNumberDensity = 1 / (dx * dx * dx);
     in.contactAngles = angles;
     in.wallNumberDensity.assign(angles.size(), 1 / (dx * dx * dx));
-    in.lambda = sph::pairwiseForceLambda(3, in.cutoff);
+    const auto calibration = sph::lambdaCalibration(3, settings.kernel, settings.smoothingLengthRatio, s.pairwiseCutoffRatio,
+                                                    settings.densityUpdate, sph::LiquidSurroundings::Vacuum);
+    if (!calibration.measured)
+      built.warnings.push_back(fmt::format(
+          "the PF-SPH surface tension is not calibrated for this set-up (summation density at a free surface, "
+          "h/dx = {}, H_pf/dx = {}): measured, the effective sigma is 0.95-1.06 x sigma on a flat slab and "
+          "1.17-1.20 x on static droplets (docs/ARCHITECTURE.md, 'Surface tension')",
+          settings.smoothingLengthRatio, s.pairwiseCutoffRatio));
+    in.lambda = calibration.factor * sph::pairwiseForceLambda(3, in.cutoff);
     settings.pairwise = sph::wettingTable(in);
   }
 

@@ -5,6 +5,7 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "sph/pairwise_calibration.hpp"
 #include "sph/pairwise_force.hpp"
 
 using namespace sph;
@@ -94,6 +95,24 @@ TEST(PairwiseForce, WettingTableFollowsTheConvention) {
   in.contactAngles[1] = 200 * std::numbers::pi / 180;
   EXPECT_THROW(wettingTable(in), std::invalid_argument);
   EXPECT_FALSE(PairwiseForceTable().enabled());
+}
+
+// The measured λ_eff table answers for the measured set-ups only, and says so.
+TEST(PairwiseForce, LambdaCalibrationIsKnownOnlyWhereMeasured) {
+  const auto vacuum = lambdaCalibration(3, KernelType::WendlandC2, 1.4, 4.0, DensityUpdate::Continuity, LiquidSurroundings::Vacuum);
+  EXPECT_TRUE(vacuum.measured);
+  EXPECT_GT(vacuum.factor, 0.5);
+  EXPECT_LT(vacuum.factor, 1.5);
+  const auto gas = lambdaCalibration(3, KernelType::WendlandC2, 1.4, 4.0, DensityUpdate::Summation, LiquidSurroundings::Gas);
+  EXPECT_TRUE(gas.measured);
+  EXPECT_NE(gas.factor, vacuum.factor);
+  for (const auto& other : {lambdaCalibration(3, KernelType::CubicSpline, 1.4, 4.0, DensityUpdate::Continuity, LiquidSurroundings::Vacuum),
+                            lambdaCalibration(3, KernelType::WendlandC2, 1.4, 3.5, DensityUpdate::Continuity, LiquidSurroundings::Vacuum),
+                            lambdaCalibration(3, KernelType::WendlandC2, 1.4, 4.0, DensityUpdate::Summation, LiquidSurroundings::Vacuum),
+                            lambdaCalibration(2, KernelType::WendlandC2, 1.4, 4.0, DensityUpdate::Continuity, LiquidSurroundings::Vacuum)}) {
+    EXPECT_FALSE(other.measured);
+    EXPECT_EQ(other.factor, 1.0);
+  }
 }
 
 }  // namespace

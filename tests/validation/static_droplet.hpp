@@ -1,16 +1,21 @@
 // Static droplet with PF-SPH surface tension (issue #3, paper Fig. 2): a water drop at rest, gravity
-// off, free surface (no air), run as an octant with three mirror-symmetry planes.
+// off, run as an octant with three mirror-symmetry planes.
 //
 // Set-up: σ = 0.0728 N/m, R = 1 mm, H_pf = 4 dx, Wendland C2 at h = 1.4 dx, c0 = 15 m/s (10 × the
 // speed of the bulk offset pressure 7σ/H), lattice start with a 0.1 dx random jitter (so the drop does
-// not stay a cubic crystal). Water's own viscosity; velocities damped (τ = 0.2 ms) for the first sixth
-// of the run, then free. Why not a high viscosity: a viscous drop freezes into one disordered packing
-// whose surface stress differs from seed to seed by ±7 % (four seeds at μ = 0.02 Pa s, R/dx = 12:
-// 1.01–1.18); with water's viscosity the packing keeps rearranging and the time average over the
-// second half agrees between seeds within 0.5 % (R/dx = 10: 1.173, 1.169, 1.176).
+// not stay a cubic crystal), velocities damped (τ = 0.2 ms) for the first sixth of the run, then free.
+// Free surface (`Surroundings::Vacuum`): continuity density without density diffusion and the measured
+// λ_eff of that set-up (sph/pairwise_calibration.hpp, from the flat slab). Why continuity: summation
+// density is truncated at a free surface and the surface layers of a 3D drop or slab then keep
+// restructuring (a slab's σ_eff drifts from 1.06 to 0.95 over 4 ms, measured); why no diffusion: the
+// δ-SPH term drives the density towards uniform, while the equilibrium density rises through the
+// surface layer where the cohesion is balanced, and the drop's pressure drifts (0.70 → 0.64 × 2σ/R over
+// 12 ms at δ = 0.1). μ = 0.01 Pa s (Oh 10 × water's; the equilibrium does not depend on μ): at water's
+// own viscosity the undiffused continuity drop grows a velocity noise after ~7 ms free.
 // With air (`Surroundings::AirAtDensityRatio1`): the box extends H_pf·2.5 past the drop and is closed by
 // mirror planes; air has water's density, viscosity and EOS, s_gg = s_ll and s_lg = s_ll − σ/(2λn²)
-// (seed eq. 10 with n_l = n_g), and Δp = p_in − p_out with p_out averaged over air beyond R + H_pf.
+// (seed eq. 10 with n_l = n_g), summation density, continuum λ (no measurement for this table), and
+// Δp = p_in − p_out with p_out averaged over air beyond R + H_pf.
 // Primary figure: the interior mechanical pressure (virial of every pair force, per particle,
 // averaged over r < R − H_pf and over the second half), against Laplace 2σ/R.
 #pragma once
@@ -20,6 +25,7 @@
 
 #include "sph/diagnostics.hpp"
 #include "sph/lattice.hpp"
+#include "sph/pairwise_calibration.hpp"
 #include "sph/solver.hpp"
 
 namespace droplet {
@@ -54,15 +60,22 @@ inline StaticDropletResult runStaticDroplet(int dim, Real radiusOverDx, Real end
   st.particleSpacing = dx;
   st.gravity = Vec3::Zero();
   st.damping = {0, endTime / 6, 2e-4};
+  if (!air) {
+    st.densityUpdate = DensityUpdate::Continuity;
+    st.densityDiffusion = 0;
+  }
   Material water;
   water.soundSpeed = 15;
-  water.dynamicViscosity = 1e-3;
+  water.dynamicViscosity = air ? 1e-3 : 1e-2;
   water.bordersVacuum = !air;
   Material gas = water;
   gas.name = "air (density ratio 1)";
   gas.bordersVacuum = false;
   const MaterialTable materials(air ? std::vector<Material>{water, gas} : std::vector<Material>{water});
-  const Real n = 1 / std::pow(dx, dim), lambda = pairwiseForceLambda(dim, cutoff);
+  const Real calibration = air ? 1.0
+                              : lambdaCalibration(dim, st.kernel, st.smoothingLengthRatio, cutoff / dx, st.densityUpdate,
+                                                       LiquidSurroundings::Vacuum).factor;
+  const Real n = 1 / std::pow(dx, dim), lambda = calibration * pairwiseForceLambda(dim, cutoff);
   const Real sll = sigma / (lambda * n * n);
   st.pairwise = PairwiseForceTable(cutoff, materials.size(), 0);
   st.pairwise.setFluidFluid(0, 0, sll);

@@ -1,0 +1,40 @@
+#include "sph/pairwise_calibration.hpp"
+
+#include <cmath>
+
+namespace sph {
+
+namespace {
+struct Measured {
+  int dimension;
+  KernelType kernel;
+  Real smoothingOverSpacing, cutoffOverSpacing;
+  DensityUpdate density;
+  LiquidSurroundings surroundings;
+  LambdaCalibration value;
+};
+
+// Flat slabs 16 dx thick, periodic over 16 × 16 dx, jittered lattice start (0.1 dx), c0 = 20 m/s,
+// μ = 1e-3 Pa s, velocities damped to 4 ms, σ_eff the mean over 4–8 ms (tests/validation/flat_slab_test.cpp).
+constexpr Measured kMeasured[] = {
+    {3, KernelType::WendlandC2, 1.4, 4.0, DensityUpdate::Continuity, LiquidSurroundings::Vacuum,
+     {0.785, true,
+      "flat slab, free surfaces, continuity density without diffusion: sigma_eff/sigma = 0.785 "
+      "(range 0.7845-0.7866 over 4-8 ms)"}},
+    {3, KernelType::WendlandC2, 1.4, 4.0, DensityUpdate::Summation, LiquidSurroundings::Gas,
+     {1.156, true,
+      "flat slab in gas particles at density ratio 1 without pairwise force, summation density (seed eq. 4): "
+      "sigma_eff/sigma = 1.156 (1.153-1.163 over 4-8 ms)"}},
+};
+}  // namespace
+
+LambdaCalibration lambdaCalibration(int dimension, KernelType kernel, Real smoothingOverSpacing, Real cutoffOverSpacing,
+                                    DensityUpdate density, LiquidSurroundings surroundings) {
+  for (const auto& m : kMeasured)
+    if (m.dimension == dimension && m.kernel == kernel && std::abs(m.smoothingOverSpacing - smoothingOverSpacing) < 1e-6 &&
+        std::abs(m.cutoffOverSpacing - cutoffOverSpacing) < 1e-6 && m.density == density && m.surroundings == surroundings)
+      return m.value;
+  return {};
+}
+
+}  // namespace sph
