@@ -68,6 +68,10 @@ if(PFSPH_BUILD_APPS)
       -DNAME=impact_on_tube -DDIR=${CMAKE_CURRENT_BINARY_DIR}/render_impact -DCHECK=${PROJECT_SOURCE_DIR}/scripts/check_png.py
       -P ${CMAKE_CURRENT_SOURCE_DIR}/apps/check_render.cmake)
   set_tests_properties(pfsph_render_impact PROPERTIES LABELS unit TIMEOUT 300)
+  add_test(NAME pfsph_example_scenes
+    COMMAND ${CMAKE_COMMAND} -DPFSPH=$<TARGET_FILE:pfsph> -DSCENES=${PROJECT_SOURCE_DIR}/apps/scenes
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/apps/check_scenes.cmake)
+  set_tests_properties(pfsph_example_scenes PROPERTIES LABELS unit TIMEOUT 300)
 endif()
 
 # An outside CMake project finds the installed package and links pfsph::sph.

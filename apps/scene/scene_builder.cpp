@@ -160,6 +160,11 @@ BuiltScene buildScene(const SceneDescription& s) {
            "the free-fall speed over the domain's height");
   if (liquid.surfaceTension > 0 && num.haveDroplet)
     consider(std::sqrt(2 * liquid.surfaceTension / (liquid.density * 0.5 * num.diameter)), "the capillary speed sqrt(2 sigma/(rho R))");
+  // The pairwise cohesion holds the bulk at about +7.06 sigma/H_pf (physics.md §1.3), more than a
+  // Laplace jump at any resolution; c0 must keep the compression it causes near 1 %.
+  if (liquid.surfaceTension > 0)
+    consider(std::sqrt(7.06 * liquid.surfaceTension / (liquid.density * s.pairwiseCutoffRatio * dx)),
+             "the speed of the PF-SPH bulk pressure sqrt(7.06 sigma/(rho H_pf))");
   if (liquid.soundSpeed) {
     water.soundSpeed = *liquid.soundSpeed;
     built.soundSpeedReason = "given in the scene";

@@ -52,8 +52,8 @@ std::string describeScene(const SceneDescription& s, BuiltScene& b) {
   out += "  not modelled: weak compressibility (c0 far below water's real sound speed, so water-hammer peaks rho c U\n"
          "    are not reproduced); a static contact angle without hysteresis; no heat transfer, phase change or roughness\n";
   if (s.fluids[0].surfaceTension > 0)
-    out += "  note: PF-SPH surface tension and contact angles are not yet validated to the seed paper's tolerances\n"
-           "    (Laplace jump 1.17-1.20 x 2 sigma/R at R/dx 10-16; angles biased hydrophobic; README, 'What is modelled')\n";
+    out += "  note: PF-SPH contact angles are not yet within the seed paper's tolerances: measured at R0/dx = 8,\n"
+           "    60 deg -> 62-66, 90 -> 91-96, 120 -> 136-141, 30 -> 51, and a 150 deg drop leaves the wall (README, 'What is modelled')\n";
   return out;
 }
 
