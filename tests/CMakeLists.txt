@@ -55,7 +55,8 @@ pfsph_add_test(NAME validation_tests LABEL validation TIMEOUT 3600 SOURCES
 )
 target_compile_definitions(validation_tests PRIVATE PFSPH_MESH_DIR="${PROJECT_SOURCE_DIR}/meshes")
 if(PFSPH_BUILD_APPS)
-  pfsph_add_test(NAME io_tests LABEL unit SOURCES io/snapshot_test.cpp io/checkpoint_file_test.cpp LIBS pfsph_io pfsph_run)
+  pfsph_add_test(NAME io_tests LABEL unit SOURCES io/snapshot_test.cpp io/checkpoint_file_test.cpp io/checkpoint_integrity_test.cpp
+                 LIBS pfsph_io pfsph_run)
   pfsph_add_test(NAME scene_tests LABEL unit SOURCES apps/scene_file_test.cpp LIBS pfsph_scene)
   target_compile_definitions(scene_tests PRIVATE PFSPH_MESH_DIR="${PROJECT_SOURCE_DIR}/meshes")
   add_test(NAME pfsph_plot_series

@@ -57,7 +57,11 @@ int main(int argc, char** argv) {
   run->add_option("--checkpoint-minutes", options.checkpointWallSeconds, "wall-clock minutes between checkpoints")
       ->default_val(10)
       ->check(positive);
-  run->add_option("--restart", restartFile, "continue from this checkpoint (the same scene file)");
+  auto* restartOption = run->add_option("--restart", restartFile, "continue from this checkpoint (the same scene file)");
+  bool restartFallback = false;
+  run->add_flag("--restart-fallback", restartFallback,
+                "if the --restart checkpoint is refused (corrupted, truncated), continue from the previous one (FILE.prev)")
+      ->needs(restartOption);
   auto* info = app.add_subcommand("info", "describe a scene file without running it");
   std::string infoFile;
   info->add_option("scene", infoFile, "scene file (YAML)")->required();
@@ -114,11 +118,25 @@ int main(int argc, char** argv) {
       // A restart writes its snapshots and series under a new name: nothing of the first run is overwritten.
       std::string stem = description.name;
       if (!restartFile.empty()) {
-        std::string provenance;
-        built.solver->restore(pfsph_io::readCheckpoint(restartFile, &provenance));
+        pfsph_io::RestartCheckpoint start;
+        if (restartFallback) {
+          start = pfsph_io::readNewestGoodCheckpoint(restartFile);
+          if (!start.refused.empty()) fmt::print("pfsph: warning: {}; falling back to the previous checkpoint\n", start.refused);
+        } else {
+          start.file = restartFile;
+          try {
+            start.state = pfsph_io::readCheckpoint(restartFile, &start.provenance);
+          } catch (const pfsph_io::CheckpointError& e) {
+            const auto previous = pfsph_io::previousCheckpointPath(restartFile);
+            if (!std::filesystem::exists(previous)) throw;
+            throw pfsph_io::CheckpointError(std::string(e.what()) + " (the previous checkpoint " + previous.string() +
+                                            " exists: add --restart-fallback to continue from it)");
+          }
+        }
+        built.solver->restore(start.state);
         stem += fmt::format("_from_step_{}", built.solver->stepCount());
-        fmt::print("pfsph: restarting from {} at t = {} s, step {} ({})\n", restartFile, built.solver->time(),
-                   built.solver->stepCount(), provenance);
+        fmt::print("pfsph: restarting from {} at t = {} s, step {} ({})\n", start.file.string(), built.solver->time(),
+                   built.solver->stepCount(), start.provenance);
       }
       pfsph_io::SnapshotWriter writer(directory, stem);
       std::string commandLine;

@@ -1,8 +1,15 @@
 #include "pfsph_io/checkpoint_file.hpp"
 
+#include <fcntl.h>
 #include <hdf5.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
+#include <cerrno>
+#include <cstring>
+#include <fstream>
 #include <system_error>
+#include <vector>
 
 #include "hdf5_helpers.hpp"
 
@@ -12,6 +19,7 @@ using namespace detail;
 namespace fs = std::filesystem;
 
 namespace {
+
 void writeText(hid_t object, const std::string& name, const std::string& text) {
   Handle type(H5Tcopy(H5T_C_S1), H5Tclose, "copy string type");
   check(H5Tset_size(type, text.empty() ? 1 : text.size()), "size string type");
@@ -23,18 +31,120 @@ void writeText(hid_t object, const std::string& name, const std::string& text) {
 std::string readText(hid_t object, const std::string& name) {
   Handle attr(H5Aopen(object, name.c_str(), H5P_DEFAULT), H5Aclose, "open attribute " + name);
   Handle type(H5Aget_type(attr), H5Tclose, "get attribute type");
+  if (H5Tget_class(type) != H5T_STRING || H5Tis_variable_str(type) > 0)
+    throw std::runtime_error("attribute " + name + " is not a fixed-length text");
   std::string text(H5Tget_size(type), '\0');
   check(H5Aread(attr, type, text.data()), "read attribute " + name);
   return text;
 }
+
+[[noreturn]] void systemFault(const fs::path& file, const std::string& what) {
+  throw std::runtime_error("cannot " + what + " '" + file.string() + "': " + std::strerror(errno));
+}
+
+// A POSIX descriptor that closes itself.
+struct Descriptor {
+  int fd;
+  ~Descriptor() {
+    if (fd >= 0) ::close(fd);
+  }
+};
+
+// Fills the HDF5 user block with the frame header over the bytes after it, then syncs the file.
+void seal(const fs::path& file) {
+  Descriptor d{::open(file.c_str(), O_RDWR)};
+  if (d.fd < 0) systemFault(file, "open");
+  struct stat info {};
+  if (::fstat(d.fd, &info) != 0) systemFault(file, "stat");
+  const auto size = static_cast<std::uint64_t>(info.st_size);
+  if (size < kCheckpointHeaderSize) throw std::runtime_error("HDF5 wrote no user block to '" + file.string() + "'");
+  std::vector<std::byte> chunk(1 << 20);
+  std::uint64_t sum = kFnvOffsetBasis;
+  for (std::uint64_t at = kCheckpointHeaderSize; at < size;) {
+    const ssize_t got = ::pread(d.fd, chunk.data(), chunk.size(), static_cast<off_t>(at));
+    if (got <= 0) systemFault(file, "read back");
+    sum = fnv1a64(std::span(chunk).first(static_cast<std::size_t>(got)), sum);
+    at += static_cast<std::uint64_t>(got);
+  }
+  const auto header = makeCheckpointHeader(size - kCheckpointHeaderSize, sum);
+  if (::pwrite(d.fd, header.data(), header.size(), 0) != static_cast<ssize_t>(header.size())) systemFault(file, "write the header of");
+  if (::fsync(d.fd) != 0) systemFault(file, "sync");
+}
+
+// The whole file, refused early if it is no regular file or too short to hold a header.
+std::vector<std::byte> readWholeFile(const fs::path& file) {
+  std::error_code error;
+  const auto status = fs::status(file, error);
+  if (!fs::exists(status)) throw CheckpointError("checkpoint '" + file.string() + "' not found");
+  if (!fs::is_regular_file(status)) throw CheckpointError("checkpoint '" + file.string() + "': not a regular file");
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw CheckpointError("checkpoint '" + file.string() + "': cannot be opened");
+  const auto size = fs::file_size(file, error);
+  if (error) throw CheckpointError("checkpoint '" + file.string() + "': cannot get its size (" + error.message() + ")");
+  std::vector<std::byte> bytes(static_cast<std::size_t>(size));
+  in.read(reinterpret_cast<char*>(bytes.data()), static_cast<std::streamsize>(size));
+  if (in.gcount() != static_cast<std::streamsize>(size))
+    throw CheckpointError("checkpoint '" + file.string() + "': read " + std::to_string(in.gcount()) + " of " +
+                          std::to_string(size) + " bytes (the file changed while it was read?)");
+  return bytes;
+}
+
+// Checks the frame while streaming, without holding the file in memory.
+bool frameIsIntact(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::error_code error;
+  const auto size = fs::file_size(file, error);
+  if (!in || error) return false;
+  try {
+    CheckpointHeaderBytes header{};
+    in.read(reinterpret_cast<char*>(header.data()), header.size());
+    const auto h = checkCheckpointHeader(std::span(header).first(static_cast<std::size_t>(in.gcount())), size, file.string());
+    std::vector<std::byte> chunk(1 << 20);
+    std::uint64_t sum = kFnvOffsetBasis;
+    while (in.read(reinterpret_cast<char*>(chunk.data()), static_cast<std::streamsize>(chunk.size())) || in.gcount() > 0)
+      sum = fnv1a64(std::span(chunk).first(static_cast<std::size_t>(in.gcount())), sum);
+    checkCheckpointPayload(h, sum, file.string());
+    return true;
+  } catch (const CheckpointError&) {
+    return false;
+  }
+}
+
+// F → F.prev, if F is intact (a corrupted F must not push out a good F.prev). F stays in place until
+// the new checkpoint is renamed over it: the previous one is linked (or copied) to F.prev, not moved.
+void keepAsPrevious(const fs::path& file) {
+  if (!fs::exists(file) || !frameIsIntact(file)) return;
+  const fs::path previous = previousCheckpointPath(file), linking = previous.string() + ".linking";
+  fs::remove(linking);
+  std::error_code noLink;
+  fs::create_hard_link(file, linking, noLink);
+  if (noLink) fs::copy_file(file, linking, fs::copy_options::overwrite_existing);
+  fs::rename(linking, previous);
+}
+
+// An HDF5 file handle on verified bytes in memory: HDF5 never reads the file on disk itself. HDF5
+// finds the superblock after the user block as it would in the file.
+hid_t openImage(std::vector<std::byte>& image) {
+  Handle access(H5Pcreate(H5P_FILE_ACCESS), H5Pclose, "create file access list");
+  check(H5Pset_fapl_core(access, 1 << 16, false), "select the in-memory driver");
+  check(H5Pset_file_image(access, image.data(), image.size()), "hand over the file image");  // HDF5 copies it
+  // The in-memory driver refuses a name that exists on disk; nothing can exist below /dev/null.
+  return H5Fopen("/dev/null/pfsph-checkpoint-image", H5F_ACC_RDONLY, access);
+}
+
 }  // namespace
+
+fs::path previousCheckpointPath(const fs::path& file) { return file.string() + ".prev"; }
 
 void writeCheckpoint(const fs::path& file, const sph::SolverCheckpoint& c, const std::string& provenance) {
   const fs::path temporary = file.string() + ".writing";
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors are reported by exceptions, not printed
   try {
     if (!file.parent_path().empty()) fs::create_directories(file.parent_path());
     {
-      Handle h5(H5Fcreate(temporary.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose, "create " + temporary.string());
+      Handle create(H5Pcreate(H5P_FILE_CREATE), H5Pclose, "create file creation list");
+      check(H5Pset_userblock(create, kCheckpointHeaderSize), "reserve the header");
+      Handle h5(H5Fcreate(temporary.c_str(), H5F_ACC_TRUNC, create, H5P_DEFAULT), H5Fclose, "create " + temporary.string());
       Handle fluid(H5Gcreate2(h5, "fluid", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose, "create group fluid");
       const auto n = static_cast<hsize_t>(c.position.size());
       writeVectors(fluid, "position", c.position);
@@ -51,8 +161,9 @@ void writeCheckpoint(const fs::path& file, const sph::SolverCheckpoint& c, const
       writeAttribute(h5, "last_reorder_step", c.lastReorderStep);
       writeAttribute(h5, "removed", c.removed);
       writeText(h5, "provenance", provenance);
-      check(H5Fflush(h5, H5F_SCOPE_GLOBAL), "flush " + temporary.string());
     }
+    seal(temporary);
+    keepAsPrevious(file);
     fs::rename(temporary, file);  // atomic on one file system: the old checkpoint stays until here
   } catch (const std::exception& e) {
     std::error_code ignored;
@@ -63,20 +174,23 @@ void writeCheckpoint(const fs::path& file, const sph::SolverCheckpoint& c, const
 }
 
 sph::SolverCheckpoint readCheckpoint(const fs::path& file, std::string* provenance) {
-  if (!fs::exists(file)) throw std::runtime_error("checkpoint '" + file.string() + "' not found");
+  std::vector<std::byte> image = readWholeFile(file);
+  verifyCheckpointImage(image, file.string());
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
   try {
-    Handle h5(H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose, "open " + file.string());
+    Handle h5(openImage(image), H5Fclose, "open the verified image");
+    std::vector<std::byte>().swap(image);  // HDF5 holds its own copy
     Handle fluid(H5Gopen2(h5, "fluid", H5P_DEFAULT), H5Gclose, "open group fluid (not a pfsph checkpoint?)");
     sph::SolverCheckpoint c;
-    hsize_t rows = 0;
-    c.position = toVectors(readDataset<double>(fluid, "position", rows));
-    c.velocity = toVectors(readDataset<double>(fluid, "velocity", rows));
-    c.acceleration = toVectors(readDataset<double>(fluid, "acceleration", rows));
-    c.density = readDataset<double>(fluid, "density", rows);
-    c.densityRate = readDataset<double>(fluid, "density_rate", rows);
-    c.mass = readDataset<double>(fluid, "mass", rows);
-    c.phase = readDataset<int>(fluid, "phase", rows);
-    const auto ids = readDataset<long long>(fluid, "id", rows);
+    const hsize_t n = datasetRows(fluid, "position");
+    c.position = toVectors(readDataset<double>(fluid, "position", n, 3));
+    c.velocity = toVectors(readDataset<double>(fluid, "velocity", n, 3));
+    c.acceleration = toVectors(readDataset<double>(fluid, "acceleration", n, 3));
+    c.density = readDataset<double>(fluid, "density", n, 1);
+    c.densityRate = readDataset<double>(fluid, "density_rate", n, 1);
+    c.mass = readDataset<double>(fluid, "mass", n, 1);
+    c.phase = readDataset<int>(fluid, "phase", n, 1);
+    const auto ids = readDataset<long long>(fluid, "id", n, 1);
     c.id.assign(ids.begin(), ids.end());
     c.time = readAttribute<double>(h5, "time");
     c.steps = readAttribute<long long>(h5, "steps");
@@ -85,7 +199,26 @@ sph::SolverCheckpoint readCheckpoint(const fs::path& file, std::string* provenan
     if (provenance) *provenance = readText(h5, "provenance");
     return c;
   } catch (const std::exception& e) {
-    throw std::runtime_error("checkpoint '" + file.string() + "' cannot be read: " + e.what());
+    throw CheckpointError("checkpoint '" + file.string() + "' cannot be read: " + e.what());
+  }
+}
+
+RestartCheckpoint readNewestGoodCheckpoint(const fs::path& file) {
+  RestartCheckpoint r;
+  try {
+    r.state = readCheckpoint(file, &r.provenance);
+    r.file = file;
+    return r;
+  } catch (const CheckpointError& newest) {
+    r.refused = newest.what();
+  }
+  const fs::path previous = previousCheckpointPath(file);
+  try {
+    r.state = readCheckpoint(previous, &r.provenance);
+    r.file = previous;
+    return r;
+  } catch (const CheckpointError& older) {
+    throw CheckpointError("no good checkpoint to restart from: " + r.refused + "; and the fallback " + older.what());
   }
 }
 

@@ -2,6 +2,7 @@
 // HDF5 helpers shared by the snapshot and checkpoint files (private to pfsph_io).
 #include <hdf5.h>
 
+#include <array>
 #include <span>
 #include <stdexcept>
 #include <string>
@@ -63,14 +64,46 @@ void writeAttribute(hid_t object, const std::string& name, T value) {
   check(H5Awrite(attr, nativeType<T>(), &value), "write attribute " + name);
 }
 
+// Rows and columns of a dataset of rank 1 (n × 1) or 2; any other rank is refused (a crafted file
+// could otherwise name more dimensions than the array holds).
+inline std::array<hsize_t, 2> datasetShape(hid_t set, const std::string& name, hsize_t elementSize) {
+  Handle space(H5Dget_space(set), H5Sclose, "get dataspace " + name);
+  const int rank = H5Sget_simple_extent_ndims(space);
+  if (rank != 1 && rank != 2) throw std::runtime_error("dataset " + name + " has rank " + std::to_string(rank) + ", not 1 or 2");
+  hsize_t dims[2] = {0, 1};
+  check(H5Sget_simple_extent_dims(space, dims, nullptr), "get the shape of " + name);
+  // pfsph writes datasets uncompressed, so their values must be stored in the file: an extent larger
+  // than the storage would only make the reader allocate what a crafted header claims.
+  const hsize_t stored = H5Dget_storage_size(set);
+  if (dims[1] != 0 && (dims[0] > stored / dims[1] / elementSize))
+    throw std::runtime_error("dataset " + name + " claims " + std::to_string(dims[0]) + " x " + std::to_string(dims[1]) +
+                             " values but stores " + std::to_string(stored) + " bytes");
+  return {dims[0], dims[1]};
+}
+
+inline hsize_t datasetRows(hid_t group, const std::string& name) {
+  Handle set(H5Dopen2(group, name.c_str(), H5P_DEFAULT), H5Dclose, "open dataset " + name);
+  return datasetShape(set, name, 1)[0];
+}
+
 template <class T>
 std::vector<T> readDataset(hid_t group, const std::string& name, hsize_t& rows) {
   Handle set(H5Dopen2(group, name.c_str(), H5P_DEFAULT), H5Dclose, "open dataset " + name);
-  Handle space(H5Dget_space(set), H5Sclose, "get dataspace " + name);
-  hsize_t dims[2] = {0, 1};
-  H5Sget_simple_extent_dims(space, dims, nullptr);
-  rows = dims[0];
-  const hsize_t cols = H5Sget_simple_extent_ndims(space) == 2 ? dims[1] : 1;
+  const auto shape = datasetShape(set, name, sizeof(T));
+  rows = shape[0];
+  std::vector<T> out(static_cast<std::size_t>(shape[0] * shape[1]));
+  if (!out.empty()) check(H5Dread(set, nativeType<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()), "read " + name);
+  return out;
+}
+
+// A dataset that must have `rows` × `cols` entries (cols 1: rank 1).
+template <class T>
+std::vector<T> readDataset(hid_t group, const std::string& name, hsize_t rows, hsize_t cols) {
+  Handle set(H5Dopen2(group, name.c_str(), H5P_DEFAULT), H5Dclose, "open dataset " + name);
+  const auto shape = datasetShape(set, name, sizeof(T));
+  if (shape[0] != rows || shape[1] != cols)
+    throw std::runtime_error("dataset " + name + " is " + std::to_string(shape[0]) + " x " + std::to_string(shape[1]) +
+                             ", expected " + std::to_string(rows) + " x " + std::to_string(cols));
   std::vector<T> out(static_cast<std::size_t>(rows * cols));
   if (!out.empty()) check(H5Dread(set, nativeType<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()), "read " + name);
   return out;
