@@ -4,6 +4,7 @@ add_library(pfsph_wall
   src/particle_wall.cpp
   src/primitives.cpp
   src/stl_file.cpp
+  src/stl_parse.cpp
   src/wall_mesh.cpp
   src/mesh_wall.cpp
   src/wall_motion.cpp

@@ -2,6 +2,7 @@
 #include "wall/mesh_wall.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 
@@ -9,6 +10,19 @@
 #include "sph/neighbor_list.hpp"
 
 namespace wall {
+
+namespace {
+// Blocks of 8³ lattice points: a block whose centre is farther from the surface than the wall depth
+// plus its half-diagonal holds no wall particle, and is skipped with one distance query.
+constexpr int kBlock = 8;
+constexpr double kMaxBlocks = 1 << 28;  // one distance query each: minutes, not days
+
+std::string roughly(double n) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3g", n);
+  return text;
+}
+}  // namespace
 
 MeshWallCount addMeshWall(ParticleWall& wall, const WallMesh& mesh, const MeshWallOptions& o) {
   const std::string where = "wall part '" + mesh.name() + "': ";
@@ -27,7 +41,19 @@ MeshWallCount addMeshWall(ParticleWall& wall, const WallMesh& mesh, const MeshWa
   MeshWallCount count;
   count.perSurface.assign(mesh.surfaceNames().size(), 0);
   if (box.isEmpty()) return count;
-  // Lattice indices i with origin + (i + ½) dx inside the box.
+  // Lattice indices i with origin + (i + ½) dx inside the box. Counted in floating point first: a part
+  // (or region) far larger than dx would overflow the indices, or take days block by block.
+  double blockTotal = 1;
+  for (int k = 0; k < 3; ++k) {
+    const double points = std::floor((box.max()[k] - o.latticeOrigin[k]) / dx - 0.5) - std::ceil((box.min()[k] - o.latticeOrigin[k]) / dx - 0.5) + 1;
+    const double offset = std::max(std::abs(box.min()[k] - o.latticeOrigin[k]), std::abs(box.max()[k] - o.latticeOrigin[k])) / dx;
+    if (!(offset < 1e9)) throw std::invalid_argument(where + "lies beyond 1e9 dx of the lattice origin at dx = " + std::to_string(dx) + " m");
+    blockTotal *= std::max(1.0, std::ceil(points / kBlock));
+  }
+  if (blockTotal > kMaxBlocks)
+    throw std::invalid_argument(where + "at dx = " + std::to_string(dx) + " m its box holds " + roughly(blockTotal) +
+                                " blocks of 8^3 lattice points to search, more than " + roughly(kMaxBlocks) +
+                                " (dx too small for the part: give a smaller region of interest or a coarser dx)");
   Eigen::Vector3i first, last;
   for (int k = 0; k < 3; ++k) {
     first[k] = static_cast<int>(std::ceil((box.min()[k] - o.latticeOrigin[k]) / dx - 0.5));
@@ -38,9 +64,6 @@ MeshWallCount addMeshWall(ParticleWall& wall, const WallMesh& mesh, const MeshWa
     int surface;
     int layer;
   };
-  // Blocks of 8³ lattice points: a block whose centre is farther from the surface than the wall depth
-  // plus its half-diagonal holds no wall particle, and is skipped with one distance query.
-  constexpr int kBlock = 8;
   Eigen::Vector3i blocks;
   for (int k = 0; k < 3; ++k) blocks[k] = std::max(0, (last[k] - first[k] + kBlock) / kBlock);
   const int blockCount = blocks[0] * blocks[1] * blocks[2];

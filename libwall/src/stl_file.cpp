@@ -1,11 +1,9 @@
-// STL reading and writing (wall/stl_file.hpp). Plain parsing: CGAL's soup reader cannot tell which
-// `solid` block a triangle came from, and the surface id is what carries a wettability.
+// STL files (wall/stl_file.hpp): soups, box soups, reading a file (parsing is in stl_parse.cpp) and
+// writing binary and ASCII STL.
 #include "wall/stl_file.hpp"
 
 #include <cmath>
-#include <cstring>
 #include <fstream>
-#include <sstream>
 
 #include <Eigen/Geometry>  // cross
 
@@ -19,83 +17,6 @@ sph::Vec3 facetNormal(const sph::Vec3& a, const sph::Vec3& b, const sph::Vec3& c
   const sph::Vec3 n = (b - a).cross(c - a);
   const double len = n.norm();
   return len > 0 ? sph::Vec3(n / len) : sph::Vec3::Zero();
-}
-
-TriangleSoup readBinary(const std::filesystem::path& file, const std::string& bytes) {
-  TriangleSoup soup;
-  soup.surfaceNames.push_back(file.stem().string());
-  std::uint32_t count = 0;
-  std::memcpy(&count, bytes.data() + 80, 4);
-  for (std::uint32_t t = 0; t < count; ++t) {
-    const char* record = bytes.data() + 84 + 50 * static_cast<std::size_t>(t);
-    float v[12];
-    std::memcpy(v, record, sizeof v);
-    sph::Vec3 p[3];
-    for (int k = 0; k < 3; ++k) {
-      p[k] = sph::Vec3(v[3 + 3 * k], v[4 + 3 * k], v[5 + 3 * k]);
-      if (!p[k].allFinite())
-        throw StlError(where(file) + ": triangle " + std::to_string(t) + " (byte " + std::to_string(84 + 50 * t) +
-                       ") has a non-finite vertex");
-    }
-    soup.add(p[0], p[1], p[2], 0);
-  }
-  return soup;
-}
-
-TriangleSoup readAscii(const std::filesystem::path& file, const std::string& text) {
-  TriangleSoup soup;
-  std::istringstream in(text);
-  std::string line;
-  int lineNo = 0, solid = -1, vertexCount = 0, facetLine = 0;
-  sph::Vec3 p[3];
-  auto fail = [&](const std::string& what) {
-    throw StlError(where(file) + ", line " + std::to_string(lineNo) + ": " + what);
-  };
-  while (std::getline(in, line)) {
-    ++lineNo;
-    std::istringstream words(line);
-    std::string key;
-    if (!(words >> key)) continue;
-    if (key == "solid") {
-      if (solid >= 0) fail("'solid' inside solid '" + soup.surfaceNames[solid] + "' (missing 'endsolid')");
-      std::string name;
-      std::getline(words >> std::ws, name);
-      while (!name.empty() && std::isspace(static_cast<unsigned char>(name.back()))) name.pop_back();
-      soup.surfaceNames.push_back(name.empty() ? file.stem().string() + "_" + std::to_string(soup.surfaceNames.size())
-                                               : name);
-      solid = static_cast<int>(soup.surfaceNames.size()) - 1;
-    } else if (key == "endsolid") {
-      if (solid < 0) fail("'endsolid' without 'solid'");
-      if (facetLine) fail("'endsolid' inside the facet that starts on line " + std::to_string(facetLine));
-      solid = -1;
-    } else if (key == "facet") {
-      if (solid < 0) fail("'facet' outside any solid");
-      if (facetLine) fail("'facet' inside the facet that starts on line " + std::to_string(facetLine));
-      facetLine = lineNo;
-      vertexCount = 0;
-    } else if (key == "outer" || key == "endloop") {
-      if (!facetLine) fail("'" + key + "' outside a facet");
-    } else if (key == "vertex") {
-      if (!facetLine) fail("'vertex' outside a facet");
-      if (vertexCount == 3) fail("a facet with more than three vertices");
-      double x, y, z;
-      if (!(words >> x >> y >> z)) fail("a vertex needs three numbers");
-      p[vertexCount] = sph::Vec3(x, y, z);
-      if (!p[vertexCount].allFinite()) fail("non-finite vertex coordinate");
-      ++vertexCount;
-    } else if (key == "endfacet") {
-      if (!facetLine) fail("'endfacet' without 'facet'");
-      if (vertexCount != 3) fail("the facet that starts on line " + std::to_string(facetLine) + " has " +
-                                 std::to_string(vertexCount) + " vertices, not 3");
-      soup.add(p[0], p[1], p[2], solid);
-      facetLine = 0;
-    } else {
-      fail("unexpected '" + key + "'");
-    }
-  }
-  if (facetLine) throw StlError(where(file) + ": ends inside the facet that starts on line " + std::to_string(facetLine));
-  if (solid >= 0) throw StlError(where(file) + ": ends inside solid '" + soup.surfaceNames[solid] + "' (missing 'endsolid')");
-  return soup;
 }
 
 }  // namespace
@@ -123,30 +44,16 @@ TriangleSoup boxSoup(const sph::Vec3& lo, const sph::Vec3& hi, const std::string
 }
 
 TriangleSoup readStl(const std::filesystem::path& file) {
+  std::error_code error;
+  const auto status = std::filesystem::status(file, error);
+  if (!std::filesystem::exists(status)) throw StlError(where(file) + ": not found");
+  // A directory, a FIFO or a device would read as empty or never end.
+  if (!std::filesystem::is_regular_file(status)) throw StlError(where(file) + ": not a regular file");
   std::ifstream in(file, std::ios::binary);
   if (!in) throw StlError(where(file) + ": cannot be opened");
   const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (bytes.empty()) throw StlError(where(file) + ": is empty");
-  TriangleSoup soup;
-  std::uint32_t count = 0;
-  if (bytes.size() >= 84) std::memcpy(&count, bytes.data() + 80, 4);
-  const bool binarySize = bytes.size() >= 84 && bytes.size() == 84 + 50 * static_cast<std::size_t>(count);
-  const std::size_t firstWord = bytes.find_first_not_of(" \t\r\n");
-  const bool asciiStart = firstWord != std::string::npos && bytes.compare(firstWord, 5, "solid") == 0;
-  if (binarySize) {
-    soup = readBinary(file, bytes);
-  } else if (asciiStart) {
-    soup = readAscii(file, bytes);
-  } else if (bytes.size() < 84) {
-    throw StlError(where(file) + ": " + std::to_string(bytes.size()) +
-                   " bytes, shorter than a binary STL header (84) and not ASCII STL");
-  } else {
-    throw StlError(where(file) + ": binary header says " + std::to_string(count) + " triangles, i.e. " +
-                   std::to_string(84 + 50 * static_cast<std::size_t>(count)) + " bytes, but the file has " +
-                   std::to_string(bytes.size()) + " (truncated or not an STL file)");
-  }
-  if (soup.size() == 0) throw StlError(where(file) + ": contains no triangles");
-  return soup;
+  if (in.bad()) throw StlError(where(file) + ": read failed");
+  return parseStl(bytes, file);
 }
 
 void writeBinaryStl(const std::filesystem::path& file, const TriangleSoup& soup) {

@@ -69,6 +69,18 @@ WallMesh::WallMesh(const TriangleSoup& soup, const Placement& placement, const s
   if ((R.transpose() * R - Eigen::Matrix3d::Identity()).norm() > 1e-9 || R.determinant() < 0)
     fail("the placement rotation is not a proper rotation matrix");
 
+  // A soup made in code (not by the STL reader) may still be inconsistent.
+  if (soup.surface.size() != soup.size()) fail("the soup has " + std::to_string(soup.surface.size()) + " surface ids for " +
+                                               std::to_string(soup.size()) + " triangles");
+  for (std::size_t t = 0; t < soup.size(); ++t) {
+    for (const std::size_t v : soup.triangles[t])
+      if (v >= soup.vertices.size())
+        fail("triangle " + std::to_string(t) + " refers to vertex " + std::to_string(v) + " of " + std::to_string(soup.vertices.size()));
+    if (soup.surface[t] < 0 || static_cast<std::size_t>(soup.surface[t]) >= soup.surfaceNames.size())
+      fail("triangle " + std::to_string(t) + " has surface " + std::to_string(soup.surface[t]) + " of " +
+           std::to_string(soup.surfaceNames.size()));
+  }
+
   // Merge vertices with identical coordinates (STL repeats every shared vertex).
   std::map<std::array<double, 3>, std::size_t> index;
   std::vector<Point> points;
@@ -76,8 +88,14 @@ WallMesh::WallMesh(const TriangleSoup& soup, const Placement& placement, const s
   for (std::size_t v = 0; v < soup.vertices.size(); ++v) {
     const auto& x = soup.vertices[v];
     const auto [it, added] = index.try_emplace({x[0], x[1], x[2]}, points.size());
-    if (added) points.push_back(toPoint(placement.apply(x)));
-    else ++m.repair.mergedVertices;
+    if (added) {
+      const Vec3 placed = placement.apply(x);
+      if (!placed.allFinite())
+        fail("vertex " + std::to_string(v) + " is not finite after the placement (a NaN in the file, or a scale too large)");
+      points.push_back(toPoint(placed));
+    } else {
+      ++m.repair.mergedVertices;
+    }
     merged[v] = it->second;
   }
   std::vector<std::array<std::size_t, 3>> polygons;

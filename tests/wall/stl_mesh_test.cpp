@@ -123,7 +123,7 @@ TEST(StlFile, MalformedFilesGiveErrorsNamingFileAndFault) {
   const fs::path empty = scratch("empty.stl");
   writeText(empty, "");
   EXPECT_NE(errorOf([&] { readStl(empty); }).find("empty.stl': is empty"), std::string::npos);
-  EXPECT_NE(errorOf([&] { readStl(scratch("missing.stl")); }).find("cannot be opened"), std::string::npos);
+  EXPECT_NE(errorOf([&] { readStl(scratch("missing.stl")); }).find("missing.stl': not found"), std::string::npos);
 
   // Binary whose header promises more triangles than the file holds.
   const fs::path whole = scratch("whole.stl"), truncated = scratch("truncated.stl");

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "sph/types.hpp"
@@ -39,6 +40,11 @@ TriangleSoup boxSoup(const sph::Vec3& lower, const sph::Vec3& upper, const std::
 //! Reads a binary or ASCII STL. Binary is recognised by its size (84 + 50 × count bytes), so a
 //! binary header that happens to start with "solid" is still read as binary.
 TriangleSoup readStl(const std::filesystem::path& file);
+
+//! Parses STL bytes already in memory (readStl's parser; also the fuzzing entry point). `name`
+//! stands for the file in messages and names a binary file's one surface (by its stem). Memory is
+//! bounded by the input: a triangle count is believed only once the byte count matches it.
+TriangleSoup parseStl(std::string_view bytes, const std::filesystem::path& name);
 
 //! Writes binary STL (surfaces are not kept: binary STL has one solid).
 void writeBinaryStl(const std::filesystem::path& file, const TriangleSoup& soup);
