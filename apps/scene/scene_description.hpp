@@ -75,6 +75,7 @@ struct SceneDescription {
   std::filesystem::path outputDirectory;
   Real outputInterval = 0;
   std::optional<Vec3> domainLower, domainUpper;
+  int resolutionLine = 0, domainLine = 0, outputLine = 0;  //!< for messages
 };
 
 }  // namespace pfsph_scene

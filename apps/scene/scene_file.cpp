@@ -7,7 +7,11 @@
 #include <algorithm>
 #include <cmath>
 #include <initializer_list>
+#include <fstream>
 #include <set>
+#include <sstream>
+
+#include "scene_limits.hpp"
 
 namespace pfsph_scene {
 
@@ -51,13 +55,19 @@ class Reader {
   void allowOnly(const YAML::Node& map, const std::string& where, std::initializer_list<const char*> keys) const {
     requireMap(map, where);
     for (const auto& kv : map) {
-      const std::string k = kv.first.as<std::string>();
+      const std::string k = key(kv.first, where);
       if (std::none_of(keys.begin(), keys.end(), [&](const char* a) { return k == a; })) {
         std::string list;
         for (const char* a : keys) list += std::string(list.empty() ? "" : ", ") + a;
         fail(kv.first, join(where, k), "unknown key (expected one of: " + list + ")");
       }
     }
+  }
+
+  //! A mapping key as text; YAML allows a list or a mapping as a key, a scene file does not.
+  std::string key(const YAML::Node& k, const std::string& where) const {
+    if (!k.IsScalar()) fail(k, where, "a key must be a plain name, not a list or a mapping");
+    return k.Scalar();
   }
 
   static std::string join(const std::string& where, const std::string& key) { return where.empty() ? key : where + "." + key; }
@@ -202,8 +212,10 @@ WallSpec readWall(const Reader& r, const YAML::Node& n, const std::string& where
     const std::filesystem::path given = r.text(stl, where + ".stl");
     // Relative paths are looked up next to the scene file first, then from the working directory.
     const std::filesystem::path nextToScene = r.file().parent_path() / given;
-    w.stl = given.is_absolute() ? given : (std::filesystem::exists(nextToScene) ? nextToScene : given);
-    if (!std::filesystem::exists(w.stl))
+    // The error_code form: a name too long for the file system is "not found", not an exception.
+    std::error_code ignored;
+    w.stl = given.is_absolute() ? given : (std::filesystem::exists(nextToScene, ignored) ? nextToScene : given);
+    if (!std::filesystem::exists(w.stl, ignored))
       r.fail(stl, where + ".stl", "file '" + given.string() + "' not found (looked next to the scene file and in the working directory)");
   } else {
     r.allowOnly(box, where + ".box", {"lower", "upper"});
@@ -229,7 +241,7 @@ WallSpec readWall(const Reader& r, const YAML::Node& n, const std::string& where
   if (const auto v = n["surfaces"]) {
     r.requireMap(v, where + ".surfaces");
     for (const auto& kv : v) {
-      const std::string surface = kv.first.as<std::string>(), key = where + ".surfaces." + surface;
+      const std::string surface = r.key(kv.first, where + ".surfaces"), key = where + ".surfaces." + surface;
       r.allowOnly(kv.second, key, {"contact_angle"});
       w.surfaceContactAngleDegrees[surface] = r.angle(r.required(kv.second, "contact_angle", key), key + ".contact_angle");
     }
@@ -240,15 +252,11 @@ WallSpec readWall(const Reader& r, const YAML::Node& n, const std::string& where
 
 }  // namespace
 
-SceneDescription loadScene(const std::filesystem::path& file) {
-  if (!std::filesystem::exists(file)) throw SceneError(sceneMessage(file, 0, "", "scene file not found"));
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(file.string());
-  } catch (const YAML::Exception& e) {
-    throw SceneError(sceneMessage(file, e.mark.line + 1, "", "YAML syntax error: " + e.msg));
-  }
+namespace {
+
+SceneDescription readScene(const YAML::Node& root, const std::filesystem::path& file) {
   const Reader r(file);
+  if (root.IsNull()) throw SceneError(sceneMessage(file, 0, "", "the file is empty (a scene file is a mapping of keys, docs/scenes.md)"));
   if (!root.IsMap()) throw SceneError(sceneMessage(file, 0, "", "a scene file is a mapping of keys (docs/scenes.md)"));
   r.allowOnly(root, "", {"name", "fluids", "bodies", "walls", "symmetry", "resolution", "gravity", "end_time", "output", "domain"});
   SceneDescription s;
@@ -290,6 +298,7 @@ SceneDescription loadScene(const std::filesystem::path& file) {
   }
 
   const auto res = r.required(root, "resolution", "");
+  s.resolutionLine = res.Mark().line + 1;
   r.allowOnly(res, "resolution", {"dx", "particles_per_radius", "smoothing_length_ratio", "pairwise_cutoff_ratio"});
   if (bool(res["dx"]) == bool(res["particles_per_radius"])) r.fail(res, "resolution", "give exactly one of 'dx' or 'particles_per_radius'");
   if (res["dx"]) {
@@ -307,15 +316,43 @@ SceneDescription loadScene(const std::filesystem::path& file) {
   s.endTime = r.positive(r.required(root, "end_time", ""), "end_time");
   const auto out = r.required(root, "output", "");
   r.allowOnly(out, "output", {"directory", "interval"});
+  s.outputLine = out["interval"] ? out["interval"].Mark().line + 1 : out.Mark().line + 1;
   s.outputDirectory = r.text(r.required(out, "directory", "output"), "output.directory");
   s.outputInterval = r.positive(r.required(out, "interval", "output"), "output.interval");
   if (const auto d = root["domain"]) {
     r.allowOnly(d, "domain", {"lower", "upper"});
+    s.domainLine = d.Mark().line + 1;
     s.domainLower = r.vector3(r.required(d, "lower", "domain"), "domain.lower");
     s.domainUpper = r.vector3(r.required(d, "upper", "domain"), "domain.upper");
     if (!((*s.domainUpper - *s.domainLower).array() > 0).all()) r.fail(d["upper"], "domain.upper", "must exceed 'lower' on every axis");
   }
+  checkSceneLimits(s);
   return s;
+}
+
+}  // namespace
+
+SceneDescription loadSceneText(const std::string& text, const std::filesystem::path& file) {
+  try {
+    return readScene(YAML::Load(text), file);
+  } catch (const YAML::ParserException& e) {
+    throw SceneError(sceneMessage(file, e.mark.line + 1, "", "YAML syntax error: " + e.msg));
+  } catch (const YAML::Exception& e) {
+    // A node used in a way the checks above did not foresee: still a message, never an escape.
+    throw SceneError(sceneMessage(file, e.mark.is_null() ? 0 : e.mark.line + 1, "", "cannot be read: " + e.msg));
+  }
+}
+
+SceneDescription loadScene(const std::filesystem::path& file) {
+  std::error_code error;
+  const auto status = std::filesystem::status(file, error);
+  if (!std::filesystem::exists(status)) throw SceneError(sceneMessage(file, 0, "", "scene file not found"));
+  if (!std::filesystem::is_regular_file(status)) throw SceneError(sceneMessage(file, 0, "", "not a regular file"));
+  std::ifstream in(file, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (!in && !in.eof()) throw SceneError(sceneMessage(file, 0, "", "cannot be read"));
+  return loadSceneText(text.str(), file);
 }
 
 }  // namespace pfsph_scene

@@ -17,6 +17,10 @@ class SceneError : public std::runtime_error {
 
 SceneDescription loadScene(const std::filesystem::path& file);
 
+//! The same from text in memory (also the fuzzing entry point): `file` names the scene in messages,
+//! and relative STL paths are looked up next to it. Reads no file but checks that STL files exist.
+SceneDescription loadSceneText(const std::string& text, const std::filesystem::path& file);
+
 //! "FILE:LINE: KEY: MESSAGE" (line 1-based; 0 leaves it out).
 std::string sceneMessage(const std::filesystem::path& file, int line, const std::string& key, const std::string& message);
 

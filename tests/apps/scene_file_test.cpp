@@ -114,7 +114,7 @@ TEST(SceneFile, WrongTypeIsNamed) {
 TEST(SceneFile, MissingFileIsNamed) {
   const auto e = errorOf("missing.yaml", replaceLine(validScene(), 12, "    stl: no_such_part.stl"));
   EXPECT_NE(e.find("missing.yaml:12: walls[0].stl: file 'no_such_part.stl' not found"), std::string::npos) << e;
-  EXPECT_NE(errorOf("none.yaml", "").find("none.yaml: a scene file is a mapping"), std::string::npos);
+  EXPECT_NE(errorOf("none.yaml", "").find("none.yaml: the file is empty"), std::string::npos);
   try {
     loadScene("/nonexistent/scene.yaml");
     ADD_FAILURE() << "no error for a missing scene file";

@@ -1,0 +1,54 @@
+// Scene size limits (scene_limits.hpp).
+#include "scene_limits.hpp"
+
+#include <fmt/core.h>
+
+#include <cmath>
+
+#include "scene_file.hpp"
+
+namespace pfsph_scene {
+
+namespace {
+
+// Lattice points (i + ½) dx per axis between lo and hi, in floating point (no overflow).
+double pointsAlong(double lo, double hi, double dx) { return std::max(0.0, std::floor(hi / dx - 0.5) - std::ceil(lo / dx - 0.5) + 1); }
+
+}  // namespace
+
+void checkSceneLimits(const SceneDescription& s) {
+  auto fail = [&](int line, const std::string& key, const std::string& message) {
+    throw SceneError(sceneMessage(s.file, line, key, message));
+  };
+  const double dx = s.dx;
+  if (!(dx > 0) || !std::isfinite(dx)) fail(s.resolutionLine, "resolution", fmt::format("dx = {} m is not a usable spacing", dx));
+  auto withinLattice = [&](const Vec3& x, int line, const std::string& key) {
+    if ((x.array().abs() / dx > kMaxLatticeIndex).any())
+      fail(line, key, fmt::format("lies more than {:.0e} dx from the origin at dx = {} m (wrong units?)", kMaxLatticeIndex, dx));
+  };
+  double total = 0;
+  for (std::size_t b = 0; b < s.bodies.size(); ++b) {
+    const BodySpec& body = s.bodies[b];
+    const bool sphere = body.shape == BodySpec::Shape::Sphere;
+    const Vec3 lo = sphere ? Vec3(body.centre.array() - 0.5 * body.diameter) : body.lower;
+    const Vec3 hi = sphere ? Vec3(body.centre.array() + 0.5 * body.diameter) : body.upper;
+    const std::string key = "bodies[" + std::to_string(b) + "]";
+    withinLattice(lo, body.line, key);
+    withinLattice(hi, body.line, key);
+    // The bounding lattice block, which the builder walks point by point.
+    const double points = pointsAlong(lo.x(), hi.x(), dx) * pointsAlong(lo.y(), hi.y(), dx) * pointsAlong(lo.z(), hi.z(), dx);
+    total += points;
+    if (total > kMaxParticles)
+      fail(body.line, key, fmt::format("at dx = {} m the bodies span about {:.3g} lattice points, more than the {:.0f} particles "
+                                       "pfsph can index (dx too small, or the body too large?)", dx, total, kMaxParticles));
+  }
+  if (s.domainLower) {
+    withinLattice(*s.domainLower, s.domainLine, "domain.lower");
+    withinLattice(*s.domainUpper, s.domainLine, "domain.upper");
+  }
+  if (s.endTime / s.outputInterval > kMaxSnapshots)
+    fail(s.outputLine, "output.interval", fmt::format("end_time / interval = {:.3g} snapshots, more than {:.0e} (interval in the wrong units?)",
+                                           s.endTime / s.outputInterval, kMaxSnapshots));
+}
+
+}  // namespace pfsph_scene
