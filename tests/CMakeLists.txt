@@ -64,6 +64,14 @@ if(PFSPH_BUILD_APPS)
       -DPNG=${CMAKE_CURRENT_BINARY_DIR}/series_example.png -DCHECK=${PROJECT_SOURCE_DIR}/scripts/check_png.py
       -P ${CMAKE_CURRENT_SOURCE_DIR}/apps/check_plot.cmake)
   set_tests_properties(pfsph_plot_series PROPERTIES LABELS unit TIMEOUT 120)
+  # Crafted bad inputs (tests/reliability/corpus, written by make_corpus.py), one test each.
+  pfsph_add_test(NAME reliability_tests LABEL unit SOURCES
+    reliability/allocation_probe.cpp
+    reliability/stl_corpus_test.cpp
+    reliability/scene_corpus_test.cpp
+    reliability/checkpoint_corpus_test.cpp
+    LIBS pfsph_scene pfsph_io)
+  target_compile_definitions(reliability_tests PRIVATE PFSPH_CORPUS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/reliability/corpus")
 endif()
 
 # An outside CMake project finds the installed package and links pfsph::sph.
