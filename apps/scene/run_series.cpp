@@ -17,7 +17,7 @@ namespace pfsph_scene {
 
 std::string fileHash(const std::filesystem::path& file) {
   std::ifstream in(file, std::ios::binary);
-  std::uint64_t h = 1469598103934665603ull;
+  std::uint64_t h = 14695981039346656037ull;  // the FNV-1a-64 offset basis
   char c;
   while (in.get(c)) {
     h ^= static_cast<unsigned char>(c);

@@ -185,6 +185,9 @@ TEST(RunSeries, WettedAreaForceAndProvenance) {
   std::getline(in, row);
   EXPECT_EQ(provenance.rfind("# pfsph ", 0), 0u);
   EXPECT_NE(sceneLine.find("film.yaml (FNV-1a " + fileHash(scene.file) + ")"), std::string::npos) << sceneLine;
+  // The hash is the published FNV-1a-64 (of "a": af63dc4c8601ec8c).
+  std::ofstream(dir / "a.txt") << "a";
+  EXPECT_EQ(fileHash(dir / "a.txt"), "af63dc4c8601ec8c");
   EXPECT_EQ(command, "# command pfsph run film.yaml");
   auto split = [](const std::string& line) {
     std::vector<std::string> cells;
