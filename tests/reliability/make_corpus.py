@@ -104,6 +104,7 @@ def scene_files():
     scene("scene_yaml_syntax_error.yaml", "centre: [0.0, 0.0, 0.6e-3]", "centre: [0.0, 0.0, 0.6e-3")
     scene("scene_undefined_alias.yaml", "diameter: 1.0e-3", "diameter: *nowhere")
     scene("scene_list_as_key.yaml", "    diameter: 1.0e-3", "    diameter: 1.0e-3\n    ? [a, b]\n    : 1")
+    scene("scene_stl_name_too_long.yaml", "../../../meshes/plate_two_surfaces.stl", "x" * 5000 + ".stl")
     write("scene_empty.yaml", "# nothing but a comment\n")
 
 

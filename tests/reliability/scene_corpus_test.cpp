@@ -19,6 +19,11 @@ std::string sceneError(const std::string& name) {
 // "FILE:LINE: " as the messages start.
 std::string at(const std::string& name, int line) { return corpus::file(name).string() + ":" + std::to_string(line) + ": "; }
 
+TEST(SceneCorpus, StlNameTooLongForTheFileSystem) {
+  // The file system's "name too long" is a missing file to the reader, not an escaping exception.
+  expectMentions(sceneError("scene_stl_name_too_long.yaml"), {at("scene_stl_name_too_long.yaml", 12) + "walls[0].stl: file 'xxxx", "not found"});
+}
+
 TEST(SceneCorpus, WrongTypeNumber) {
   expectMentions(sceneError("scene_wrong_type.yaml"), {at("scene_wrong_type.yaml", 8) + "bodies[0].diameter: must be a number, got 'large'"});
 }
