@@ -14,6 +14,7 @@ option(PFSPH_BUILD_APPS "Build the pfsph program and its output library" ON)
 option(PFSPH_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(PFSPH_WERROR "Treat warnings in project code as errors" ON)
 option(PFSPH_NATIVE "Tune for the build machine (-march=native)" OFF)
+option(PFSPH_BUILD_FUZZERS "Build the libFuzzer harnesses in tests/fuzz (clang only; scripts/fuzz.sh)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(PfsphWarnings)
@@ -23,6 +24,15 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(CGAL 5.5 REQUIRED)   # header-only; private to libwall (STL repair, distance queries)
 
+if(PFSPH_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "PFSPH_BUILD_FUZZERS needs clang with libFuzzer (configure with CXX=clang++; scripts/fuzz.sh does)")
+  endif()
+  # Everything is instrumented for coverage and checked by ASan and UBSan; a finding aborts.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 add_subdirectory(libsph)
 add_subdirectory(libwall)
 if(PFSPH_BUILD_APPS)
@@ -31,6 +41,9 @@ endif()
 if(PFSPH_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(PFSPH_BUILD_FUZZERS)
+  add_subdirectory(tests/fuzz)
 endif()
 
 # ---- install and export: an outside project does find_package(pfsph) and links pfsph::sph ----

@@ -13,6 +13,7 @@ packages=(
   libcli11-dev             # command line of the pfsph program
   libfmt-dev               # formatted progress and error messages
   libyaml-cpp-dev          # scene files
+  clang libclang-rt-dev libomp-dev   # libFuzzer harnesses (scripts/fuzz.sh)
   python3 python3-numpy python3-matplotlib python3-h5py   # plots of validation output
 )
 

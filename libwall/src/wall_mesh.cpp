@@ -8,7 +8,9 @@
 
 // GCC's -Wmaybe-uninitialized misfires inside CGAL's Side_of_triangle_mesh (a boost::optional returned
 // empty) in optimised sanitizer builds; the warning is CGAL's, not this file's.
+#if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
 #include <CGAL/AABB_traits.h>
