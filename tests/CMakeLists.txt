@@ -70,8 +70,10 @@ if(PFSPH_BUILD_APPS)
     reliability/stl_corpus_test.cpp
     reliability/scene_corpus_test.cpp
     reliability/checkpoint_corpus_test.cpp
+    reliability/seed_replay_test.cpp
     LIBS pfsph_scene pfsph_io)
-  target_compile_definitions(reliability_tests PRIVATE PFSPH_CORPUS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/reliability/corpus")
+  target_compile_definitions(reliability_tests PRIVATE PFSPH_CORPUS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/reliability/corpus"
+                                                       PFSPH_FUZZ_SEED_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fuzz/seeds")
 endif()
 
 # An outside CMake project finds the installed package and links pfsph::sph.
