@@ -222,7 +222,12 @@ BuiltScene buildScene(const SceneDescription& s) {
     o.openThickness = w.thickness;
     o.regionOfInterest = Eigen::AlignedBox3d(domain.lower, domain.upper);
     o.surfaceOffset = surfaceOffset;
-    const auto count = wall::addMeshWall(*particles, *built.meshes[k], o);
+    wall::MeshWallCount count;
+    try {
+      count = wall::addMeshWall(*particles, *built.meshes[k], o);
+    } catch (const std::invalid_argument& e) {  // e.g. a part far too large for dx
+      fail(w.line, wallKey(k), e.what());
+    }
     if (count.particles == 0) built.warnings.push_back("wall '" + w.name + "' has no particle inside the domain");
     surfaceOffset += static_cast<int>(built.meshes[k]->surfaceNames().size());
     switch (w.motion.kind) {

@@ -105,6 +105,25 @@ def scene_files():
     scene("scene_undefined_alias.yaml", "diameter: 1.0e-3", "diameter: *nowhere")
     scene("scene_list_as_key.yaml", "    diameter: 1.0e-3", "    diameter: 1.0e-3\n    ? [a, b]\n    : 1")
     scene("scene_stl_name_too_long.yaml", "../../../meshes/plate_two_surfaces.stl", "x" * 5000 + ".stl")
+    write("scene_wall_too_fine.yaml", """name: fine
+fluids:
+  - name: water
+    density: 1000
+bodies:
+  - shape: sphere
+    fluid: water
+    diameter: 1.0e-6
+    centre: [0.0, 0.0, 1.0e-6]
+walls:
+  - name: floor
+    box: {lower: [-5.0e-3, -5.0e-3, -1.0e-2], upper: [5.0e-3, 5.0e-3, 0.0]}
+resolution:
+  dx: 1.0e-7
+end_time: 1.0e-3
+output:
+  directory: out/fine
+  interval: 1.0e-4
+""")
     write("scene_empty.yaml", "# nothing but a comment\n")
 
 

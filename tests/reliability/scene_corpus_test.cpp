@@ -84,6 +84,12 @@ TEST(SceneCorpus, SnapshotFlood) {
   expectMentions(sceneError("scene_snapshot_flood.yaml"), {at("scene_snapshot_flood.yaml", 22) + "output.interval: end_time / interval = 1e+09 snapshots"});
 }
 
+TEST(SceneCorpus, WallFarTooLargeForDx) {
+  // A 1 cm floor at dx = 0.1 um: about 1e15 lattice points to search for wall particles.
+  expectMentions(sceneError("scene_wall_too_fine.yaml"),
+                 {at("scene_wall_too_fine.yaml", 11) + "walls[0]: wall part 'floor': at dx = ", "blocks of 8^3 lattice points to search"});
+}
+
 TEST(SceneCorpus, YamlSyntaxError) {
   expectMentions(sceneError("scene_yaml_syntax_error.yaml"), {at("scene_yaml_syntax_error.yaml", 10), "YAML syntax error"});
 }
