@@ -28,6 +28,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cstdio>
 #include <map>
 #include <optional>
 #include <set>
@@ -42,6 +43,14 @@ using Primitive = CGAL::AABB_face_graph_triangle_primitive<Mesh>;
 using Tree = CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive>>;
 using Inside = CGAL::Side_of_triangle_mesh<Mesh, K>;
 namespace PMP = CGAL::Polygon_mesh_processing;
+
+constexpr double kMaxCoordinate = 1e6;  // [m]: 1000 km, far beyond any wall part in SI units
+
+std::string roughly(double x) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3g", x);
+  return text;
+}
 
 Point toPoint(const Vec3& v) { return Point(v[0], v[1], v[2]); }
 Vec3 toVec(const Point& p) { return Vec3(p.x(), p.y(), p.z()); }
@@ -94,6 +103,11 @@ WallMesh::WallMesh(const TriangleSoup& soup, const Placement& placement, const s
       const Vec3 placed = placement.apply(x);
       if (!placed.allFinite())
         fail("vertex " + std::to_string(v) + " is not finite after the placement (a NaN in the file, or a scale too large)");
+      // CGAL's constructions (closest points, normals) square and multiply coordinates in doubles; far
+      // out they overflow to inf or NaN, and its exact fallback then aborts the process (found by fuzzing).
+      if (placed.cwiseAbs().maxCoeff() > kMaxCoordinate)
+        fail("vertex " + std::to_string(v) + " lies " + roughly(placed.cwiseAbs().maxCoeff()) + " m from the origin after the placement, beyond " +
+             roughly(kMaxCoordinate) + " m (wrong units, or a corrupt file)");
       points.push_back(toPoint(placed));
     } else {
       ++m.repair.mergedVertices;

@@ -92,6 +92,14 @@ TEST(StlCorpus, ZeroAreaTrianglesOnly) {
                  {"wall part '" + corpus::file("stl_zero_area_only.stl").string() + "'", "no triangle left after dropping degenerate ones"});
 }
 
+TEST(StlCorpus, FuzzFoundVertexFarOutAbortedInsideCgal) {
+  // Found by the wall_mesh fuzzer: a vertex at 2.5e307 m let CGAL's closest-point construction
+  // overflow to inf, and GMP's exact fallback raised SIGFPE. Now refused before CGAL sees it.
+  expectMentions(meshError("fuzz_wall_mesh_far_vertex.stl"),
+                 {"wall part '" + corpus::file("fuzz_wall_mesh_far_vertex.stl").string() + "'", "vertex 8 lies 2.51e+307 m from the origin",
+                  "beyond 1e+06 m"});
+}
+
 TEST(StlCorpus, DirectoryIsNotAnStlFile) {
   // Reading a directory (or a FIFO, a device) as a file would give nothing or never end.
   expectMentions(errorOf<StlError>([] { wall::readStl(corpus::file("")); }), {"not a regular file"});
