@@ -56,7 +56,8 @@ pfsph_add_test(NAME validation_tests LABEL validation TIMEOUT 3600 SOURCES
 )
 target_compile_definitions(validation_tests PRIVATE PFSPH_MESH_DIR="${PROJECT_SOURCE_DIR}/meshes")
 if(PFSPH_BUILD_APPS)
-  pfsph_add_test(NAME io_tests LABEL unit SOURCES io/snapshot_test.cpp io/checkpoint_file_test.cpp LIBS pfsph_io pfsph_run)
+  pfsph_add_test(NAME io_tests LABEL unit SOURCES io/snapshot_test.cpp io/checkpoint_file_test.cpp io/checkpoint_integrity_test.cpp
+                 LIBS pfsph_io pfsph_run)
   pfsph_add_test(NAME scene_tests LABEL unit SOURCES apps/scene_file_test.cpp LIBS pfsph_scene)
   target_compile_definitions(scene_tests PRIVATE PFSPH_MESH_DIR="${PROJECT_SOURCE_DIR}/meshes")
   add_test(NAME pfsph_plot_series
@@ -73,6 +74,16 @@ if(PFSPH_BUILD_APPS)
     COMMAND ${CMAKE_COMMAND} -DPFSPH=$<TARGET_FILE:pfsph> -DSCENES=${PROJECT_SOURCE_DIR}/apps/scenes
       -P ${CMAKE_CURRENT_SOURCE_DIR}/apps/check_scenes.cmake)
   set_tests_properties(pfsph_example_scenes PROPERTIES LABELS unit TIMEOUT 300)
+  # Crafted bad inputs (tests/reliability/corpus, written by make_corpus.py), one test each.
+  pfsph_add_test(NAME reliability_tests LABEL unit SOURCES
+    reliability/allocation_probe.cpp
+    reliability/stl_corpus_test.cpp
+    reliability/scene_corpus_test.cpp
+    reliability/checkpoint_corpus_test.cpp
+    reliability/seed_replay_test.cpp
+    LIBS pfsph_scene pfsph_io)
+  target_compile_definitions(reliability_tests PRIVATE PFSPH_CORPUS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/reliability/corpus"
+                                                       PFSPH_FUZZ_SEED_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fuzz/seeds")
 endif()
 
 # An outside CMake project finds the installed package and links pfsph::sph.

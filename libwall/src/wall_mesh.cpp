@@ -8,7 +8,9 @@
 
 // GCC's -Wmaybe-uninitialized misfires inside CGAL's Side_of_triangle_mesh (a boost::optional returned
 // empty) in optimised sanitizer builds; the warning is CGAL's, not this file's.
+#if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
 #include <CGAL/AABB_traits.h>
@@ -26,6 +28,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cstdio>
 #include <map>
 #include <optional>
 #include <set>
@@ -40,6 +43,14 @@ using Primitive = CGAL::AABB_face_graph_triangle_primitive<Mesh>;
 using Tree = CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive>>;
 using Inside = CGAL::Side_of_triangle_mesh<Mesh, K>;
 namespace PMP = CGAL::Polygon_mesh_processing;
+
+constexpr double kMaxCoordinate = 1e6;  // [m]: 1000 km, far beyond any wall part in SI units
+
+std::string roughly(double x) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3g", x);
+  return text;
+}
 
 Point toPoint(const Vec3& v) { return Point(v[0], v[1], v[2]); }
 Vec3 toVec(const Point& p) { return Vec3(p.x(), p.y(), p.z()); }
@@ -69,6 +80,18 @@ WallMesh::WallMesh(const TriangleSoup& soup, const Placement& placement, const s
   if ((R.transpose() * R - Eigen::Matrix3d::Identity()).norm() > 1e-9 || R.determinant() < 0)
     fail("the placement rotation is not a proper rotation matrix");
 
+  // A soup made in code (not by the STL reader) may still be inconsistent.
+  if (soup.surface.size() != soup.size()) fail("the soup has " + std::to_string(soup.surface.size()) + " surface ids for " +
+                                               std::to_string(soup.size()) + " triangles");
+  for (std::size_t t = 0; t < soup.size(); ++t) {
+    for (const std::size_t v : soup.triangles[t])
+      if (v >= soup.vertices.size())
+        fail("triangle " + std::to_string(t) + " refers to vertex " + std::to_string(v) + " of " + std::to_string(soup.vertices.size()));
+    if (soup.surface[t] < 0 || static_cast<std::size_t>(soup.surface[t]) >= soup.surfaceNames.size())
+      fail("triangle " + std::to_string(t) + " has surface " + std::to_string(soup.surface[t]) + " of " +
+           std::to_string(soup.surfaceNames.size()));
+  }
+
   // Merge vertices with identical coordinates (STL repeats every shared vertex).
   std::map<std::array<double, 3>, std::size_t> index;
   std::vector<Point> points;
@@ -76,8 +99,19 @@ WallMesh::WallMesh(const TriangleSoup& soup, const Placement& placement, const s
   for (std::size_t v = 0; v < soup.vertices.size(); ++v) {
     const auto& x = soup.vertices[v];
     const auto [it, added] = index.try_emplace({x[0], x[1], x[2]}, points.size());
-    if (added) points.push_back(toPoint(placement.apply(x)));
-    else ++m.repair.mergedVertices;
+    if (added) {
+      const Vec3 placed = placement.apply(x);
+      if (!placed.allFinite())
+        fail("vertex " + std::to_string(v) + " is not finite after the placement (a NaN in the file, or a scale too large)");
+      // CGAL's constructions (closest points, normals) square and multiply coordinates in doubles; far
+      // out they overflow to inf or NaN, and its exact fallback then aborts the process (found by fuzzing).
+      if (placed.cwiseAbs().maxCoeff() > kMaxCoordinate)
+        fail("vertex " + std::to_string(v) + " lies " + roughly(placed.cwiseAbs().maxCoeff()) + " m from the origin after the placement, beyond " +
+             roughly(kMaxCoordinate) + " m (wrong units, or a corrupt file)");
+      points.push_back(toPoint(placed));
+    } else {
+      ++m.repair.mergedVertices;
+    }
     merged[v] = it->second;
   }
   std::vector<std::array<std::size_t, 3>> polygons;

@@ -114,7 +114,7 @@ TEST(SceneFile, WrongTypeIsNamed) {
 TEST(SceneFile, MissingFileIsNamed) {
   const auto e = errorOf("missing.yaml", replaceLine(validScene(), 12, "    stl: no_such_part.stl"));
   EXPECT_NE(e.find("missing.yaml:12: walls[0].stl: file 'no_such_part.stl' not found"), std::string::npos) << e;
-  EXPECT_NE(errorOf("none.yaml", "").find("none.yaml: a scene file is a mapping"), std::string::npos);
+  EXPECT_NE(errorOf("none.yaml", "").find("none.yaml: the file is empty"), std::string::npos);
   try {
     loadScene("/nonexistent/scene.yaml");
     ADD_FAILURE() << "no error for a missing scene file";
@@ -185,6 +185,9 @@ TEST(RunSeries, WettedAreaForceAndProvenance) {
   std::getline(in, row);
   EXPECT_EQ(provenance.rfind("# pfsph ", 0), 0u);
   EXPECT_NE(sceneLine.find("film.yaml (FNV-1a " + fileHash(scene.file) + ")"), std::string::npos) << sceneLine;
+  // The hash is the published FNV-1a-64 (of "a": af63dc4c8601ec8c).
+  std::ofstream(dir / "a.txt") << "a";
+  EXPECT_EQ(fileHash(dir / "a.txt"), "af63dc4c8601ec8c");
   EXPECT_EQ(command, "# command pfsph run film.yaml");
   auto split = [](const std::string& line) {
     std::vector<std::string> cells;
