@@ -4,24 +4,16 @@ mutates. The checkpoint seeds are frames around short payloads: that harness che
 does not look inside the payload."""
 import pathlib
 import struct
+import sys
+
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[1] / "support"))
+from stl_bytes import TETRA, ascii_solid, binary as stl_binary  # noqa: E402
 
 SEEDS = pathlib.Path(__file__).resolve().parent / "seeds"
-TETRA = [((0, 0, 0), (0, 1, 0), (1, 0, 0)), ((0, 0, 0), (1, 0, 0), (0, 0, 1)),
-         ((0, 0, 0), (0, 0, 1), (0, 1, 0)), ((1, 0, 0), (0, 1, 0), (0, 0, 1))]
 
 
 def binary(triangles):
-    out = b"pfsph fuzz seed".ljust(80, b"\0") + struct.pack("<I", len(triangles))
-    for t in triangles:
-        out += struct.pack("<3f", 0, 0, 0) + b"".join(struct.pack("<3f", *v) for v in t) + b"\0\0"
-    return out
-
-
-def ascii_solid(name, triangles):
-    lines = [f"solid {name}"]
-    for t in triangles:
-        lines += ["facet normal 0 0 0", "outer loop"] + [f"vertex {v[0]} {v[1]} {v[2]}" for v in t] + ["endloop", "endfacet"]
-    return "\n".join(lines + [f"endsolid {name}"]) + "\n"
+    return stl_binary(triangles, header=b"pfsph fuzz seed")
 
 
 def box(lo, hi):

@@ -4,27 +4,12 @@ reliability_tests asserts the error it must give. Run from anywhere; the files a
 only needs running again to change them."""
 import pathlib
 import struct
+import sys
+
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[1] / "support"))
+from stl_bytes import TETRA, ascii_solid, binary  # noqa: E402
 
 HERE = pathlib.Path(__file__).resolve().parent / "corpus"
-
-# A unit tetrahedron, outward faces.
-TETRA = [((0, 0, 0), (0, 1, 0), (1, 0, 0)), ((0, 0, 0), (1, 0, 0), (0, 0, 1)),
-         ((0, 0, 0), (0, 0, 1), (0, 1, 0)), ((1, 0, 0), (0, 1, 0), (0, 0, 1))]
-
-
-def binary(triangles, count=None, header=b"pfsph reliability corpus"):
-    out = header.ljust(80, b"\0")[:80] + struct.pack("<I", len(triangles) if count is None else count)
-    for t in triangles:
-        out += struct.pack("<3f", 0, 0, 0) + b"".join(struct.pack("<3f", *v) for v in t) + b"\0\0"
-    return out
-
-
-def ascii_solid(name, triangles):
-    lines = [f"solid {name}"]
-    for t in triangles:
-        lines += ["  facet normal 0 0 0", "    outer loop"] + [f"      vertex {v[0]} {v[1]} {v[2]}" for v in t]
-        lines += ["    endloop", "  endfacet"]
-    return "\n".join(lines + [f"endsolid {name}"]) + "\n"
 
 
 def write(name, data):
