@@ -74,6 +74,12 @@ if(PFSPH_BUILD_APPS)
     COMMAND ${CMAKE_COMMAND} -DPFSPH=$<TARGET_FILE:pfsph> -DSCENES=${PROJECT_SOURCE_DIR}/apps/scenes
       -P ${CMAKE_CURRENT_SOURCE_DIR}/apps/check_scenes.cmake)
   set_tests_properties(pfsph_example_scenes PROPERTIES LABELS unit TIMEOUT 300)
+  # Release only (label physics): under the sanitizers the two runs take minutes.
+  add_test(NAME pfsph_determinism_threads
+    COMMAND ${CMAKE_COMMAND} -DPFSPH=$<TARGET_FILE:pfsph> -DSCENE=${PROJECT_SOURCE_DIR}/apps/scenes/impact_on_tube.yaml
+      -DNAME=impact_on_tube -DDIR=${CMAKE_CURRENT_BINARY_DIR}/determinism -DCOMPARE=${PROJECT_SOURCE_DIR}/scripts/compare_snapshots.py
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/apps/check_determinism.cmake)
+  set_tests_properties(pfsph_determinism_threads PROPERTIES LABELS physics TIMEOUT 600)
   # Crafted bad inputs (tests/reliability/corpus, written by make_corpus.py), one test each.
   pfsph_add_test(NAME reliability_tests LABEL unit SOURCES
     reliability/allocation_probe.cpp

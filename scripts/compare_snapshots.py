@@ -1,0 +1,46 @@
+#!/usr/bin/python3
+"""Exit 0 if two runs' HDF5 snapshot files hold bit-identical data: the same step groups with the same
+attributes, and every dataset equal byte for byte. HDF5's own object timestamps are not compared.
+
+Usage: scripts/compare_snapshots.py A.h5 B.h5
+"""
+import sys
+
+import h5py
+import numpy as np
+
+
+def items(h5):
+    found = {}
+    h5.visititems(lambda name, obj: found.__setitem__(name, obj))
+    return found
+
+
+def main():
+    a_path, b_path = sys.argv[1], sys.argv[2]
+    with h5py.File(a_path, "r") as a, h5py.File(b_path, "r") as b:
+        ia, ib = items(a), items(b)
+        if set(ia) != set(ib):
+            print(f"different contents: only in {a_path}: {sorted(set(ia) - set(ib))[:5]}, "
+                  f"only in {b_path}: {sorted(set(ib) - set(ia))[:5]}")
+            return 1
+        datasets = 0
+        for name, obj in sorted(ia.items()):
+            other = ib[name]
+            for key, value in obj.attrs.items():
+                if not np.array_equal(np.asarray(value), np.asarray(other.attrs.get(key))):
+                    print(f"{name}: attribute {key} differs: {value} vs {other.attrs.get(key)}")
+                    return 1
+            if isinstance(obj, h5py.Dataset):
+                x, y = obj[...], other[...]
+                if x.shape != y.shape or x.dtype != y.dtype or x.tobytes() != y.tobytes():
+                    where = np.argwhere(x != y)[:3] if x.shape == y.shape else "shape"
+                    print(f"{name}: data differ (first at {where})")
+                    return 1
+                datasets += 1
+        print(f"{a_path} and {b_path}: {datasets} datasets bit-identical")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
