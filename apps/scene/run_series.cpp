@@ -7,6 +7,8 @@
 #include <numbers>
 #include <stdexcept>
 
+#include <unistd.h>
+
 #include "sph/diagnostics.hpp"
 
 #ifndef PFSPH_VERSION
@@ -34,7 +36,8 @@ RunSeries::RunSeries(const std::filesystem::path& directory, const SceneDescript
   if (!out_) throw std::runtime_error("cannot write the time series '" + path_.string() + "'");
   out_ << "# pfsph " << PFSPH_VERSION << "\n# scene " << scene.file.string() << " (FNV-1a " << fileHash(scene.file) << ")\n"
        << "# command " << commandLine << "\n";
-  out_ << "time_s,dt_s,steps,kinetic_energy_J,max_speed_m_s,fluid_particles,removed_particles";
+  out_ << "time_s,dt_s,steps,kinetic_energy_J,max_speed_m_s,fluid_particles,removed_particles,wall_particles,"
+          "wall_seconds_per_step,resident_memory_MB";
   for (const auto& s : built.surfaceNames)
     out_ << fmt::format(",{0}:force_x_N,{0}:force_y_N,{0}:force_z_N,{0}:mean_normal_stress_Pa,{0}:wetted_area_m2,"
                         "{0}:contact_radius_m,{0}:spreading_ratio",
@@ -46,8 +49,17 @@ void RunSeries::sample(Real dt, long long steps) {
   const auto& solver = *built_.solver;
   const auto& f = solver.fluid();
   const Real dx = scene_.dx;
-  out_ << fmt::format("{:.9g},{:.9g},{},{:.9g},{:.9g},{},{}", solver.time(), dt, steps, sph::kineticEnergy(f), sph::maxSpeed(f),
-                      f.ownedCount(), solver.removedParticles());
+  std::size_t wallParticles = 0;
+  for (const auto& w : built_.walls) wallParticles += w->size();
+  const auto now = std::chrono::steady_clock::now();
+  const double secondsPerStep = steps > lastSampleSteps_
+                                    ? std::chrono::duration<double>(now - lastSampleClock_).count() / double(steps - lastSampleSteps_)
+                                    : 0.0;
+  lastSampleClock_ = now;
+  lastSampleSteps_ = steps;
+  out_ << fmt::format("{:.9g},{:.9g},{},{:.9g},{:.9g},{},{},{},{:.4g},{:.1f}", solver.time(), dt, steps, sph::kineticEnergy(f),
+                      sph::maxSpeed(f), f.ownedCount(), solver.removedParticles(), wallParticles, secondsPerStep,
+                      residentMemoryMegabytes());
   // Wetted area: fluid particles within one dx of the surface (the first fluid layer sits dx/2 off
   // it), dx² each; contact radius from that area as a disc, r_c = √(A/π).
   const Real D0 = built_.numbers.haveDroplet ? built_.numbers.diameter : 0;
@@ -71,6 +83,13 @@ void RunSeries::sample(Real dt, long long steps) {
   out_ << "\n";
   out_.flush();
   if (!out_) throw std::runtime_error("writing the time series '" + path_.string() + "' failed (disk full?)");
+}
+
+double residentMemoryMegabytes() {
+  std::ifstream statm("/proc/self/statm");
+  long long pages = 0, resident = 0;
+  if (!(statm >> pages >> resident)) return 0;
+  return double(resident) * double(sysconf(_SC_PAGESIZE)) / (1024.0 * 1024.0);
 }
 
 }  // namespace pfsph_scene

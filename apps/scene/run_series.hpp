@@ -4,6 +4,7 @@
 //! per wall surface: force on it (x, y, z), mean normal stress, wetted area and contact radius, and
 //! the spreading ratio D/D0 = 2 r_c / D0 of the first droplet on it. Provenance (pfsph version, scene
 //! hash, command line) heads the file as `#` comment lines.
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -27,7 +28,13 @@ class RunSeries {
   const BuiltScene& built_;
   std::filesystem::path path_;
   std::ofstream out_;
+  // Wall-clock seconds per step between rows: a long run that slows down shows it (issue #10 soak).
+  std::chrono::steady_clock::time_point lastSampleClock_ = std::chrono::steady_clock::now();
+  long long lastSampleSteps_ = 0;
 };
+
+//! The process's resident memory [MB] from /proc/self/statm (Linux); 0 where it cannot be read.
+double residentMemoryMegabytes();
 
 //! FNV-1a 64-bit hash of a file's bytes, as 16 hex digits: which scene produced an output.
 std::string fileHash(const std::filesystem::path& file);
