@@ -14,6 +14,7 @@ packages=(
   libfmt-dev               # formatted progress and error messages
   libyaml-cpp-dev          # scene files
   clang libclang-rt-dev libomp-dev   # libFuzzer harnesses (scripts/fuzz.sh)
+  valgrind                 # scripts/valgrind.sh
   python3 python3-numpy python3-matplotlib python3-h5py   # plots of validation output
 )
 
