@@ -60,26 +60,23 @@ if(PFSPH_BUILD_APPS)
                  LIBS pfsph_io pfsph_run)
   pfsph_add_test(NAME scene_tests LABEL unit SOURCES apps/scene_file_test.cpp LIBS pfsph_scene)
   target_compile_definitions(scene_tests PRIVATE PFSPH_MESH_DIR="${PROJECT_SOURCE_DIR}/meshes")
-  add_test(NAME pfsph_plot_series
-    COMMAND ${CMAKE_COMMAND} -DPFSPH=$<TARGET_FILE:pfsph> -DCSV=${CMAKE_CURRENT_SOURCE_DIR}/apps/data/series_example.csv
-      -DPNG=${CMAKE_CURRENT_BINARY_DIR}/series_example.png -DCHECK=${PROJECT_SOURCE_DIR}/scripts/check_png.py
-      -P ${CMAKE_CURRENT_SOURCE_DIR}/apps/check_plot.cmake)
-  set_tests_properties(pfsph_plot_series PROPERTIES LABELS unit TIMEOUT 120)
-  add_test(NAME pfsph_render_impact
-    COMMAND ${CMAKE_COMMAND} -DPFSPH=$<TARGET_FILE:pfsph> -DSCENE=${PROJECT_SOURCE_DIR}/apps/scenes/impact_on_tube.yaml
-      -DNAME=impact_on_tube -DDIR=${CMAKE_CURRENT_BINARY_DIR}/render_impact -DCHECK=${PROJECT_SOURCE_DIR}/scripts/check_png.py
-      -P ${CMAKE_CURRENT_SOURCE_DIR}/apps/check_render.cmake)
-  set_tests_properties(pfsph_render_impact PROPERTIES LABELS unit TIMEOUT 300)
-  add_test(NAME pfsph_example_scenes
-    COMMAND ${CMAKE_COMMAND} -DPFSPH=$<TARGET_FILE:pfsph> -DSCENES=${PROJECT_SOURCE_DIR}/apps/scenes
-      -P ${CMAKE_CURRENT_SOURCE_DIR}/apps/check_scenes.cmake)
-  set_tests_properties(pfsph_example_scenes PROPERTIES LABELS unit TIMEOUT 300)
+  # End-to-end checks of the pfsph program, each a CMake script in tests/apps/ given -D definitions.
+  function(pfsph_add_program_test name label timeout script)
+    add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} -DPFSPH=$<TARGET_FILE:pfsph> ${ARGN}
+                                  -P ${CMAKE_CURRENT_SOURCE_DIR}/apps/${script})
+    set_tests_properties(${name} PROPERTIES LABELS ${label} TIMEOUT ${timeout})
+  endfunction()
+  set(scenes ${PROJECT_SOURCE_DIR}/apps/scenes)
+  set(check_png -DCHECK=${PROJECT_SOURCE_DIR}/scripts/check_png.py)
+  pfsph_add_program_test(pfsph_plot_series unit 120 check_plot.cmake ${check_png}
+    -DCSV=${CMAKE_CURRENT_SOURCE_DIR}/apps/data/series_example.csv -DPNG=${CMAKE_CURRENT_BINARY_DIR}/series_example.png)
+  pfsph_add_program_test(pfsph_render_impact unit 300 check_render.cmake ${check_png}
+    -DSCENE=${scenes}/impact_on_tube.yaml -DNAME=impact_on_tube -DDIR=${CMAKE_CURRENT_BINARY_DIR}/render_impact)
+  pfsph_add_program_test(pfsph_example_scenes unit 300 check_scenes.cmake -DSCENES=${scenes})
   # Release only (label physics): under the sanitizers the two runs take minutes.
-  add_test(NAME pfsph_determinism_threads
-    COMMAND ${CMAKE_COMMAND} -DPFSPH=$<TARGET_FILE:pfsph> -DSCENE=${PROJECT_SOURCE_DIR}/apps/scenes/impact_on_tube.yaml
-      -DNAME=impact_on_tube -DDIR=${CMAKE_CURRENT_BINARY_DIR}/determinism -DCOMPARE=${PROJECT_SOURCE_DIR}/scripts/compare_snapshots.py
-      -P ${CMAKE_CURRENT_SOURCE_DIR}/apps/check_determinism.cmake)
-  set_tests_properties(pfsph_determinism_threads PROPERTIES LABELS physics TIMEOUT 600)
+  pfsph_add_program_test(pfsph_determinism_threads physics 600 check_determinism.cmake
+    -DSCENE=${scenes}/impact_on_tube.yaml -DNAME=impact_on_tube -DDIR=${CMAKE_CURRENT_BINARY_DIR}/determinism
+    -DCOMPARE=${PROJECT_SOURCE_DIR}/scripts/compare_snapshots.py)
   # Crafted bad inputs (tests/reliability/corpus, written by make_corpus.py), one test each.
   pfsph_add_test(NAME reliability_tests LABEL unit SOURCES
     reliability/allocation_probe.cpp
