@@ -68,17 +68,19 @@ void CellGrid::build(std::span<const Vec3> points, Real radius, const Domain& do
   }
 
   const std::size_t cells = static_cast<std::size_t>(n_[0]) * n_[1] * n_[2];
+  // Counting sort without a second per-point array: count each cell into its own entry, turn the
+  // counts into each cell's end, then place the points from the last down, which leaves each entry
+  // at its cell's start and the points of a cell in ascending order. A rebuild allocates nothing once
+  // the arrays have their size.
   cellStart_.assign(cells + 1, 0);
-  std::vector<int> cellOfPoint(points.size());
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    const auto c = cellOf(points[i]);
-    cellOfPoint[i] = flatten(c[0], c[1], c[2]);
-    ++cellStart_[static_cast<std::size_t>(cellOfPoint[i]) + 1];
-  }
-  for (std::size_t c = 0; c < cells; ++c) cellStart_[c + 1] += cellStart_[c];
+  auto cellIndex = [&](const Vec3& x) {
+    const auto c = cellOf(x);
+    return static_cast<std::size_t>(flatten(c[0], c[1], c[2]));
+  };
+  for (const Vec3& x : points) ++cellStart_[cellIndex(x)];
+  for (std::size_t c = 1; c <= cells; ++c) cellStart_[c] += cellStart_[c - 1];
   sorted_.resize(points.size());
-  std::vector<Index> fill(cellStart_.begin(), cellStart_.end() - 1);
-  for (std::size_t i = 0; i < points.size(); ++i) sorted_[fill[cellOfPoint[i]]++] = static_cast<Index>(i);
+  for (std::size_t i = points.size(); i-- > 0;) sorted_[static_cast<std::size_t>(--cellStart_[cellIndex(points[i])])] = static_cast<Index>(i);
 }
 
 int CellGrid::cellCoordinate(Real x, int axis) const {

@@ -50,7 +50,9 @@ void sumDensity(FluidState& s) {
   // next to a heavy one does not see the heavy one's mass. Eq. (3) weighs every neighbour by its mass,
   // i.e. with i's reference volume m_j/ρref_i: the sum of m_j W_ij, divided by ρref_i afterwards.
   const bool massWeighted = s.densitySummation == DensitySummation::MassWeighted;
-  std::vector<Real> weight(static_cast<std::size_t>(f.size()));
+  std::vector<Real> ownWeight;
+  std::vector<Real>& weight = s.workspace ? *s.workspace : ownWeight;
+  weight.resize(static_cast<std::size_t>(f.size()));
   for (Index j = 0; j < f.size(); ++j) weight[j] = massWeighted ? f.mass[j] : f.mass[j] * inverseReferenceOf[f.phase[j]];
   if (s.domain.anyPeriodic())
     sumDensityRows<true>(s, weight.data(), referenceOf.data(), inverseReferenceOf.data(), massWeighted);

@@ -150,7 +150,9 @@ void computeAccelerations(FluidState& s) {
     }
   }
   // V_j = m_j/ρ_j once per particle (halo copies included) rather than once per pair.
-  std::vector<Real> volume(static_cast<std::size_t>(f.size()));
+  std::vector<Real> ownVolume;
+  std::vector<Real>& volume = s.workspace ? *s.workspace : ownVolume;
+  volume.resize(static_cast<std::size_t>(f.size()));
   for (Index j = 0; j < f.size(); ++j) volume[j] = f.mass[j] / f.density[j];
   const FluidPairTables tables{phases, harmonicViscosity.data(), alphaSoundH.data(), viscosityOf.data(), volume.data()};
   // One instantiation of the row loop per combination of the switches that change its inner loop

@@ -5,12 +5,25 @@
 namespace sph {
 
 namespace {
+// field[k] <- field[order[k]] for k < order.size(), in place, cycle by cycle: a reorder then needs
+// no second copy of each array (a copy per field, freed again, left the heap fragmented).
 template <class T>
-void permuteInPlace(std::vector<T>& field, std::span<const Index> order) {
-  std::vector<T> moved(field.size());
-  for (std::size_t k = 0; k < order.size(); ++k) moved[k] = field[static_cast<std::size_t>(order[k])];
-  for (std::size_t k = order.size(); k < field.size(); ++k) moved[k] = field[k];
-  field.swap(moved);
+void permuteInPlace(std::vector<T>& field, std::span<const Index> order, std::vector<bool>& placed) {
+  placed.assign(order.size(), false);
+  for (std::size_t start = 0; start < order.size(); ++start) {
+    if (placed[start]) continue;
+    const T carried = field[start];
+    for (std::size_t k = start;;) {
+      placed[k] = true;
+      const auto from = static_cast<std::size_t>(order[k]);
+      if (from == start) {
+        field[k] = carried;
+        break;
+      }
+      field[k] = field[from];
+      k = from;
+    }
+  }
 }
 }  // namespace
 
@@ -51,15 +64,21 @@ void FluidParticles::resizeAll(std::size_t n) {
 void FluidParticles::permute(std::span<const Index> order) {
   if (order.size() != static_cast<std::size_t>(owned_))
     throw std::invalid_argument("FluidParticles::permute: order must cover every owned particle");
-  permuteInPlace(position, order);
-  permuteInPlace(velocity, order);
-  permuteInPlace(acceleration, order);
-  permuteInPlace(density, order);
-  permuteInPlace(densityRate, order);
-  permuteInPlace(pressure, order);
-  permuteInPlace(mass, order);
-  permuteInPlace(phase, order);
-  permuteInPlace(id, order);
+  std::vector<bool> placed(order.size(), false);
+  for (const Index from : order) {  // a repeated or missing index would break the cycles
+    if (from < 0 || from >= owned_ || placed[static_cast<std::size_t>(from)])
+      throw std::invalid_argument("FluidParticles::permute: order is not a permutation of the owned particles");
+    placed[static_cast<std::size_t>(from)] = true;
+  }
+  permuteInPlace(position, order, placed);
+  permuteInPlace(velocity, order, placed);
+  permuteInPlace(acceleration, order, placed);
+  permuteInPlace(density, order, placed);
+  permuteInPlace(densityRate, order, placed);
+  permuteInPlace(pressure, order, placed);
+  permuteInPlace(mass, order, placed);
+  permuteInPlace(phase, order, placed);
+  permuteInPlace(id, order, placed);
 }
 
 Index FluidParticles::removeOwned(std::span<const char> keep) {

@@ -130,7 +130,7 @@ FluidState Solver::makeState(Real t) {
   const Real eta = settings_.viscosityEtaRatio * kernel_.smoothingLength();
   return FluidState{kernel_, domain_, materials_,    restDensity_,    fluid_,           fluidNeighbours_,
                     walls_,  gravityAt(t), eta * eta, operatorScales_.pressure, operatorScales_.viscous, settings_.pairwise,
-                    settings_.densitySummation, settings_.densityUpdate, settings_.densityDiffusion};
+                    settings_.densitySummation, settings_.densityUpdate, settings_.densityDiffusion, &workspace_};
 }
 
 Vec3 Solver::gravityAt(Real t) const {
@@ -301,14 +301,12 @@ void Solver::reorder() {
 void Solver::removeEscapedParticles() {
   if (!domain_.removeOutside) return;
   const Index n = fluid_.ownedCount();
+  // Flags only once a particle has left: most steps lose none and then allocate nothing.
+  Index first = 0;
+  while (first < n && domain_.inside(fluid_.position[first], settings_.dimension)) ++first;
+  if (first == n) return;
   std::vector<char> keep(static_cast<std::size_t>(n), 1);
-  bool any = false;
-  for (Index i = 0; i < n; ++i)
-    if (!domain_.inside(fluid_.position[i], settings_.dimension)) {
-      keep[static_cast<std::size_t>(i)] = 0;
-      any = true;
-    }
-  if (!any) return;
+  for (Index i = first; i < n; ++i) keep[static_cast<std::size_t>(i)] = domain_.inside(fluid_.position[i], settings_.dimension);
   dropMirrorHalo();
   removed_ += fluid_.removeOwned(keep);
   positionsAtBuild_.clear();

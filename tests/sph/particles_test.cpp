@@ -1,6 +1,10 @@
 // Particle storage: permutation keeps every field together; halo copies sit after owned particles.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <numeric>
+#include <random>
+
 #include "sph/particles.hpp"
 
 using namespace sph;
@@ -26,6 +30,33 @@ TEST(FluidParticles, PermuteMovesAllFieldsTogether) {
     EXPECT_EQ(p.density[k], 10.0 * old);
     EXPECT_EQ(p.pressure[k], -1.0 * old);
   }
+}
+
+// The permutation is applied in place cycle by cycle: a shuffled order has many cycles, fixed points
+// among them, and the halo copies after the owned particles stay where they are.
+TEST(FluidParticles, PermuteInPlaceFollowsEveryCycle) {
+  FluidParticles p;
+  const int owned = 200;
+  for (int i = 0; i < owned; ++i) p.add(Vec3(i, 0, 0), Vec3::Zero(), 1, 0, i);
+  p.addHalo(Vec3(-1, 0, 0), Vec3::Zero(), 1, 0, 999);
+  std::vector<Index> order(owned);
+  std::iota(order.begin(), order.end(), 0);
+  std::shuffle(order.begin() + 20, order.end(), std::mt19937(7));  // the first 20 stay fixed
+  p.permute(order);
+  for (int k = 0; k < owned; ++k) {
+    EXPECT_EQ(p.id[k], static_cast<GlobalId>(order[k])) << k;
+    EXPECT_EQ(p.position[k].x(), order[k]) << k;
+  }
+  EXPECT_EQ(p.id[owned], 999);
+}
+
+TEST(FluidParticles, PermuteRefusesAnOrderThatIsNoPermutation) {
+  FluidParticles p;
+  for (int i = 0; i < 4; ++i) p.add(Vec3(i, 0, 0), Vec3::Zero(), 1, 0, i);
+  EXPECT_THROW(p.permute(std::vector<Index>{0, 1, 1, 3}), std::invalid_argument);
+  EXPECT_THROW(p.permute(std::vector<Index>{0, 1, 2, 4}), std::invalid_argument);
+  EXPECT_THROW(p.permute(std::vector<Index>{0, 1, 2}), std::invalid_argument);
+  for (int k = 0; k < 4; ++k) EXPECT_EQ(p.id[k], static_cast<GlobalId>(k));  // refused before any move
 }
 
 TEST(FluidParticles, HaloCopiesFollowOwnedParticles) {

@@ -54,6 +54,12 @@ struct FluidState {
   //! δ of the density diffusion of Molteni & Colagrossi (2009) with the hydrostatic correction of
   //! Fourtakas et al. (2019); continuity only.
   Real densityDiffusion = 0.1;
+  //! Per-particle scratch that a pass fills and reads within itself (the density pass's weights, the
+  //! force pass's volumes). The solver lends one that lives across steps, so that a step allocates
+  //! nothing once its arrays have their size: transient arrays of that size made glibc raise its mmap
+  //! threshold and keep them on a fragmenting heap (+38 B per particle in the 100-step dam break).
+  //! Null: the pass allocates its own.
+  std::vector<Real>* workspace = nullptr;
 };
 
 //! Stages compute the owned particles (the first ownedCount()); the solver copies the results to the

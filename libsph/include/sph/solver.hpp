@@ -208,6 +208,7 @@ class Solver {
   std::vector<WallNeighbourhood> walls_;
   PredictorCorrector integrator_;
   std::vector<Real> completeness_, scratch_;
+  std::vector<Real> workspace_;  //!< lent to the passes (FluidState::workspace)
   std::vector<Real> density0_;  //!< ρ at the start of a step (continuity)
   LatticeOperatorScales operatorScales_;
   Real time_ = 0;
