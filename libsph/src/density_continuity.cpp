@@ -41,7 +41,7 @@ void computeDensityRate(FluidState& s) {
       for (const Index k : w.fluidToWall.near(i)) {
         const Vec3 rik = s.domain.displacement(xi, w.view.position[k]);
         const Vec3 gradW = kernel.derivativeOverR(rik.norm()) * rik;
-        divergence += w.view.volume[k] * (ui - w.view.velocity[k]).dot(gradW);
+        divergence += w.view.volume[k] * (ui - w.view.velocityOf(k)).dot(gradW);
       }
     f.densityRate[i] = rhoi * divergence / divergenceScaleOf[phi] + diffusionOf[phi] * diffusion;
   });

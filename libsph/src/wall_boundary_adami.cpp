@@ -31,12 +31,12 @@ void extrapolateWallValues(FluidState& s) {
       }
       if (weightSum > 0) {
         // (g − a_w): the wall's own acceleration enters as an inertial body force on the fluid.
-        Real p = (pressureSum + (s.gravity - w.view.acceleration[k]).dot(densityMoment)) / weightSum;
+        Real p = (pressureSum + (s.gravity - w.view.accelerationOf(k)).dot(densityMoment)) / weightSum;
         w.pressure[k] = clip ? std::max(p, Real(0)) : p;
-        w.velocity[k] = 2 * w.view.velocity[k] - velocitySum / weightSum;
+        w.velocity[k] = 2 * w.view.velocityOf(k) - velocitySum / weightSum;
       } else {
         w.pressure[k] = 0;
-        w.velocity[k] = w.view.velocity[k];
+        w.velocity[k] = w.view.velocityOf(k);
       }
       for (int ph = 0; ph < phases; ++ph) {
         const Material& m = s.materials[ph];

@@ -9,12 +9,13 @@ void ParticleWall::add(const Vec3& position, const Vec3& normal, Real volume, in
   const Real length = normal.norm();
   if (!(length > 0)) throw std::invalid_argument("wall '" + name_ + "': particle normal must be non-zero");
   position_.push_back(position);
-  if (motion_) {  // a fixed wall keeps no reference placement: its particles never leave it
+  // A fixed wall keeps no reference placement, velocity or acceleration: its particles never move.
+  if (motion_) {
     referencePosition_.push_back(position);
     referenceNormal_.push_back(normal / length);
+    velocity_.push_back(Vec3::Zero());
+    acceleration_.push_back(Vec3::Zero());
   }
-  velocity_.push_back(Vec3::Zero());
-  acceleration_.push_back(Vec3::Zero());
   normal_.push_back(normal / length);
   force_.push_back(Vec3::Zero());
   volume_.push_back(volume);
@@ -40,11 +41,14 @@ bool ParticleWall::consumeMovedFlag() {
 }
 
 void ParticleWall::setMotion(std::shared_ptr<const WallMotion> motion, Real now) {
-  // The placement at t = 0 that the motion moves from: the particles as added, copied once (48 B
-  // per particle that a fixed wall, most of a tank or a tube bundle, does not pay).
+  // The placement at t = 0 that the motion moves from: the particles as added, copied once, and
+  // their velocity and acceleration (96 B per particle that a fixed wall, most of a tank or a tube
+  // bundle, does not pay; sph::WallParticlesView reads empty kinematics as rest).
   if (motion && referencePosition_.size() < position_.size()) {
     referencePosition_ = position_;
     referenceNormal_ = normal_;
+    velocity_.assign(position_.size(), Vec3::Zero());
+    acceleration_.assign(position_.size(), Vec3::Zero());
   }
   motion_ = std::move(motion);
   moveTo(now);

@@ -19,13 +19,17 @@ namespace sph {
 //! Read-only view of a wall's particles; valid until the wall next moves.
 struct WallParticlesView {
   std::span<const Vec3> position;      //!< [m]
-  std::span<const Vec3> velocity;      //!< [m/s]
-  std::span<const Vec3> acceleration;  //!< [m/s²], enters the wall-pressure extrapolation
+  //! [m/s]; empty for a wall at rest (every particle zero), which then stores none: a fixed tank
+  //! or tube bundle is most of a scene's particles.
+  std::span<const Vec3> velocity;
+  std::span<const Vec3> acceleration;  //!< [m/s²], enters the wall-pressure extrapolation; empty at rest
   std::span<const Vec3> normal;        //!< unit, pointing out of the solid into the fluid
   std::span<const Real> volume;        //!< [m³] (m² in 2D)
   std::span<const int> surface;        //!< surface id (one wettability per surface, later issues)
 
   std::size_t size() const { return position.size(); }
+  Vec3 velocityOf(std::size_t k) const { return velocity.empty() ? Vec3::Zero() : velocity[k]; }
+  Vec3 accelerationOf(std::size_t k) const { return acceleration.empty() ? Vec3::Zero() : acceleration[k]; }
 };
 
 class WallCoupling {

@@ -35,6 +35,7 @@ class ParticleWall : public sph::WallCoupling {
   void wrapInto(const sph::Domain& domain) { wrap_ = domain; }
   //! Places the wall at time t (the coupling calls this; tests and restarts may too).
   void moveTo(Real time);
+  //! Velocity of each particle; empty for a fixed wall (at rest).
   std::span<const Vec3> velocities() const { return velocity_; }
   //! The prescribed motion, or nullptr for a fixed wall.
   const WallMotion* motion() const { return motion_.get(); }
@@ -61,8 +62,9 @@ class ParticleWall : public sph::WallCoupling {
 
  private:
   std::string name_;
-  std::vector<Vec3> position_, velocity_, acceleration_, normal_, force_;
-  std::vector<Vec3> referencePosition_, referenceNormal_;  // at t = 0; empty until a motion is set
+  std::vector<Vec3> position_, normal_, force_;
+  // At t = 0, and the kinematics: all empty until a motion is set.
+  std::vector<Vec3> referencePosition_, referenceNormal_, velocity_, acceleration_;
   std::shared_ptr<const WallMotion> motion_;
   std::optional<sph::Domain> wrap_;
   std::vector<Real> volume_;
