@@ -8,6 +8,9 @@
 #include <fmt/core.h>
 
 #include <cstdlib>
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
 #include <exception>
 #include <filesystem>
 #include <string>
@@ -48,6 +51,13 @@ const CLI::Validator nonNegative(
 }  // namespace
 
 int main(int argc, char** argv) {
+#if defined(__GLIBC__)
+  // Arrays of 1 MB and more (particle fields, neighbour lists) are mapped and unmapped whole. By
+  // default glibc raises its mmap threshold each time it frees such an array, so the lists regrown at
+  // later rebuilds land on the heap and leave it fragmented: dam break dx 0.02, 100 steps, peak
+  // resident 417 -> 392 B per particle (docs/performance.md). The steps themselves allocate nothing.
+  mallopt(M_MMAP_THRESHOLD, 1 << 20);
+#endif
   CLI::App app{"pfsph: pairwise-force SPH for droplets on reactor walls"};
   app.require_subcommand(1);
   auto* run = app.add_subcommand("run", "run a scene file, or the default scene (3D dam break in a tank)");
