@@ -11,6 +11,7 @@ add_library(pfsph_sph
   src/wall_boundary_adami.cpp
   src/free_surface.cpp
   src/momentum_equation.cpp
+  src/fluid_rows_avx2.cpp
   src/time_step.cpp
   src/solver.cpp
   src/diagnostics.cpp
@@ -28,6 +29,11 @@ target_include_directories(pfsph_sph PUBLIC
 target_compile_features(pfsph_sph PUBLIC cxx_std_20)
 target_link_libraries(pfsph_sph PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
 pfsph_project_options(pfsph_sph)
+# The force pass's AVX2 row sums: only this file is built for AVX2 + FMA, and the library enters it
+# only on a processor that has both (sph::simd::fluidRowsAvailable), so the build runs on any x86-64.
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|amd64")
+  set_source_files_properties(src/fluid_rows_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma")
+endif()
 
 install(TARGETS pfsph_sph EXPORT pfsphTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}

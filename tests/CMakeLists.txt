@@ -24,6 +24,7 @@ pfsph_add_test(NAME sph_unit_tests LABEL unit SOURCES
   sph/integrator_test.cpp
   sph/time_step_test.cpp
   sph/particles_test.cpp
+  sph/vectorised_rows_test.cpp
   sph/conservation_test.cpp
   sph/pairwise_force_test.cpp
   sph/solver_features_test.cpp

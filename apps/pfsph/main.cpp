@@ -56,7 +56,7 @@ int main(int argc, char** argv) {
   // default glibc raises its mmap threshold each time it frees such an array, so the lists regrown at
   // later rebuilds land on the heap and leave it fragmented: dam break dx 0.02, 100 steps, peak
   // resident 417 -> 392 B per particle (docs/performance.md). The steps themselves allocate nothing.
-  mallopt(M_MMAP_THRESHOLD, 1 << 20);
+  if (!std::getenv("MALLOC_MMAP_THRESHOLD_")) mallopt(M_MMAP_THRESHOLD, 1 << 20);  // glibc's own variable wins
 #endif
   CLI::App app{"pfsph: pairwise-force SPH for droplets on reactor walls"};
   app.require_subcommand(1);

@@ -2,6 +2,7 @@
 
 #include "sph/fluid_equations.hpp"
 #include "sph/pair_terms.hpp"
+#include "fluid_rows_simd.hpp"
 
 namespace sph {
 
@@ -60,8 +61,11 @@ struct FluidPairTables {
   const Real* harmonicViscosity;  //!< 4 μ_a μ_b / (μ_a + μ_b) of viscousAcceleration
   const Real* alphaSoundH;        //!< α c̄ h of artificialViscosityAcceleration
   const Real* viscosityOf;        //!< μ_a, for the wall pairs
+  const Real* strength;           //!< s_ab of seed eq. (7)
   const Real* volume;             //!< V_j
 };
+
+static_assert(sizeof(Vec3) == 3 * sizeof(double), "simd::FluidRowArrays reads Vec3 arrays as x, y, z triples");
 
 // The fluid–fluid sums of seed eqs. (5)–(7) with the factors common to all j taken out of the sum:
 //   pressure  −(1/ρ_i) Σ_j V_j (p_i + p_j) ∇W_ij,
@@ -84,6 +88,12 @@ void accelerateFluidRows(FluidState& s, const FluidPairTables& t) {
   const Real cutoff = s.pairwise.cutoff();
   const Real eta2 = s.eta2;
   const Domain& domain = s.domain;
+  // The same sums four pairs at a time where the processor has AVX2 and FMA (fluid_rows_avx2.cpp).
+  const bool vectorised = s.vectorisedRows && simd::fluidRowsAvailable();
+  simd::FluidRowArrays arrays{reinterpret_cast<const double*>(position), reinterpret_cast<const double*>(velocity),
+                              pressure, density, mass, volume, phase, kernel.type() == KernelType::WendlandC2,
+                              1 / kernel.smoothingLength(), kernel.normalisationFactor(), eta2, cutoff, {0, 0, 0}};
+  for (int k = 0; k < 3; ++k) arrays.periodicLength[k] = domain.periodic[k] ? domain.upper[k] - domain.lower[k] : 0;
   forEachRowBalanced(s.fluidNeighbours, n, [&](Index i) {
     const Vec3 xi = position[i], ui = velocity[i];
     const int phi = phase[i];
@@ -91,14 +101,25 @@ void accelerateFluidRows(FluidState& s, const FluidPairTables& t) {
     const Real* viscosityRow = t.harmonicViscosity + static_cast<std::size_t>(phi) * t.phases;
     const Real* alphaRow = t.alphaSoundH + static_cast<std::size_t>(phi) * t.phases;
     Vec3 pressureSum = Vec3::Zero(), viscousSum = Vec3::Zero(), artificialSum = Vec3::Zero(), pairForce = Vec3::Zero();
-    for (const Index j : s.fluidNeighbours.of(i)) {
+    const auto row = s.fluidNeighbours.of(i);
+    if (vectorised) {
+      const simd::FluidRowQuery query{xi.data(), ui.data(), pi, rhoi, viscosityRow, alphaRow,
+                                      t.strength + static_cast<std::size_t>(phi) * t.phases};
+      const auto sums =
+          simd::sumFluidRow<Pairwise, Periodic, Artificial>(arrays, query, row.data(), static_cast<std::int32_t>(row.size()));
+      pressureSum = Vec3(sums.pressure[0], sums.pressure[1], sums.pressure[2]);
+      viscousSum = Vec3(sums.viscous[0], sums.viscous[1], sums.viscous[2]);
+      artificialSum = Vec3(sums.artificial[0], sums.artificial[1], sums.artificial[2]);
+      pairForce = Vec3(sums.pairwise[0], sums.pairwise[1], sums.pairwise[2]);
+    }
+    for (const Index j : vectorised ? std::span<const Index>() : row) {
       const Vec3 rij = Periodic ? domain.displacement(xi, position[j]) : Vec3(xi - position[j]);
       const Real r2 = rij.squaredNorm();
       const Real r = std::sqrt(r2);
       const int phj = phase[j];
       if constexpr (Pairwise) {
         if (r < cutoff) {
-          const Real strength = s.pairwise.fluidFluid(phi, phj);
+          const Real strength = t.strength[static_cast<std::size_t>(phi) * t.phases + phj];
           if (strength != 0 && r > 0) pairForce += (strength * pairwiseForceShape(r, cutoff) / r) * rij;
         }
       }
@@ -138,10 +159,11 @@ void computeAccelerations(FluidState& s) {
   // Per pair of phases (a, b), what the pair terms need of the materials, so that the pair loop does
   // no table arithmetic: the harmonic-mean viscosity factor 4 μ_a μ_b / (μ_a + μ_b) of
   // viscousAcceleration and α c̄ h of artificialViscosityAcceleration (sph/pair_terms.hpp).
-  std::vector<Real> viscosityOf(phases), harmonicViscosity(phases * phases), alphaSoundH(phases * phases);
+  std::vector<Real> viscosityOf(phases), harmonicViscosity(phases * phases), alphaSoundH(phases * phases), strength(phases * phases, 0);
   for (int a = 0; a < phases; ++a) {
     viscosityOf[a] = s.materials[a].dynamicViscosity;
     for (int b = 0; b < phases; ++b) {
+      if (s.pairwise.enabled()) strength[a * phases + b] = s.pairwise.fluidFluid(a, b);
       const Material &ma = s.materials[a], &mb = s.materials[b];
       const Real muSum = ma.dynamicViscosity + mb.dynamicViscosity;
       harmonicViscosity[a * phases + b] = muSum > 0 ? 4 * ma.dynamicViscosity * mb.dynamicViscosity / muSum : 0;
@@ -154,7 +176,8 @@ void computeAccelerations(FluidState& s) {
   std::vector<Real>& volume = s.workspace ? *s.workspace : ownVolume;
   volume.resize(static_cast<std::size_t>(f.size()));
   for (Index j = 0; j < f.size(); ++j) volume[j] = f.mass[j] / f.density[j];
-  const FluidPairTables tables{phases, harmonicViscosity.data(), alphaSoundH.data(), viscosityOf.data(), volume.data()};
+  const FluidPairTables tables{phases, harmonicViscosity.data(), alphaSoundH.data(), viscosityOf.data(), strength.data(),
+                               volume.data()};
   // One instantiation of the row loop per combination of the switches that change its inner loop
   // (pairwise force, periodic axes, artificial viscosity), so that it carries none of the tests per pair.
   const bool pairwise = s.pairwise.enabled();
@@ -184,5 +207,7 @@ void computeAccelerations(FluidState& s) {
     });
   }
 }
+
+bool vectorisedRowsAvailable() { return simd::fluidRowsAvailable(); }
 
 }  // namespace sph

@@ -60,6 +60,9 @@ struct FluidState {
   //! threshold and keep them on a fragmenting heap (+38 B per particle in the 100-step dam break).
   //! Null: the pass allocates its own.
   std::vector<Real>* workspace = nullptr;
+  //! The force pass sums the fluid–fluid pairs four at a time where the processor has AVX2 and FMA
+  //! (src/fluid_rows_avx2.cpp); false keeps the scalar loop, the reference the tests compare it with.
+  bool vectorisedRows = true;
 };
 
 //! Stages compute the owned particles (the first ownedCount()); the solver copies the results to the
@@ -114,5 +117,8 @@ void extrapolateWallValues(FluidState& s);
 //! 4. Accelerations of the owned fluid particles (pressure, viscosity, pairwise force, gravity) and
 //!    the equal and opposite force on each wall particle.
 void computeAccelerations(FluidState& s);
+
+//! Whether computeAccelerations can take its vectorised rows here (FluidState::vectorisedRows).
+bool vectorisedRowsAvailable();
 
 }  // namespace sph

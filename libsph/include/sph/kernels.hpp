@@ -29,6 +29,8 @@ class Kernel {
   Real smoothingLength() const { return h_; }
   //! Radius beyond which W = 0 (2h for both kernels here).
   Real supportRadius() const { return 2 * h_; }
+  //! The constant factor of W (σ_d / h^d), for code that evaluates W outside this class.
+  Real normalisationFactor() const { return norm_; }
 
   Real value(Real r) const {
     const Real q = r * invH_;

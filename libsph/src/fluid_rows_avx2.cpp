@@ -1,0 +1,180 @@
+// The force pass's fluid–fluid row sums, four pairs per AVX2 instruction (fluid_rows_simd.hpp). The
+// arithmetic is that of momentum_equation.cpp's scalar loop, pair for pair; lanes beyond the support
+// or past the end of the row are masked to an exact zero. Built with -mavx2 -mfma (libsph's
+// CMakeLists.txt) and entered only after fluidRowsAvailable() said yes.
+#include "fluid_rows_simd.hpp"
+
+#if defined(__x86_64__) && defined(__AVX2__) && defined(__FMA__)
+#include <immintrin.h>
+
+namespace sph::simd {
+
+namespace {
+
+using V = __m256d;
+
+inline V splat(double x) { return _mm256_set1_pd(x); }
+
+// Field `c` of the triples of particles j[0..3] (or one value per particle with stride 1).
+inline V load4(const double* base, const std::int32_t* j, int stride, int c) {
+  return _mm256_set_pd(base[stride * j[3] + c], base[stride * j[2] + c], base[stride * j[1] + c], base[stride * j[0] + c]);
+}
+inline V lookup4(const double* table, const int* phase, const std::int32_t* j) {
+  return _mm256_set_pd(table[phase[j[3]]], table[phase[j[2]]], table[phase[j[1]]], table[phase[j[0]]]);
+}
+
+inline double sum4(V v) {
+  const __m128d pair = _mm_add_pd(_mm256_castpd256_pd128(v), _mm256_extractf128_pd(v, 1));
+  return _mm_cvtsd_f64(_mm_add_sd(pair, _mm_unpackhi_pd(pair, pair)));
+}
+
+// Minimum image on an axis of length L (L = 0: open, the masks select nothing to add).
+inline V minimumImage(V d, double length) {
+  const V L = splat(length), half = splat(0.5 * length);
+  d = _mm256_sub_pd(d, _mm256_and_pd(_mm256_cmp_pd(d, half, _CMP_GT_OQ), L));
+  return _mm256_add_pd(d, _mm256_and_pd(_mm256_cmp_pd(d, _mm256_sub_pd(_mm256_setzero_pd(), half), _CMP_LT_OQ), L));
+}
+
+// dW/dr / r of sph::Kernel::derivativeOverR, 0 at q ≥ 2.
+inline V derivativeOverR(const FluidRowArrays& a, V r) {
+  const V q = _mm256_mul_pd(r, splat(a.inverseH));
+  const V inside = _mm256_cmp_pd(q, splat(2), _CMP_LT_OQ);
+  const double scale2 = a.kernelNorm * a.inverseH * a.inverseH;
+  V value;
+  if (a.wendland) {
+    const V t = _mm256_fnmadd_pd(splat(0.5), q, splat(1));  // 1 − q/2
+    value = _mm256_mul_pd(splat(-5 * scale2), _mm256_mul_pd(t, _mm256_mul_pd(t, t)));
+  } else {
+    const V inner = _mm256_mul_pd(splat(scale2), _mm256_fmadd_pd(splat(2.25), q, splat(-3)));
+    const V t = _mm256_sub_pd(splat(2), q);
+    const V positive = _mm256_cmp_pd(r, _mm256_setzero_pd(), _CMP_GT_OQ);
+    const V safeR = _mm256_blendv_pd(splat(1), r, positive);
+    const V outer = _mm256_and_pd(positive, _mm256_div_pd(_mm256_mul_pd(splat(-0.75 * a.kernelNorm * a.inverseH), _mm256_mul_pd(t, t)), safeR));
+    value = _mm256_blendv_pd(outer, inner, _mm256_cmp_pd(q, splat(1), _CMP_LT_OQ));
+  }
+  return _mm256_and_pd(inside, value);
+}
+
+// cos(3π r / (2 H)) of sph::pairwiseForceShape: the same quadrant reduction and Taylor polynomials.
+inline V pairwiseShape(V r, double cutoff) {
+  constexpr double pi = 3.14159265358979323846;
+  constexpr double halfPiHigh = 1.57079632673412561417e+00, halfPiLow = 6.07710050650619224932e-11;
+  const V theta = _mm256_mul_pd(splat(1.5 * pi / cutoff), r);
+  const V k = _mm256_floor_pd(_mm256_fmadd_pd(theta, splat(2 / pi), splat(0.5)));
+  const V t = _mm256_fnmadd_pd(k, splat(halfPiLow), _mm256_fnmadd_pd(k, splat(halfPiHigh), theta));
+  const V t2 = _mm256_mul_pd(t, t);
+  // cos t = Σ (−1)^n t^2n/(2n)!, sin t = t Σ (−1)^n t^2n/(2n+1)!, n = 0..8, in Horner form.
+  static constexpr double cosCoefficients[9] = {1, -1.0 / 2, 1.0 / 24, -1.0 / 720, 1.0 / 40320, -1.0 / 3628800,
+                                                1.0 / 479001600, -1.0 / 87178291200, 1.0 / 20922789888000};
+  static constexpr double sinCoefficients[9] = {1, -1.0 / 6, 1.0 / 120, -1.0 / 5040, 1.0 / 362880, -1.0 / 39916800,
+                                                1.0 / 6227020800, -1.0 / 1307674368000, 1.0 / 355687428096000};
+  V cosT = splat(cosCoefficients[8]), sinT = splat(sinCoefficients[8]);
+  for (int n = 7; n >= 0; --n) {
+    cosT = _mm256_fmadd_pd(cosT, t2, splat(cosCoefficients[n]));
+    sinT = _mm256_fmadd_pd(sinT, t2, splat(sinCoefficients[n]));
+  }
+  sinT = _mm256_mul_pd(t, sinT);
+  // cos(t + k π/2): k = 0, 1, 2, 3 → cos t, −sin t, −cos t, sin t.
+  const V odd = _mm256_cmp_pd(_mm256_sub_pd(k, _mm256_mul_pd(splat(2), _mm256_floor_pd(_mm256_mul_pd(k, splat(0.5))))),
+                              splat(1), _CMP_EQ_OQ);
+  const V magnitude = _mm256_blendv_pd(cosT, sinT, odd);
+  const V negative = _mm256_or_pd(_mm256_cmp_pd(k, splat(1), _CMP_EQ_OQ), _mm256_cmp_pd(k, splat(2), _CMP_EQ_OQ));
+  return _mm256_blendv_pd(magnitude, _mm256_sub_pd(_mm256_setzero_pd(), magnitude), negative);
+}
+
+}  // namespace
+
+bool fluidRowsAvailable() { return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma"); }
+
+template <bool Pairwise, bool Periodic, bool Artificial>
+FluidRowSums sumFluidRow(const FluidRowArrays& a, const FluidRowQuery& q, const std::int32_t* neighbours, std::int32_t count) {
+  const V xi = splat(q.position[0]), yi = splat(q.position[1]), zi = splat(q.position[2]);
+  const V uxi = splat(q.velocity[0]), uyi = splat(q.velocity[1]), uzi = splat(q.velocity[2]);
+  const V pi = splat(q.pressure), rhoi = splat(q.density), eta2 = splat(a.eta2);
+  const V zero = _mm256_setzero_pd();
+  V px = zero, py = zero, pz = zero, vx = zero, vy = zero, vz = zero;
+  V ax = zero, ay = zero, az = zero, sx = zero, sy = zero, sz = zero;
+  const __m256i laneIndex = _mm256_set_epi64x(3, 2, 1, 0);
+  for (std::int32_t start = 0; start < count; start += 4) {
+    // The last group repeats the row's first neighbour in its unused lanes and masks them out.
+    std::int32_t j[4];
+    for (int l = 0; l < 4; ++l) j[l] = neighbours[start + l < count ? start + l : 0];
+    const V valid = _mm256_castsi256_pd(_mm256_cmpgt_epi64(_mm256_set1_epi64x(count - start), laneIndex));
+    V dx = _mm256_sub_pd(xi, load4(a.position, j, 3, 0));
+    V dy = _mm256_sub_pd(yi, load4(a.position, j, 3, 1));
+    V dz = _mm256_sub_pd(zi, load4(a.position, j, 3, 2));
+    if constexpr (Periodic) {
+      dx = minimumImage(dx, a.periodicLength[0]);
+      dy = minimumImage(dy, a.periodicLength[1]);
+      dz = minimumImage(dz, a.periodicLength[2]);
+    }
+    const V r2 = _mm256_fmadd_pd(dx, dx, _mm256_fmadd_pd(dy, dy, _mm256_mul_pd(dz, dz)));
+    const V r = _mm256_sqrt_pd(r2);
+    if constexpr (Pairwise) {
+      const V within = _mm256_and_pd(valid, _mm256_and_pd(_mm256_cmp_pd(r, splat(a.pairwiseCutoff), _CMP_LT_OQ),
+                                                          _mm256_cmp_pd(r, zero, _CMP_GT_OQ)));
+      const V safeR = _mm256_blendv_pd(splat(1), r, within);
+      const V c = _mm256_and_pd(within, _mm256_div_pd(_mm256_mul_pd(lookup4(q.strength, a.phase, j),
+                                                                    pairwiseShape(safeR, a.pairwiseCutoff)), safeR));
+      sx = _mm256_fmadd_pd(c, dx, sx);
+      sy = _mm256_fmadd_pd(c, dy, sy);
+      sz = _mm256_fmadd_pd(c, dz, sz);
+    }
+    const V dW = _mm256_and_pd(valid, derivativeOverR(a, r));
+    const V Vj = load4(a.volume, j, 1, 0);
+    const V uxij = _mm256_sub_pd(uxi, load4(a.velocity, j, 3, 0));
+    const V uyij = _mm256_sub_pd(uyi, load4(a.velocity, j, 3, 1));
+    const V uzij = _mm256_sub_pd(uzi, load4(a.velocity, j, 3, 2));
+    const V inverseSoftR2 = _mm256_div_pd(splat(1), _mm256_add_pd(r2, eta2));
+    const V pc = _mm256_mul_pd(_mm256_mul_pd(Vj, _mm256_add_pd(pi, load4(a.pressure, j, 1, 0))), dW);
+    px = _mm256_fmadd_pd(pc, dx, px);
+    py = _mm256_fmadd_pd(pc, dy, py);
+    pz = _mm256_fmadd_pd(pc, dz, pz);
+    const V vc = _mm256_mul_pd(_mm256_mul_pd(Vj, lookup4(q.harmonicViscosity, a.phase, j)),
+                               _mm256_mul_pd(_mm256_mul_pd(dW, r2), inverseSoftR2));
+    vx = _mm256_fmadd_pd(vc, uxij, vx);
+    vy = _mm256_fmadd_pd(vc, uyij, vy);
+    vz = _mm256_fmadd_pd(vc, uzij, vz);
+    if constexpr (Artificial) {
+      // Monaghan's Π for approaching pairs only (a receding pair adds an exact zero); a_i −= m_j Π ∇W.
+      const V approach = _mm256_min_pd(_mm256_fmadd_pd(uxij, dx, _mm256_fmadd_pd(uyij, dy, _mm256_mul_pd(uzij, dz))), zero);
+      const V Pi = _mm256_div_pd(_mm256_mul_pd(_mm256_mul_pd(splat(-2), lookup4(q.alphaSoundH, a.phase, j)),
+                                               _mm256_mul_pd(approach, inverseSoftR2)),
+                                 _mm256_add_pd(rhoi, load4(a.density, j, 1, 0)));
+      const V ac = _mm256_mul_pd(_mm256_mul_pd(load4(a.mass, j, 1, 0), Pi), dW);
+      ax = _mm256_fnmadd_pd(ac, dx, ax);
+      ay = _mm256_fnmadd_pd(ac, dy, ay);
+      az = _mm256_fnmadd_pd(ac, dz, az);
+    }
+  }
+  return {{sum4(px), sum4(py), sum4(pz)}, {sum4(vx), sum4(vy), sum4(vz)}, {sum4(ax), sum4(ay), sum4(az)},
+          {sum4(sx), sum4(sy), sum4(sz)}};
+}
+
+}  // namespace sph::simd
+
+#else  // not built for AVX2: the scalar loop runs everywhere
+
+namespace sph::simd {
+bool fluidRowsAvailable() { return false; }
+template <bool Pairwise, bool Periodic, bool Artificial>
+FluidRowSums sumFluidRow(const FluidRowArrays&, const FluidRowQuery&, const std::int32_t*, std::int32_t) {
+  return {};
+}
+}  // namespace sph::simd
+
+#endif
+
+namespace sph::simd {
+#define PFSPH_FLUID_ROW(P, Q, A) \
+  template FluidRowSums sumFluidRow<P, Q, A>(const FluidRowArrays&, const FluidRowQuery&, const std::int32_t*, std::int32_t);
+PFSPH_FLUID_ROW(false, false, false)
+PFSPH_FLUID_ROW(false, false, true)
+PFSPH_FLUID_ROW(false, true, false)
+PFSPH_FLUID_ROW(false, true, true)
+PFSPH_FLUID_ROW(true, false, false)
+PFSPH_FLUID_ROW(true, false, true)
+PFSPH_FLUID_ROW(true, true, false)
+PFSPH_FLUID_ROW(true, true, true)
+#undef PFSPH_FLUID_ROW
+}  // namespace sph::simd

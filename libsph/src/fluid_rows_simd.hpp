@@ -1,0 +1,54 @@
+#pragma once
+// The fluid–fluid sums of one row of the force pass, four pairs at a time on processors with AVX2 and
+// FMA (fluid_rows_avx2.cpp, compiled with -mavx2 -mfma). momentum_equation.cpp calls it when the
+// processor has both and keeps its own scalar loop, the reference, otherwise.
+//
+// The interface is plain C++ on purpose: the AVX2 translation unit includes no Eigen or libsph header,
+// so no inline function is compiled there with AVX2 instructions and then picked by the linker for
+// the scalar code too (which would break the program on a processor without AVX2).
+#include <cstdint>
+
+namespace sph::simd {
+
+//! What every row reads: the particle arrays (positions and velocities as x, y, z triples, the
+//! layout of sph::Vec3), the kernel, and the pair constants of momentum_equation.cpp.
+struct FluidRowArrays {
+  const double* position;  //!< 3 per particle
+  const double* velocity;  //!< 3 per particle
+  const double* pressure;
+  const double* density;
+  const double* mass;
+  const double* volume;  //!< V_j = m_j / ρ_j
+  const int* phase;
+  bool wendland;              //!< Wendland C2, else the cubic B-spline
+  double inverseH, kernelNorm;  //!< 1/h and the kernel's normalisation (sph::Kernel)
+  double eta2;                 //!< η² of 1/(r² + η²)
+  double pairwiseCutoff;       //!< H_pf of seed eq. (7)
+  double periodicLength[3];    //!< box length on a periodic axis, 0 on an open one
+};
+
+//! Particle i of the row and its rows of the per-phase tables (indexed by the neighbour's phase).
+struct FluidRowQuery {
+  const double* position;  //!< x_i (3)
+  const double* velocity;  //!< u_i (3)
+  double pressure, density;
+  const double* harmonicViscosity;  //!< 4 μ_a μ_b / (μ_a + μ_b), a = phase of i
+  const double* alphaSoundH;        //!< α c̄ h
+  const double* strength;           //!< s of seed eq. (7)
+};
+
+//! The four sums of momentum_equation.cpp's row loop, as x, y, z triples: Σ V_j (p_i + p_j) ∇W,
+//! Σ V_j μ̃ (dW/dr / r) r² /(r² + η²) u_ij, −Σ m_j Π_ij ∇W, Σ s cos(…) r_ij / r.
+struct FluidRowSums {
+  double pressure[3], viscous[3], artificial[3], pairwise[3];
+};
+
+//! True when this processor runs AVX2 and FMA (and the library was built for x86-64).
+bool fluidRowsAvailable();
+
+//! The row of i over its neighbours `j[0 .. count)`. One function per combination of the switches
+//! that momentum_equation.cpp instantiates its own loop for.
+template <bool Pairwise, bool Periodic, bool Artificial>
+FluidRowSums sumFluidRow(const FluidRowArrays& arrays, const FluidRowQuery& query, const std::int32_t* j, std::int32_t count);
+
+}  // namespace sph::simd

@@ -1,0 +1,95 @@
+// The force pass's AVX2 row sums (src/fluid_rows_avx2.cpp) against its scalar loop, the reference:
+// the same accelerations to round-off (1e-12 of the largest) on a jittered two-phase lattice with
+// random velocities, densities and pressures, for every switch the row loop is instantiated for
+// (pairwise force, periodic axes, artificial viscosity) and both kernels. Skipped on a processor
+// without AVX2 and FMA, where the scalar loop is the only one.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "../support/lattice_fixture.hpp"
+#include "sph/pairwise_force.hpp"
+
+using namespace sph;
+using testsupport::LatticeFluid;
+
+namespace {
+
+struct Case {
+  KernelType kernel;
+  bool pairwise, periodic, artificial;
+};
+
+// Largest |a_vectorised − a_scalar| over the particles, relative to the largest |a_scalar|.
+Real vectorisedDeviation(const Case& c) {
+  const Real dx = 0.01;
+  Domain domain;
+  domain.lower = Vec3(0, 0, 0);
+  domain.upper = Vec3(12 * dx, 8 * dx, 12 * dx);  // periodic axes ≥ 3 cutoffs
+  if (c.periodic) domain.periodic = {true, false, true};
+  Material water = testsupport::enclosedWater();
+  water.artificialViscosity = c.artificial ? 0.3 : 0;
+  LatticeFluid lattice(3, dx, domain.lower + Vec3::Constant(0.5 * dx), domain.upper, domain, water, c.kernel);
+  Material air = water;
+  air.name = "air";
+  air.referenceDensity = 1.2;
+  air.dynamicViscosity = 1.8e-5;
+  air.artificialViscosity = c.artificial ? 0.1 : 0;
+  lattice.materials.add(air);
+  lattice.restDensity.push_back(air.referenceDensity);
+  lattice.jitter(0.15 * dx, 11);
+
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<Real> unit(-1, 1);
+  auto& f = lattice.fluid;
+  for (Index i = 0; i < f.size(); ++i) {
+    f.phase[i] = f.position[i].x() > 7 * dx ? 1 : 0;
+    const Real rho0 = lattice.materials[f.phase[i]].referenceDensity;
+    f.velocity[i] = 0.3 * Vec3(unit(rng), unit(rng), unit(rng));
+    f.density[i] = rho0 * (1 + 0.02 * unit(rng));
+    f.mass[i] = rho0 * dx * dx * dx;
+    f.pressure[i] = 200 * unit(rng);
+  }
+  // The pairwise cutoff reaches beyond the kernel support: the lists must reach it too.
+  const Real cutoff = 3.5 * dx;
+  if (c.pairwise) {
+    lattice.pairwise = PairwiseForceTable(cutoff, 2, 1);
+    lattice.pairwise.setFluidFluid(0, 0, 2e-6);
+    lattice.pairwise.setFluidFluid(0, 1, 0.5e-6);
+    lattice.pairwise.setFluidFluid(1, 1, 0);
+  }
+  const Real radius = c.pairwise ? cutoff : lattice.kernel.supportRadius();
+  lattice.grid.build(f.position, radius, domain, 3);
+  lattice.neighbours.build(lattice.grid, f.position, f.position, true, c.pairwise ? lattice.kernel.supportRadius() : 0);
+
+  FluidState state = lattice.state(Vec3(0, 0, -9.81));
+  state.vectorisedRows = false;
+  computeAccelerations(state);
+  const std::vector<Vec3> scalar = f.acceleration;
+  state.vectorisedRows = true;
+  computeAccelerations(state);
+  Real largest = 0, deviation = 0;
+  for (Index i = 0; i < f.size(); ++i) {
+    largest = std::max(largest, scalar[i].norm());
+    deviation = std::max(deviation, (f.acceleration[i] - scalar[i]).norm());
+  }
+  return deviation / largest;
+}
+
+}  // namespace
+
+TEST(VectorisedRows, MatchTheScalarLoopForEverySwitch) {
+  if (!vectorisedRowsAvailable()) GTEST_SKIP() << "no AVX2 + FMA on this processor";
+  for (const KernelType kernel : {KernelType::WendlandC2, KernelType::CubicSpline})
+    for (const bool pairwise : {false, true})
+      for (const bool periodic : {false, true})
+        for (const bool artificial : {false, true}) {
+          const Case c{kernel, pairwise, periodic, artificial};
+          const Real deviation = vectorisedDeviation(c);
+          // Measured ~5e-16 to 1e-15: the sums differ only in their order and fused multiply-adds.
+          EXPECT_LT(deviation, 1e-12)
+              << "kernel " << (kernel == KernelType::WendlandC2 ? "Wendland" : "cubic") << " pairwise " << pairwise
+              << " periodic " << periodic << " artificial " << artificial;
+          EXPECT_GT(deviation, 0) << "bit-identical: the vectorised rows did not run";
+        }
+}
