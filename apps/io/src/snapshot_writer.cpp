@@ -54,16 +54,15 @@ SnapshotWriter::SnapshotWriter(const fs::path& dir, const std::string& stem) {
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors are reported by exceptions, not printed
   Handle access(H5Pcreate(H5P_FILE_ACCESS), H5Pclose, "create file access properties");
   boundMetadataCache(access);
-  file_ = H5Fcreate(h5Path_.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, access);
-  if (file_ < 0) {
+  const hid_t file = H5Fcreate(h5Path_.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, access);
+  if (file < 0) {
     const std::string reason = storageFault();
     throw std::runtime_error("cannot create " + h5Path_.string() + (reason.empty() ? " (is the directory writable?)" : reason));
   }
+  check(H5Fclose(file), "close " + h5Path_.string());
 }
 
-SnapshotWriter::~SnapshotWriter() {
-  if (file_ >= 0) H5Fclose(file_);
-}
+SnapshotWriter::~SnapshotWriter() = default;
 
 void SnapshotWriter::write(const sph::Solver& solver) {
   char name[32];
@@ -78,8 +77,15 @@ void SnapshotWriter::write(const sph::Solver& solver) {
       if (values.size() != sf.triangles.size())
         throw std::invalid_argument("surface " + sf.name + ": field " + field + " needs one value per triangle");
   }
-  {
-    Handle step(H5Gcreate2(file_, name, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose,
+  // The file is open only while a snapshot is written. A run that dies between snapshots then leaves
+  // a closed, valid file; and HDF5 keeps ~80 KB of its own per snapshot in memory while a file stays
+  // open (the metadata cache bound aside), which a long run would accumulate (the soak, issue #10).
+  Handle access(H5Pcreate(H5P_FILE_ACCESS), H5Pclose, "create file access properties");
+  boundMetadataCache(access);
+  const hid_t file = H5Fopen(h5Path_.c_str(), H5F_ACC_RDWR, access);
+  if (file < 0) throw std::runtime_error("HDF5: cannot reopen " + h5Path_.string() + storageFault());
+  try {
+    Handle step(H5Gcreate2(file, name, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose,
                 std::string("create group ") + name + " in " + h5Path_.string());
     writeAttribute(step, "time", solver.time());
     writeAttribute(step, "step", solver.stepCount());
@@ -129,8 +135,13 @@ void SnapshotWriter::write(const sph::Solver& solver) {
         record.surfaces.push_back(std::move(rec));
       }
     }
+  } catch (...) {
+    H5Fclose(file);
+    throw;
   }
-  check(H5Fflush(file_, H5F_SCOPE_GLOBAL), "flush " + h5Path_.string());
+  check(H5Fclose(file), "close " + h5Path_.string());
+  // HDF5 keeps the blocks it frees on free lists of its own for reuse; emptied after each snapshot.
+  check(H5garbage_collect(), "release HDF5's free lists");
   steps_.push_back(record);
   writeXdmf();
 }

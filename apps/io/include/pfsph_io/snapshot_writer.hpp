@@ -64,7 +64,6 @@ class SnapshotWriter {
   void writeXdmf() const;
 
   std::filesystem::path h5Path_, xmfPath_;
-  long long file_ = -1;  // hid_t, kept out of the header so HDF5 stays private to this library
   std::vector<StepRecord> steps_;
   std::function<std::vector<SurfaceSnapshot>()> surfaceSource_;
 };
