@@ -2,7 +2,9 @@
 """Checks a long run's time series (NAME_series.csv) for the issue #10 soak criteria and prints them:
 no particle lost (fluid + removed constant, wall count constant), no growth in time per step (median
 of the last third within 1.5 x the median of the middle third: the first rows include start-up) and no
-growth in resident memory (last row within 10 % + 20 MB of the median of the first third after start-up).
+growth in resident memory beyond what the neighbour lists explain: the last row may exceed the median of
+the first third after start-up by twice the lists' growth (a list that outgrows its block is moved, and
+its old block may stay on the heap) plus 5 % + 1 MB.
 
 Usage: scripts/check_soak.py SERIES.csv
 """
@@ -25,12 +27,17 @@ def main():
     last = statistics.median(c["wall_seconds_per_step"][2 * third:])
     memory_start = statistics.median(c["resident_memory_MB"][1:third + 1])
     memory_end = c["resident_memory_MB"][-1]
+    lists = c["neighbour_lists_MB"]
+    lists_start = statistics.median(lists[1:third + 1])
+    list_growth = max(0.0, max(lists[1:]) - lists_start)
+    memory_allowed = memory_start + 2 * list_growth + 0.05 * memory_start + 1
     print(f"rows {rows}, simulated {c['time_s'][-1]:.4g} s, steps {int(c['steps'][-1])}")
     print(f"particles: fluid + removed from {accounted[0]} to {accounted[-1]} (min {min(accounted)}, max {max(accounted)}), "
           f"removed {int(c['removed_particles'][-1])}, wall counts {sorted(walls)}")
     print(f"seconds per step: middle third {middle:.4g}, last third {last:.4g} (ratio {last / middle:.3f})")
-    print(f"resident memory: {memory_start:.1f} MB early, {memory_end:.1f} MB at the end")
-    ok = len(set(accounted)) == 1 and len(walls) == 1 and last <= 1.5 * middle and memory_end <= 1.1 * memory_start + 20
+    print(f"resident memory: {memory_start:.1f} MB early, {memory_end:.1f} MB at the end (allowed {memory_allowed:.1f}); "
+          f"neighbour lists {lists_start:.2f} MB early, {lists[-1]:.2f} MB at the end, largest {max(lists[1:]):.2f}")
+    ok = len(set(accounted)) == 1 and len(walls) == 1 and last <= 1.5 * middle and memory_end <= memory_allowed
     print("soak: " + ("passed" if ok else "FAILED"))
     return 0 if ok else 1
 

@@ -37,7 +37,7 @@ RunSeries::RunSeries(const std::filesystem::path& directory, const SceneDescript
   out_ << "# pfsph " << PFSPH_VERSION << "\n# scene " << scene.file.string() << " (FNV-1a " << fileHash(scene.file) << ")\n"
        << "# command " << commandLine << "\n";
   out_ << "time_s,dt_s,steps,kinetic_energy_J,surface_energy_change_J,max_speed_m_s,fluid_particles,removed_particles,wall_particles,"
-          "wall_seconds_per_step,resident_memory_MB";
+          "wall_seconds_per_step,resident_memory_MB,neighbour_lists_MB";
   for (const auto& s : built.surfaceNames)
     out_ << fmt::format(",{0}:force_x_N,{0}:force_y_N,{0}:force_z_N,{0}:mean_normal_stress_Pa,{0}:wetted_area_m2,"
                         "{0}:contact_radius_m,{0}:spreading_ratio",
@@ -61,9 +61,10 @@ void RunSeries::sample(Real dt, long long steps) {
   // share is not a reliable constant to subtract, sph/pairwise_energy.hpp). Zero without surface tension.
   const Real pairEnergy = solver.pairwiseEnergy().total();
   if (!firstPairEnergy_) firstPairEnergy_ = pairEnergy;
-  out_ << fmt::format("{:.9g},{:.9g},{},{:.9g},{:.9g},{:.9g},{},{},{},{:.4g},{:.1f}", solver.time(), dt, steps, sph::kineticEnergy(f),
-                      pairEnergy - *firstPairEnergy_, sph::maxSpeed(f), f.ownedCount(), solver.removedParticles(), wallParticles,
-                      secondsPerStep, residentMemoryMegabytes());
+  out_ << fmt::format("{:.9g},{:.9g},{},{:.9g},{:.9g},{:.9g},{},{},{},{:.4g},{:.1f},{:.2f}", solver.time(), dt, steps,
+                      sph::kineticEnergy(f), pairEnergy - *firstPairEnergy_, sph::maxSpeed(f), f.ownedCount(),
+                      solver.removedParticles(), wallParticles, secondsPerStep, residentMemoryMegabytes(),
+                      double(solver.neighbourListBytes()) / (1024.0 * 1024.0));
   // Wetted area: fluid particles within one dx of the surface (the first fluid layer sits dx/2 off
   // it), dx² each; contact radius from that area as a disc, r_c = √(A/π).
   const Real D0 = built_.numbers.haveDroplet ? built_.numbers.diameter : 0;

@@ -126,6 +126,12 @@ void Solver::updateNeighbourhoods() {
   account(Stage::Neighbours, start, built);
 }
 
+std::size_t Solver::neighbourListBytes() const {
+  std::size_t bytes = fluidNeighbours_.bytes();
+  for (const auto& w : walls_) bytes += w.fluidToWall.bytes() + w.wallToFluid.bytes();
+  return bytes;
+}
+
 FluidState Solver::makeState(Real t) {
   const Real eta = settings_.viscosityEtaRatio * kernel_.smoothingLength();
   return FluidState{kernel_, domain_, materials_,    restDensity_,    fluid_,           fluidNeighbours_,

@@ -29,6 +29,8 @@ struct NeighborList {
     return {indices.data() + offsets[i], static_cast<std::size_t>(count)};
   }
   Index totalPairs() const { return static_cast<Index>(indices.size()); }
+  //! Memory the list holds [bytes] (capacities, which a rebuild keeps when the list shrinks).
+  std::size_t bytes() const { return (offsets.capacity() + indices.capacity() + nearCount.capacity()) * sizeof(Index); }
 
   //! Neighbours in `grid` (built over `targets`) of each of `queries`, within the grid's radius.
   //! With `excludeSelf`, queries and targets are the same set and i is not its own neighbour. With

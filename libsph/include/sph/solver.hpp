@@ -123,6 +123,8 @@ class Solver {
   const std::vector<WallNeighbourhood>& walls() const { return walls_; }
   //! Fluid–fluid Verlet list of the latest build (pairs within the interaction radius + skin).
   const NeighborList& fluidNeighbours() const { return fluidNeighbours_; }
+  //! Memory held by all neighbour lists, fluid–fluid and fluid–wall both ways [bytes].
+  std::size_t neighbourListBytes() const;
 
   //! Evaluates density, pressure and accelerations at the current state without advancing. The
   //! first step calls it if it was not called: it provides the predictor's first acceleration.
