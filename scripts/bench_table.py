@@ -153,8 +153,10 @@ def main(path):
         y = yard.get(("csr double", t))
         if not y:
             continue
-        pr = {r: float(f["support_pairs_per_s"]) for r, f in d.items()}
-        row("%s, %d thr.: pass %s, support pairs/s / yardstick CSR double (%.3g)" % (scene, t, name, med(y.values())),
+        # Pairs the pass evaluates: within the kernel support, or out to H_pf for the PF-SPH force pass
+        # (older bench output has only the support count).
+        pr = {r: float(f.get("reach_pairs_per_s", f["support_pairs_per_s"])) for r, f in d.items()}
+        row("%s, %d thr.: pass %s, evaluated pairs/s / yardstick CSR double (%.3g)" % (scene, t, name, med(y.values())),
             ratio(pr, y), "≥ 0.5" if name == "forces" else "(reported)", (lambda v: v >= 0.5) if name == "forces" else None)
     ys = speedup(yard.get(("csr double", 2), {}), yard.get(("csr double", 1), {}))
     for scene in sorted({k[0] for k in bench}):

@@ -249,6 +249,11 @@ int runOne(const SceneRecipe& recipe, const BenchOptions& options) {
   auto usefulFraction = [&](sph::Stage stage) {
     return stage == sph::Stage::Forces || stage == sph::Stage::Neighbours ? support.fraction() : supportNear.fraction();
   };
+  // The pairs a pass actually evaluates: the kernel passes those within the support, the force pass
+  // with PF-SPH also every pair out to H_pf (each gets the cosine force of seed eq. 7).
+  const Real reachRadius = std::max(supportRadius, solver.settings().pairwise.cutoff());
+  const PairCount reach = countPairs(solver, reachRadius, false);
+  auto reachFraction = [&](sph::Stage stage) { return stage == sph::Stage::Forces ? reach.fraction() : usefulFraction(stage); };
   long long visits = 0, passes = 0;
   double usefulPairs = 0, stageSeconds = 0;
   for (int st = 0; st < static_cast<int>(sph::Stage::Count); ++st) {
@@ -278,9 +283,10 @@ int runOne(const SceneRecipe& recipe, const BenchOptions& options) {
       const auto& s = solver.stageStatistics(stage);
       if (s.calls == 0) continue;
       fmt::print("pass scene={} threads={} pass={} calls_per_step={:.2f} seconds={:.4g} share={:.3f} pair_visits_per_s={:.4g} "
-                 "support_pairs_per_s={:.4g}\n",
+                 "support_pairs_per_s={:.4g} reach_pairs_per_s={:.4g}\n",
                  recipe.name, omp_get_max_threads(), sph::stageName(stage), double(s.calls) / steps, s.seconds,
-                 s.seconds / seconds, s.pairVisits / s.seconds, s.pairVisits * usefulFraction(stage) / s.seconds);
+                 s.seconds / seconds, s.pairVisits / s.seconds, s.pairVisits * usefulFraction(stage) / s.seconds,
+                 s.pairVisits * reachFraction(stage) / s.seconds);
     }
   fmt::print("# {}: {}\n", recipe.name, scene.description);
   std::fflush(stdout);
