@@ -94,7 +94,15 @@ void accelerateFluidRows(FluidState& s, const FluidPairTables& t) {
                               pressure, density, mass, volume, phase, kernel.type() == KernelType::WendlandC2,
                               1 / kernel.smoothingLength(), kernel.normalisationFactor(), eta2, cutoff, {0, 0, 0}};
   for (int k = 0; k < 3; ++k) arrays.periodicLength[k] = domain.periodic[k] ? domain.upper[k] - domain.lower[k] : 0;
-  forEachRowBalanced(s.fluidNeighbours, n, [&](Index i) {
+  // Rows split by cost: a fluid pair, a fluid–wall pair (scalar, several table lookups) and the row
+  // itself, in fluid pairs; with the vectorised fluid pairs the wall pairs were most of the imbalance.
+  const long long wallPairCost = vectorised ? 4 : 2;
+  auto costBefore = [&](Index i) {
+    long long cost = s.fluidNeighbours.offsets[static_cast<std::size_t>(i)] + 4LL * i;
+    for (const auto& w : s.walls) cost += wallPairCost * w.fluidToWall.offsets[static_cast<std::size_t>(i)];
+    return cost;
+  };
+  forEachRowBalancedBy(costBefore, n, [&](Index i) {
     const Vec3 xi = position[i], ui = velocity[i];
     const int phi = phase[i];
     const Real pi = pressure[i], rhoi = density[i];
