@@ -1,4 +1,5 @@
 #include "sph/fluid_equations.hpp"
+#include "fluid_rows_simd.hpp"
 
 namespace sph {
 
@@ -16,20 +17,42 @@ void sumDensityRows(FluidState& s, const Real* weight, const Real* referenceOf, 
   const Real selfWeight = kernel.value(0);
   const Vec3* const position = f.position.data();
   const Domain& domain = s.domain;
+  // The same sums four pairs at a time where the processor has AVX2 and FMA (fluid_rows_avx2.cpp).
+  const bool vectorised = s.vectorisedRows && simd::fluidRowsAvailable();
+  simd::KernelSumArrays fluidArrays{reinterpret_cast<const double*>(position), weight, kernel.type() == KernelType::WendlandC2,
+                                    1 / kernel.smoothingLength(), kernel.normalisationFactor(), {0, 0, 0}};
+  for (int k = 0; k < 3; ++k) fluidArrays.periodicLength[k] = domain.periodic[k] ? domain.upper[k] - domain.lower[k] : 0;
+  auto wallArrays = [&](const WallNeighbourhood& w) {
+    simd::KernelSumArrays a = fluidArrays;
+    a.position = reinterpret_cast<const double*>(w.view.position.data());
+    a.weight = w.view.volume.data();
+    return a;
+  };
   forEachRowBalanced(s.fluidNeighbours, n, [&](Index i) {
     const Vec3 xi = position[i];
     const int phi = f.phase[i];
     Real fluidSum = 0;
-    for (const Index j : s.fluidNeighbours.near(i)) {
-      const Vec3 d = Periodic ? domain.displacement(xi, position[j]) : Vec3(xi - position[j]);
-      fluidSum += kernel.value(d.norm()) * weight[j];
-    }
+    const auto row = s.fluidNeighbours.near(i);
+    if (vectorised) fluidSum = simd::sumKernelWeighted<Periodic>(fluidArrays, xi.data(), row.data(), static_cast<std::int32_t>(row.size()));
+    else
+      for (const Index j : row) {
+        const Vec3 d = Periodic ? domain.displacement(xi, position[j]) : Vec3(xi - position[j]);
+        fluidSum += kernel.value(d.norm()) * weight[j];
+      }
     Real volumeSum = selfWeight * f.mass[i] * inverseReferenceOf[phi] + (massWeighted ? fluidSum * inverseReferenceOf[phi] : fluidSum);
     for (const auto& w : s.walls) {
-      for (const Index k : w.fluidToWall.near(i)) {
-        const Real r = domain.displacement(xi, w.view.position[k]).norm();
-        volumeSum += kernel.value(r) * w.view.volume[k];
-      }
+      const auto wallRow = w.fluidToWall.near(i);
+      if (vectorised) {
+        // Walls may cross a periodic box, so the minimum image is taken whenever the box has one.
+        const auto a = wallArrays(w);
+        volumeSum += domain.anyPeriodic()
+                         ? simd::sumKernelWeighted<true>(a, xi.data(), wallRow.data(), static_cast<std::int32_t>(wallRow.size()))
+                         : simd::sumKernelWeighted<false>(a, xi.data(), wallRow.data(), static_cast<std::int32_t>(wallRow.size()));
+      } else
+        for (const Index k : wallRow) {
+          const Real r = domain.displacement(xi, w.view.position[k]).norm();
+          volumeSum += kernel.value(r) * w.view.volume[k];
+        }
     }
     f.density[i] = referenceOf[phi] * volumeSum;
   });

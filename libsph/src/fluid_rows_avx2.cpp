@@ -55,6 +55,27 @@ inline V derivativeOverR(const FluidRowArrays& a, V r) {
   return _mm256_and_pd(inside, value);
 }
 
+// W(r) of sph::Kernel::value, 0 at q ≥ 2.
+template <class Arrays>
+inline V kernelValue(const Arrays& a, V r) {
+  const V q = _mm256_mul_pd(r, splat(a.inverseH));
+  const V inside = _mm256_cmp_pd(q, splat(2), _CMP_LT_OQ);
+  V value;
+  if (a.wendland) {
+    const V t = _mm256_fnmadd_pd(splat(0.5), q, splat(1));  // 1 − q/2
+    const V t2 = _mm256_mul_pd(t, t);
+    value = _mm256_mul_pd(_mm256_mul_pd(splat(a.kernelNorm), _mm256_mul_pd(t2, t2)), _mm256_fmadd_pd(splat(2), q, splat(1)));
+  } else {
+    const V q2 = _mm256_mul_pd(q, q);
+    // 1 − 1.5 q² + 0.75 q³ below q = 1, 0.25 (2 − q)³ above
+    const V inner = _mm256_mul_pd(splat(a.kernelNorm), _mm256_fmadd_pd(_mm256_mul_pd(q2, q), splat(0.75), _mm256_fnmadd_pd(splat(1.5), q2, splat(1))));
+    const V t = _mm256_sub_pd(splat(2), q);
+    const V outer = _mm256_mul_pd(splat(0.25 * a.kernelNorm), _mm256_mul_pd(t, _mm256_mul_pd(t, t)));
+    value = _mm256_blendv_pd(outer, inner, _mm256_cmp_pd(q, splat(1), _CMP_LT_OQ));
+  }
+  return _mm256_and_pd(inside, value);
+}
+
 // cos(3π r / (2 H)) of sph::pairwiseForceShape: the same quadrant reduction and Taylor polynomials.
 inline V pairwiseShape(V r, double cutoff) {
   constexpr double pi = 3.14159265358979323846;
@@ -151,6 +172,29 @@ FluidRowSums sumFluidRow(const FluidRowArrays& a, const FluidRowQuery& q, const 
           {sum4(sx), sum4(sy), sum4(sz)}};
 }
 
+template <bool Periodic>
+double sumKernelWeighted(const KernelSumArrays& a, const double* x, const std::int32_t* neighbours, std::int32_t count) {
+  const V xi = splat(x[0]), yi = splat(x[1]), zi = splat(x[2]);
+  const __m256i laneIndex = _mm256_set_epi64x(3, 2, 1, 0);
+  V sum = _mm256_setzero_pd();
+  for (std::int32_t start = 0; start < count; start += 4) {
+    std::int32_t j[4];
+    for (int l = 0; l < 4; ++l) j[l] = neighbours[start + l < count ? start + l : 0];
+    const V valid = _mm256_castsi256_pd(_mm256_cmpgt_epi64(_mm256_set1_epi64x(count - start), laneIndex));
+    V dx = _mm256_sub_pd(xi, load4(a.position, j, 3, 0));
+    V dy = _mm256_sub_pd(yi, load4(a.position, j, 3, 1));
+    V dz = _mm256_sub_pd(zi, load4(a.position, j, 3, 2));
+    if constexpr (Periodic) {
+      dx = minimumImage(dx, a.periodicLength[0]);
+      dy = minimumImage(dy, a.periodicLength[1]);
+      dz = minimumImage(dz, a.periodicLength[2]);
+    }
+    const V r = _mm256_sqrt_pd(_mm256_fmadd_pd(dx, dx, _mm256_fmadd_pd(dy, dy, _mm256_mul_pd(dz, dz))));
+    sum = _mm256_fmadd_pd(_mm256_and_pd(valid, kernelValue(a, r)), load4(a.weight, j, 1, 0), sum);
+  }
+  return sum4(sum);
+}
+
 }  // namespace sph::simd
 
 #else  // not built for AVX2: the scalar loop runs everywhere
@@ -160,6 +204,10 @@ bool fluidRowsAvailable() { return false; }
 template <bool Pairwise, bool Periodic, bool Artificial>
 FluidRowSums sumFluidRow(const FluidRowArrays&, const FluidRowQuery&, const std::int32_t*, std::int32_t) {
   return {};
+}
+template <bool Periodic>
+double sumKernelWeighted(const KernelSumArrays&, const double*, const std::int32_t*, std::int32_t) {
+  return 0;
 }
 }  // namespace sph::simd
 
@@ -177,4 +225,6 @@ PFSPH_FLUID_ROW(true, false, true)
 PFSPH_FLUID_ROW(true, true, false)
 PFSPH_FLUID_ROW(true, true, true)
 #undef PFSPH_FLUID_ROW
+template double sumKernelWeighted<false>(const KernelSumArrays&, const double*, const std::int32_t*, std::int32_t);
+template double sumKernelWeighted<true>(const KernelSumArrays&, const double*, const std::int32_t*, std::int32_t);
 }  // namespace sph::simd

@@ -51,4 +51,18 @@ bool fluidRowsAvailable();
 template <bool Pairwise, bool Periodic, bool Artificial>
 FluidRowSums sumFluidRow(const FluidRowArrays& arrays, const FluidRowQuery& query, const std::int32_t* j, std::int32_t count);
 
+//! What a kernel-weighted sum over a row reads: the points (x, y, z triples), one weight per point,
+//! the kernel and the box.
+struct KernelSumArrays {
+  const double* position;  //!< 3 per point
+  const double* weight;
+  bool wendland;
+  double inverseH, kernelNorm;
+  double periodicLength[3];
+};
+
+//! Σ_k W(|x_i − x_k|) w_k over the points k = j[0 .. count) (density summation, completeness).
+template <bool Periodic>
+double sumKernelWeighted(const KernelSumArrays& arrays, const double* xi, const std::int32_t* j, std::int32_t count);
+
 }  // namespace sph::simd

@@ -1,10 +1,11 @@
-// The force pass's AVX2 row sums (src/fluid_rows_avx2.cpp) against its scalar loop, the reference:
+// The AVX2 row sums (src/fluid_rows_avx2.cpp) against the scalar loops, the reference. Force pass:
 // the same accelerations to round-off (1e-12 of the largest) on a jittered two-phase lattice with
 // random velocities, densities and pressures, for every switch the row loop is instantiated for
 // (pairwise force, periodic axes, artificial viscosity) and both kernels. Skipped on a processor
 // without AVX2 and FMA, where the scalar loop is the only one.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 
 #include "../support/lattice_fixture.hpp"
@@ -92,4 +93,49 @@ TEST(VectorisedRows, MatchTheScalarLoopForEverySwitch) {
               << " periodic " << periodic << " artificial " << artificial;
           EXPECT_GT(deviation, 0) << "bit-identical: the vectorised rows did not run";
         }
+}
+
+// Density summation: the fluid and the wall sums, a wall slab under the lattice, both kernels, with
+// and without periodic axes; the same densities to 1e-13 relative.
+TEST(VectorisedRows, DensitySumsMatchTheScalarLoop) {
+  if (!vectorisedRowsAvailable()) GTEST_SKIP() << "no AVX2 + FMA on this processor";
+  for (const KernelType kernelType : {KernelType::WendlandC2, KernelType::CubicSpline})
+    for (const bool periodic : {false, true}) {
+      const Real dx = 0.01;
+      Domain domain;
+      domain.lower = Vec3(0, 0, -3 * dx);
+      domain.upper = Vec3(12 * dx, 12 * dx, 8 * dx);
+      if (periodic) domain.periodic = {true, true, false};
+      LatticeFluid lattice(3, dx, Vec3(0.5 * dx, 0.5 * dx, 0.5 * dx), Vec3(12 * dx, 12 * dx, 6 * dx), domain,
+                           testsupport::enclosedWater(), kernelType);
+      lattice.jitter(0.2 * dx, 3);
+      // Three layers of wall particles below z = 0.
+      std::vector<Vec3> wallPosition, wallNormal;
+      std::vector<Real> wallVolume;
+      std::vector<int> wallSurface;
+      for (const auto& p : latticePoints(Vec3(0.5 * dx, 0.5 * dx, -2.5 * dx), Vec3(12 * dx, 12 * dx, 0), dx, 3)) {
+        wallPosition.push_back(p);
+        wallNormal.emplace_back(0, 0, 1);
+        wallVolume.push_back(dx * dx * dx * (1 + 0.1 * std::sin(100 * p.x())));
+        wallSurface.push_back(0);
+      }
+      WallNeighbourhood wall;
+      wall.view = WallParticlesView{wallPosition, {}, {}, wallNormal, wallVolume, wallSurface};
+      const Real radius = lattice.kernel.supportRadius();
+      wall.grid.build(wallPosition, radius, domain, 3);
+      wall.fluidToWall.build(wall.grid, wallPosition, lattice.fluid.position, false);
+      lattice.walls.push_back(std::move(wall));
+
+      FluidState state = lattice.state();
+      state.vectorisedRows = false;
+      sumDensity(state);
+      const std::vector<Real> scalar = lattice.fluid.density;
+      state.vectorisedRows = true;
+      sumDensity(state);
+      Real deviation = 0;
+      for (Index i = 0; i < lattice.fluid.size(); ++i)
+        deviation = std::max(deviation, std::abs(lattice.fluid.density[i] - scalar[i]) / scalar[i]);
+      EXPECT_LT(deviation, 1e-13) << "kernel " << (kernelType == KernelType::WendlandC2 ? "Wendland" : "cubic") << " periodic " << periodic;
+      EXPECT_GT(deviation, 0) << "bit-identical: the vectorised rows did not run";
+    }
 }

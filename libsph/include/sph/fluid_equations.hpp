@@ -60,8 +60,9 @@ struct FluidState {
   //! threshold and keep them on a fragmenting heap (+38 B per particle in the 100-step dam break).
   //! Null: the pass allocates its own.
   std::vector<Real>* workspace = nullptr;
-  //! The force pass sums the fluid–fluid pairs four at a time where the processor has AVX2 and FMA
-  //! (src/fluid_rows_avx2.cpp); false keeps the scalar loop, the reference the tests compare it with.
+  //! The force pass (its fluid–fluid pairs) and the density summation sum four pairs at a time where
+  //! the processor has AVX2 and FMA (src/fluid_rows_avx2.cpp); false keeps the scalar loops, the
+  //! reference the tests compare them with.
   bool vectorisedRows = true;
 };
 
