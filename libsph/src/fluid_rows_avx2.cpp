@@ -55,6 +55,29 @@ inline V derivativeOverR(const FluidRowArrays& a, V r) {
   return _mm256_and_pd(inside, value);
 }
 
+// Group `start` of a row: its four neighbours (the last group repeats the row's first neighbour in
+// its unused lanes), which lanes are in the row, and x_i − x_j per lane.
+struct PairGroup {
+  std::int32_t j[4];
+  V valid, dx, dy, dz;
+};
+template <bool Periodic>
+inline PairGroup loadGroup(const double* position, const double* periodicLength, V xi, V yi, V zi,
+                           const std::int32_t* neighbours, std::int32_t count, std::int32_t start) {
+  PairGroup g;
+  for (int l = 0; l < 4; ++l) g.j[l] = neighbours[start + l < count ? start + l : 0];
+  g.valid = _mm256_castsi256_pd(_mm256_cmpgt_epi64(_mm256_set1_epi64x(count - start), _mm256_set_epi64x(3, 2, 1, 0)));
+  g.dx = _mm256_sub_pd(xi, load4(position, g.j, 3, 0));
+  g.dy = _mm256_sub_pd(yi, load4(position, g.j, 3, 1));
+  g.dz = _mm256_sub_pd(zi, load4(position, g.j, 3, 2));
+  if constexpr (Periodic) {
+    g.dx = minimumImage(g.dx, periodicLength[0]);
+    g.dy = minimumImage(g.dy, periodicLength[1]);
+    g.dz = minimumImage(g.dz, periodicLength[2]);
+  }
+  return g;
+}
+
 // W(r) of sph::Kernel::value, 0 at q ≥ 2.
 template <class Arrays>
 inline V kernelValue(const Arrays& a, V r) {
@@ -115,20 +138,10 @@ FluidRowSums sumFluidRow(const FluidRowArrays& a, const FluidRowQuery& q, const 
   const V zero = _mm256_setzero_pd();
   V px = zero, py = zero, pz = zero, vx = zero, vy = zero, vz = zero;
   V ax = zero, ay = zero, az = zero, sx = zero, sy = zero, sz = zero;
-  const __m256i laneIndex = _mm256_set_epi64x(3, 2, 1, 0);
   for (std::int32_t start = 0; start < count; start += 4) {
-    // The last group repeats the row's first neighbour in its unused lanes and masks them out.
-    std::int32_t j[4];
-    for (int l = 0; l < 4; ++l) j[l] = neighbours[start + l < count ? start + l : 0];
-    const V valid = _mm256_castsi256_pd(_mm256_cmpgt_epi64(_mm256_set1_epi64x(count - start), laneIndex));
-    V dx = _mm256_sub_pd(xi, load4(a.position, j, 3, 0));
-    V dy = _mm256_sub_pd(yi, load4(a.position, j, 3, 1));
-    V dz = _mm256_sub_pd(zi, load4(a.position, j, 3, 2));
-    if constexpr (Periodic) {
-      dx = minimumImage(dx, a.periodicLength[0]);
-      dy = minimumImage(dy, a.periodicLength[1]);
-      dz = minimumImage(dz, a.periodicLength[2]);
-    }
+    const PairGroup g = loadGroup<Periodic>(a.position, a.periodicLength, xi, yi, zi, neighbours, count, start);
+    const std::int32_t* j = g.j;
+    const V valid = g.valid, dx = g.dx, dy = g.dy, dz = g.dz;
     const V r2 = _mm256_fmadd_pd(dx, dx, _mm256_fmadd_pd(dy, dy, _mm256_mul_pd(dz, dz)));
     const V r = _mm256_sqrt_pd(r2);
     if constexpr (Pairwise) {
@@ -175,22 +188,11 @@ FluidRowSums sumFluidRow(const FluidRowArrays& a, const FluidRowQuery& q, const 
 template <bool Periodic>
 double sumKernelWeighted(const KernelSumArrays& a, const double* x, const std::int32_t* neighbours, std::int32_t count) {
   const V xi = splat(x[0]), yi = splat(x[1]), zi = splat(x[2]);
-  const __m256i laneIndex = _mm256_set_epi64x(3, 2, 1, 0);
   V sum = _mm256_setzero_pd();
   for (std::int32_t start = 0; start < count; start += 4) {
-    std::int32_t j[4];
-    for (int l = 0; l < 4; ++l) j[l] = neighbours[start + l < count ? start + l : 0];
-    const V valid = _mm256_castsi256_pd(_mm256_cmpgt_epi64(_mm256_set1_epi64x(count - start), laneIndex));
-    V dx = _mm256_sub_pd(xi, load4(a.position, j, 3, 0));
-    V dy = _mm256_sub_pd(yi, load4(a.position, j, 3, 1));
-    V dz = _mm256_sub_pd(zi, load4(a.position, j, 3, 2));
-    if constexpr (Periodic) {
-      dx = minimumImage(dx, a.periodicLength[0]);
-      dy = minimumImage(dy, a.periodicLength[1]);
-      dz = minimumImage(dz, a.periodicLength[2]);
-    }
-    const V r = _mm256_sqrt_pd(_mm256_fmadd_pd(dx, dx, _mm256_fmadd_pd(dy, dy, _mm256_mul_pd(dz, dz))));
-    sum = _mm256_fmadd_pd(_mm256_and_pd(valid, kernelValue(a, r)), load4(a.weight, j, 1, 0), sum);
+    const PairGroup g = loadGroup<Periodic>(a.position, a.periodicLength, xi, yi, zi, neighbours, count, start);
+    const V r = _mm256_sqrt_pd(_mm256_fmadd_pd(g.dx, g.dx, _mm256_fmadd_pd(g.dy, g.dy, _mm256_mul_pd(g.dz, g.dz))));
+    sum = _mm256_fmadd_pd(_mm256_and_pd(g.valid, kernelValue(a, r)), load4(a.weight, g.j, 1, 0), sum);
   }
   return sum4(sum);
 }
