@@ -25,6 +25,7 @@ pfsph_add_test(NAME sph_unit_tests LABEL unit SOURCES
   sph/time_step_test.cpp
   sph/particles_test.cpp
   sph/vectorised_rows_test.cpp
+  sph/wall_pressure_test.cpp
   sph/conservation_test.cpp
   sph/pairwise_force_test.cpp
   sph/solver_features_test.cpp
@@ -57,6 +58,11 @@ pfsph_add_test(NAME validation_tests LABEL validation TIMEOUT 3600 SOURCES
   wall/leak_scan_test.cpp
 )
 target_compile_definitions(validation_tests PRIVATE PFSPH_MESH_DIR="${PROJECT_SOURCE_DIR}/meshes")
+# Research driver for the contact-angle cases (one drop per call, model switches on the command line).
+add_executable(sessile_scan EXCLUDE_FROM_ALL validation/sessile_scan.cpp)
+target_link_libraries(sessile_scan PRIVATE pfsph::sph pfsph::wall)
+target_include_directories(sessile_scan PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+pfsph_project_options(sessile_scan)
 if(PFSPH_BUILD_APPS)
   pfsph_add_test(NAME io_tests LABEL unit SOURCES io/snapshot_test.cpp io/checkpoint_file_test.cpp io/checkpoint_integrity_test.cpp
                  LIBS pfsph_io pfsph_run)

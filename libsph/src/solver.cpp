@@ -187,6 +187,17 @@ void Solver::refreshMirrorKinematics() {
   }
 }
 
+void Solver::refreshMirrorVectors(std::vector<Vec3>& field) const {
+  const Index owned = fluid_.ownedCount();
+  const auto& planes = domain_.symmetryPlanes;
+  for (std::size_t h = 0; h < mirrorSource_.size(); ++h) {
+    Vec3 v = field[mirrorSource_[h]];
+    for (std::size_t p = 0; p < planes.size(); ++p)
+      if (mirrorPlanes_[h] & (1u << p)) v = planes[p].reflectVector(v);
+    field[owned + h] = v;
+  }
+}
+
 void Solver::refreshHalo(std::vector<Real>& field) const {
   const Index owned = fluid_.ownedCount();
   for (std::size_t h = 0; h < mirrorSource_.size(); ++h) field[owned + h] = field[mirrorSource_[h]];
@@ -232,6 +243,11 @@ FluidState Solver::prepareFields(Real t) {
   }
   refreshHalo(fluid_.pressure);
   const double start = omp_get_wtime();
+  if (settings_.pairForceInWallPressure && settings_.pairwise.enabled() && !walls_.empty()) {
+    pairAccelerationsNearWalls(s, pairAcceleration_);
+    refreshMirrorVectors(pairAcceleration_);
+    s.pairAcceleration = &pairAcceleration_;
+  }
   extrapolateWallValues(s);
   if (!walls_.empty()) account(Stage::WallValues, start, wallSidePairs(true));
   return s;

@@ -27,6 +27,7 @@ void extrapolateWallValues(FluidState& s) {
         weightSum += W;
         pressureSum += f.pressure[j] * W;
         densityMoment += (f.density[j] * W) * rwf;
+        if (s.pairAcceleration) pressureSum += f.density[j] * W * (*s.pairAcceleration)[j].dot(rwf);
         velocitySum += W * f.velocity[j];
       }
       if (weightSum > 0) {
@@ -44,6 +45,37 @@ void extrapolateWallValues(FluidState& s) {
         w.volumeForPhase[static_cast<std::size_t>(k) * phases + ph] = m.referenceDensity * w.view.volume[k] / wallDensity;
       }
     });
+  }
+}
+
+void pairAccelerationsNearWalls(const FluidState& s, std::vector<Vec3>& out) {
+  const auto& f = s.fluid;
+  out.assign(static_cast<std::size_t>(f.size()), Vec3::Zero());
+  if (!s.pairwise.enabled()) return;
+  const Real cutoff = s.pairwise.cutoff();
+  const Index n = f.ownedCount();
+#pragma omp parallel for schedule(dynamic, 64)
+  for (Index i = 0; i < n; ++i) {
+    bool nearWall = false;
+    // Only particles within the kernel support of a wall particle enter the wall's extrapolation.
+    for (const auto& w : s.walls) nearWall = nearWall || !w.fluidToWall.near(i).empty();
+    if (!nearWall) continue;
+    Vec3 force = Vec3::Zero();
+    const Vec3 xi = f.position[i];
+    for (const Index j : s.fluidNeighbours.of(i)) {
+      const Vec3 rij = s.domain.displacement(xi, f.position[j]);
+      const Real r = rij.norm();
+      const Real strength = s.pairwise.fluidFluid(f.phase[i], f.phase[j]);
+      if (strength != 0 && r > 0 && r < cutoff) force += (strength * pairwiseForceShape(r, cutoff) / r) * rij;
+    }
+    for (const auto& w : s.walls)
+      for (const Index k : w.fluidToWall.of(i)) {
+        const Vec3 rik = s.domain.displacement(xi, w.view.position[k]);
+        const Real r = rik.norm();
+        const Real strength = s.pairwise.fluidWall(f.phase[i], w.view.surface[k]);
+        if (strength != 0 && r > 0 && r < cutoff) force += (strength * pairwiseForceShape(r, cutoff) / r) * rik;
+      }
+    out[static_cast<std::size_t>(i)] = force / f.mass[i];
   }
 }
 

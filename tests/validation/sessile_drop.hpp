@@ -38,7 +38,16 @@ struct SessileResult {
   int particles = 0;
 };
 
-inline SessileResult runSessileDrop(Real targetDeg, Real radiusOverDx, Real endTime) {
+//! Model switches the sessile drop is run with (defaults: what scene files use).
+struct SessileOptions {
+  bool pairForceInWallPressure = SolverSettings{}.pairForceInWallPressure;
+  DensityUpdate density = DensityUpdate::Summation;
+  //! Start shape: a cap of this angle with the drop's volume; 180 is the sphere touching the wall
+  //! (the drop then advances to its angle; a flatter start makes it recede).
+  Real initialCapAngleDeg = 180;
+};
+
+inline SessileResult runSessileDrop(Real targetDeg, Real radiusOverDx, Real endTime, const SessileOptions& options = {}) {
   const Real R0 = 1e-3, dx = R0 / radiusOverDx, sigma = 0.0728, cutoff = 4 * dx, h = 1.4 * dx;
   const Real theta = targetDeg * std::numbers::pi / 180;
   SolverSettings st;
@@ -57,6 +66,9 @@ inline SessileResult runSessileDrop(Real targetDeg, Real radiusOverDx, Real endT
   in.wallNumberDensity = {1 / (dx * dx * dx)};
   in.lambda = pairwiseForceLambda(3, cutoff);
   st.pairwise = wettingTable(in);
+  st.pairForceInWallPressure = options.pairForceInWallPressure;
+  st.densityUpdate = options.density;
+  if (options.density == DensityUpdate::Continuity) st.densityDiffusion = 0;
   Domain domain;
   domain.symmetryPlanes = {{0, 0.0, +1}, {1, 0.0, +1}};
   Solver s(st, MaterialTable({water}), domain);
@@ -72,9 +84,13 @@ inline SessileResult runSessileDrop(Real targetDeg, Real radiusOverDx, Real endT
   std::mt19937 rng(3);
   std::uniform_real_distribution<Real> jitter(-0.1 * dx, 0.1 * dx);
   GlobalId id = 0;
-  const Vec3 centre(0, 0, R0);
-  for (auto p : latticePoints(Vec3::Zero(), Vec3(R0 + dx, R0 + dx, 2 * R0 + dx), dx, 3)) {
-    if ((p - centre).norm() >= R0) continue;
+  const CapGeometry start = options.initialCapAngleDeg >= 180
+                                ? CapGeometry{R0, 0, 2 * R0}
+                                : equilibriumCap(R0, options.initialCapAngleDeg * std::numbers::pi / 180, 3);
+  const Vec3 centre(0, 0, start.height - start.sphereRadius);
+  const Real extent = start.sphereRadius + dx;
+  for (auto p : latticePoints(Vec3::Zero(), Vec3(extent, extent, start.height + dx), dx, 3)) {
+    if ((p - centre).norm() >= start.sphereRadius) continue;
     p[0] = std::abs(p[0] + jitter(rng));
     p[1] = std::abs(p[1] + jitter(rng));
     p[2] = std::max(Real(0.3) * dx, p[2] + jitter(rng));

@@ -15,7 +15,9 @@ TEST(SessileDrop, ContactAnglesFollowYoungAtReducedResolution) {
   std::ofstream csv("contact_angles.csv");
   csv << "target_deg,fit_deg,volume_deg,base_radius_over_R0,target_base_radius_over_R0,max_speed_over_capillary,particles\n";
   for (const double target : {30.0, 60.0, 90.0, 120.0, 150.0}) {
-    const auto r = sessile::runSessileDrop(target, 8, 0.03);
+    // The 30° cap spreads to twice the drop's radius and is still moving at 30 ms (a/R0 = 2.01 and
+    // rising, max |u| 0.37 √(σ/ρR0)); 60 ms settles it.
+    const auto r = sessile::runSessileDrop(target, 8, target < 45 ? 0.06 : 0.03);
     csv << target << ',' << r.fittedAngleDeg << ',' << r.volumeAngleDeg << ',' << r.baseRadius << ','
         << r.targetBaseRadius << ',' << r.maxSpeedLate << ',' << r.particles << '\n';
     std::cout << "sessile drop theta0 = " << target << " deg, R0/dx = 8 (" << r.particles << " particles): fit "

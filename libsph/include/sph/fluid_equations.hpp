@@ -64,6 +64,9 @@ struct FluidState {
   //! the processor has AVX2 and FMA (src/fluid_rows_avx2.cpp); false keeps the scalar loops, the
   //! reference the tests compare them with.
   bool vectorisedRows = true;
+  //! Pairwise acceleration a_f^pf of each fluid particle (owned and halo; zero far from walls), which
+  //! extrapolateWallValues counts as a body force when set. Null: only gravity and the wall's motion.
+  const std::vector<Vec3>* pairAcceleration = nullptr;
 };
 
 //! Stages compute the owned particles (the first ownedCount()); the solver copies the results to the
@@ -111,9 +114,16 @@ long long extrapolateFreeSurfacePressure(FluidState& s, const std::vector<Real>&
 
 //! 3. Wall pressure and no-slip velocity extrapolated from the fluid (Adami, Hu & Adams 2012):
 //!    p_w = [Σ_f p_f W_wf + (g − a_w) · Σ_f ρ_f r_wf W_wf] / Σ_f W_wf,   u_w* = 2u_w − Σ_f u_f W_wf / Σ_f W_wf.
+//!    With FluidState::pairAcceleration, (g − a_w) becomes (g − a_w + a_f^pf) per fluid particle: the
+//!    fluid's momentum balance at rest, ∇p = ρ (g + a^pf − a_w), extrapolated into the wall, with the
+//!    pairwise force as the body force it is next to a wall.
 //!    The pressure is clipped at zero when every phase borders vacuum (free-surface scenes). Each
 //!    phase sees the wall particle with the density its own EOS gives at p_w (Adami eq. 28).
 void extrapolateWallValues(FluidState& s);
+
+//! 3'. Pairwise acceleration (seed eq. 7, fluid and wall neighbours) of the owned fluid particles that
+//!     have a wall neighbour, into `out` (sized to the particles, halo included); zero for the rest.
+void pairAccelerationsNearWalls(const FluidState& s, std::vector<Vec3>& out);
 
 //! 4. Accelerations of the owned fluid particles (pressure, viscosity, pairwise force, gravity) and
 //!    the equal and opposite force on each wall particle.

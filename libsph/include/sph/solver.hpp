@@ -70,6 +70,12 @@ struct SolverSettings {
   //! Summation (seed eq. 4) or the continuity equation; see sph/fluid_equations.hpp.
   DensityUpdate densityUpdate = DensityUpdate::Summation;
   Real densityDiffusion = 0.1;  //!< δ of the continuity equation's density diffusion
+  //! Count the pairwise force on the fluid next to a wall as the body force it is in Adami's wall
+  //! pressure (sph/fluid_equations.hpp, stage 3): p_w gains Σ_f ρ_f a_f^pf·r_wf W_wf / Σ_f W_wf.
+  //! Without it the wall pushes a PF-SPH liquid with its full cohesive bulk pressure while pulling
+  //! back only with s_ls, and drops sit too non-wetting (docs/ARCHITECTURE.md, "Contact angles").
+  //! Only PF-SPH scenes with walls are affected; false keeps plain Adami for comparison.
+  bool pairForceInWallPressure = true;
 };
 
 //! The stages of a force evaluation, for the cost accounting below (docs/performance.md).
@@ -194,6 +200,8 @@ class Solver {
   void dropMirrorHalo();
   void refreshMirrorKinematics();
   void refreshHalo(std::vector<Real>& field) const;
+  //! A vector field's halo entries from their sources, reflected across each plane of the image.
+  void refreshMirrorVectors(std::vector<Vec3>& field) const;
   void keepOnFluidSide();
   void predictDensity(Real dt);
   void correctDensity(Real dt);
@@ -219,6 +227,7 @@ class Solver {
   std::vector<Vec3> positionsAtBuild_;
   std::vector<Index> mirrorSource_;     //!< owned particle each halo entry is the image of
   std::vector<unsigned> mirrorPlanes_;  //!< bit p set: reflected across symmetry plane p
+  std::vector<Vec3> pairAcceleration_;  //!< SolverSettings::pairForceInWallPressure's body force
   long long lastReorderStep_ = -1;
   long long neighbourBuilds_ = 0;
   long long removed_ = 0;

@@ -1,0 +1,126 @@
+// Adami's wall pressure with the pairwise force counted as a body force (sph/fluid_equations.hpp,
+// stages 3 and 3'): the pair acceleration enters the extrapolation exactly as gravity does, and the
+// pass that computes it near walls gives the force pass's own pairwise accelerations.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "../support/lattice_fixture.hpp"
+#include "sph/pairwise_force.hpp"
+
+using namespace sph;
+using testsupport::LatticeFluid;
+
+namespace {
+
+// A jittered water block (10 × 10 × 7 dx, z > 0) over three layers of wall particles (z < 0), lists to the pairwise cutoff.
+struct FilmOnWall {
+  static constexpr Real dx = 0.01, cutoff = 3.5 * dx;
+  Domain domain;
+  std::vector<Vec3> wallPosition, wallNormal;
+  std::vector<Real> wallVolume;
+  std::vector<int> wallSurface;
+  LatticeFluid lattice;
+
+  FilmOnWall()
+      : domain(makeDomain()),
+        lattice(3, dx, Vec3::Zero(), Vec3(10 * dx, 10 * dx, 7 * dx), domain,
+                testsupport::enclosedWater()) {
+    lattice.jitter(0.15 * dx, 7);
+    std::mt19937 rng(9);
+    std::uniform_real_distribution<Real> unit(-1, 1);
+    auto& f = lattice.fluid;
+    for (Index i = 0; i < f.size(); ++i) {
+      f.density[i] = 1000 * (1 + 0.01 * unit(rng));
+      f.pressure[i] = 100 * unit(rng);
+    }
+    for (const auto& p : latticePoints(Vec3(-4 * dx, -4 * dx, -3 * dx), Vec3(14 * dx, 14 * dx, 0), dx, 3)) {
+      wallPosition.push_back(p);
+      wallNormal.emplace_back(0, 0, 1);
+      wallVolume.push_back(dx * dx * dx);
+      wallSurface.push_back(0);
+    }
+    lattice.pairwise = PairwiseForceTable(cutoff, 1, 1);
+    lattice.pairwise.setFluidFluid(0, 0, 2e-6);
+    lattice.pairwise.setFluidWall(0, 0, 0.7e-6);
+    const Real support = lattice.kernel.supportRadius();
+    lattice.grid.build(f.position, cutoff, domain, 3);
+    lattice.neighbours.build(lattice.grid, f.position, f.position, true, support);
+    WallNeighbourhood wall;
+    wall.view = WallParticlesView{wallPosition, {}, {}, wallNormal, wallVolume, wallSurface};
+    wall.grid.build(wallPosition, cutoff, domain, 3);
+    wall.fluidToWall.build(wall.grid, wallPosition, f.position, false, support);
+    wall.wallToFluid.build(lattice.grid, f.position, wallPosition, false, support);
+    lattice.walls.push_back(std::move(wall));
+  }
+
+  static Domain makeDomain() {
+    Domain d;
+    d.lower = Vec3(-4 * FilmOnWall::dx, -4 * FilmOnWall::dx, -3 * FilmOnWall::dx);
+    d.upper = Vec3(14 * FilmOnWall::dx, 14 * FilmOnWall::dx, 10 * FilmOnWall::dx);
+    return d;
+  }
+};
+
+TEST(WallPressure, PairAccelerationEntersTheExtrapolationAsGravityDoes) {
+  // p_w = Σ_f [p_f + ρ_f (g + a_f^pf)·r_wf] W / Σ W: a uniform a^pf with g = 0 gives the wall
+  // pressures of g = a^pf without it.
+  FilmOnWall film;
+  const Vec3 bodyAcceleration(1.5, -2.0, -9.81);
+  FluidState withGravity = film.lattice.state(bodyAcceleration);
+  extrapolateWallValues(withGravity);
+  const std::vector<Real> expected = film.lattice.walls[0].pressure;
+
+  const std::vector<Vec3> uniform(static_cast<std::size_t>(film.lattice.fluid.size()), bodyAcceleration);
+  FluidState withPairForce = film.lattice.state(Vec3::Zero());
+  withPairForce.pairAcceleration = &uniform;
+  extrapolateWallValues(withPairForce);
+  const std::vector<Real>& measured = film.lattice.walls[0].pressure;
+
+  Real largest = 0, deviation = 0, reached = 0;
+  for (std::size_t k = 0; k < expected.size(); ++k) {
+    largest = std::max(largest, std::abs(expected[k]));
+    deviation = std::max(deviation, std::abs(measured[k] - expected[k]));
+    if (!film.lattice.walls[0].wallToFluid.near(static_cast<Index>(k)).empty()) ++reached;
+  }
+  EXPECT_GT(reached, 100);  // the first layers see the fluid
+  EXPECT_GT(largest, 0);
+  EXPECT_LT(deviation, 1e-12 * largest);
+}
+
+TEST(WallPressure, PairAccelerationsNearWallsAreTheForcePassPairwiseTerms) {
+  // With every pressure, velocity and gravity zero the force pass leaves only the pairwise force
+  // (fluid and wall neighbours): the near-wall pass must give the same, and zero away from the wall.
+  FilmOnWall film;
+  auto& f = film.lattice.fluid;
+  for (Index i = 0; i < f.size(); ++i) f.pressure[i] = 0;
+  FluidState state = film.lattice.state(Vec3::Zero());
+  auto& wall = film.lattice.walls[0];
+  wall.pressure.assign(film.wallPosition.size(), 0);
+  wall.velocity.assign(film.wallPosition.size(), Vec3::Zero());
+  wall.volumeForPhase = film.wallVolume;
+  computeAccelerations(state);
+  std::vector<Vec3> nearWall;
+  pairAccelerationsNearWalls(state, nearWall);
+  ASSERT_EQ(nearWall.size(), static_cast<std::size_t>(f.size()));
+
+  Real largest = 0, deviation = 0;
+  int near = 0, far = 0;
+  for (Index i = 0; i < f.size(); ++i) {
+    if (wall.fluidToWall.near(i).empty()) {
+      EXPECT_EQ(nearWall[static_cast<std::size_t>(i)], Vec3::Zero()) << "particle " << i;
+      ++far;
+      continue;
+    }
+    ++near;
+    largest = std::max(largest, f.acceleration[i].norm());
+    deviation = std::max(deviation, (nearWall[static_cast<std::size_t>(i)] - f.acceleration[i]).norm());
+  }
+  EXPECT_GT(near, 100);
+  EXPECT_GT(far, 100);
+  EXPECT_GT(largest, 0);
+  EXPECT_LT(deviation, 1e-12 * largest);
+}
+
+}  // namespace

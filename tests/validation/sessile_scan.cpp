@@ -1,0 +1,20 @@
+// Scratch driver (not a ctest): one sessile drop, `sessile_scan θ0 R0/dx end_time pairForceInWallPressure(0|1) continuity(0|1) [initial cap angle, deg]`.
+#include <cstdlib>
+#include <iostream>
+
+#include "sessile_drop.hpp"
+
+int main(int argc, char** argv) {
+  if (argc < 6) {
+    std::cerr << "usage: sessile_scan theta0_deg R0_over_dx end_time_s pair_in_wall_pressure continuity\n";
+    return 2;
+  }
+  sessile::SessileOptions o;
+  o.pairForceInWallPressure = std::atoi(argv[4]) != 0;
+  if (std::atoi(argv[5]) != 0) o.density = sph::DensityUpdate::Continuity;
+  if (argc > 6) o.initialCapAngleDeg = std::atof(argv[6]);
+  const auto r = sessile::runSessileDrop(std::atof(argv[1]), std::atof(argv[2]), std::atof(argv[3]), o);
+  std::cout << "theta0 " << argv[1] << " fit " << r.fittedAngleDeg << " volume " << r.volumeAngleDeg << " a/R0 "
+            << r.baseRadius << " target " << r.targetBaseRadius << " umax " << r.maxSpeedLate << " N " << r.particles
+            << "\n";
+}
