@@ -8,7 +8,13 @@ namespace sph {
 void extrapolateWallValues(FluidState& s) {
   const auto& f = s.fluid;
   const Kernel kernel = s.kernel;
-  bool clip = s.materials.size() > 0;
+  // A liquid without cohesion cannot pull on a wall, so free-surface scenes clip p_w at zero. With the
+  // pairwise force in the extrapolation the cohesion's own tension is part of the field being
+  // continued: near a weakly wetting wall the pressure falls steeply towards the wall and its
+  // continuation 2-3 dx deep is negative. Clipping it there adds a repulsion that grows as the wall
+  // gets less wetting (sessile drops at 120°: 125 / 130° at R0/dx = 8 / 12, against 112 / 117 / 122°
+  // at R0/dx = 8 / 12 / 16 unclipped, which converge; docs/ARCHITECTURE.md, "Contact angles").
+  bool clip = s.materials.size() > 0 && s.pairAcceleration == nullptr;
   for (int ph = 0; ph < s.materials.size(); ++ph) clip = clip && s.materials[ph].bordersVacuum;
 
   const int phases = s.materials.size();

@@ -117,7 +117,8 @@ long long extrapolateFreeSurfacePressure(FluidState& s, const std::vector<Real>&
 //!    With FluidState::pairAcceleration, (g − a_w) becomes (g − a_w + a_f^pf) per fluid particle: the
 //!    fluid's momentum balance at rest, ∇p = ρ (g + a^pf − a_w), extrapolated into the wall, with the
 //!    pairwise force as the body force it is next to a wall.
-//!    The pressure is clipped at zero when every phase borders vacuum (free-surface scenes). Each
+//!    The pressure is clipped at zero when every phase borders vacuum (free-surface scenes), unless
+//!    the pairwise force is in the extrapolation (its tension is then part of the continued field). Each
 //!    phase sees the wall particle with the density its own EOS gives at p_w (Adami eq. 28).
 void extrapolateWallValues(FluidState& s);
 
