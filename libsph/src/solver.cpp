@@ -176,15 +176,12 @@ void Solver::refreshMirrorKinematics() {
   const Index owned = fluid_.ownedCount();
   const auto& planes = domain_.symmetryPlanes;
   for (std::size_t h = 0; h < mirrorSource_.size(); ++h) {
-    Vec3 x = fluid_.position[mirrorSource_[h]], u = fluid_.velocity[mirrorSource_[h]];
+    Vec3 x = fluid_.position[mirrorSource_[h]];
     for (std::size_t p = 0; p < planes.size(); ++p)
-      if (mirrorPlanes_[h] & (1u << p)) {
-        x = planes[p].reflect(x);
-        u = planes[p].reflectVector(u);
-      }
+      if (mirrorPlanes_[h] & (1u << p)) x = planes[p].reflect(x);
     fluid_.position[owned + h] = x;
-    fluid_.velocity[owned + h] = u;
   }
+  refreshMirrorVectors(fluid_.velocity);
 }
 
 void Solver::refreshMirrorVectors(std::vector<Vec3>& field) const {
