@@ -1,23 +1,31 @@
 // Static contact angle (issue #3, validation 2; paper Fig. 3): a water drop of radius R0 = 1 mm starts
-// as a sphere touching a flat wall, gravity off, free surface, and settles to a spherical cap.
-// Run as a quarter with two mirror planes (x = 0, y = 0); the wall extends past them by H_pf so the
-// fluid next to a plane sees a full wall.
+// as a sphere (circle in 2D) touching a flat wall, gravity off, free surface, and settles to a
+// spherical cap. 3D runs as a quarter with two mirror planes (x = 0, y = 0), 2D as a half (x = 0);
+// the wall extends past the planes by H_pf so the fluid next to a plane sees a full wall.
 //
 // Set-up: H_pf = 4 dx, Wendland C2 at h = 1.4 dx, c0 = 15 m/s, wall of ceil(H_pf/dx) + 1 layers, s
 // from σ and θ0 by wettingTable (gases carry no pair force; n_s = n_l), λ uncalibrated. μ raised to
 // 0.03 Pa s so the drop settles within 30 ms (Oh ≈ 0.1; the equilibrium does not depend on μ).
 //
-// Measurement (../shared/refs/physics.md §3), averaged over the last quarter of the run:
+// Measurement (../shared/refs/physics.md §3), averaged over the last quarter of the run; "up" is z
+// in 3D, y in 2D:
 // - interface particles by the same-phase kernel gradient (sph::interfaceParticles), mirrored into
-//   the four quadrants, those within H_pf of the wall left out; Kåsa sphere fit; wall plane at the
-//   first wall layer + dx/2 (z = 0); cos θ = (z_w − z_c)/R_s;
-// - base radius a from the area of the first fluid layer (z < dx): π a² = 4 N₁ dx²;
-// - θ from the volume and a (the cap formula), the figure used for flat caps (θ = 30°).
+//   the other quadrants (half), those within H_pf of the wall left out; Kåsa sphere (circle) fit;
+//   wall plane at the first wall layer + dx/2 (up = 0); cos θ = (z_w − z_c)/R_s;
+// - base radius of the fitted cap where its sphere cuts the wall plane, √(R_s² − (z_w − z_c)²): the
+//   contact line a goniometer reads off a profile. Under a drop above 90° the first fluid layer's
+//   footprint overstates it by about cot(180° − θ) dx/2 (+11 % at 150°, R0/dx = 16);
+// - base radius from the area of the first fluid layer (up < dx): π a² = 4 N₁ dx² (3D), a = N₁ dx
+//   (2D), and θ from the volume and that radius (the cap formula): the figures for flat caps (30°),
+//   where a fit through a few layers is ill-conditioned.
 #pragma once
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <fstream>
 #include <random>
+#include <stdexcept>
+#include <string>
 
 #include "sph/diagnostics.hpp"
 #include "sph/droplet_shape.hpp"
@@ -32,8 +40,11 @@ using namespace sph;
 struct SessileResult {
   Real fittedAngleDeg = 0;   //!< sphere fit
   Real volumeAngleDeg = 0;   //!< from volume and base radius
-  Real baseRadius = 0;       //!< a / R0
+  Real baseRadius = 0;       //!< a / R0 from the first layer's footprint
+  Real fittedBaseRadius = 0; //!< a / R0 where the fitted cap meets the wall plane
   Real targetBaseRadius = 0; //!< equilibrium a / R0 at the target angle
+  Real fitCentreUp = 0;      //!< last sample's fitted centre above the wall plane / R0
+  Real fitRadius = 0;        //!< last sample's fitted radius / R0
   Real maxSpeedLate = 0;     //!< max |u| over the averaging window / √(σ/(ρ R0))
   int particles = 0;
 };
@@ -45,13 +56,19 @@ struct SessileOptions {
   //! Start shape: a cap of this angle with the drop's volume; 180 is the sphere touching the wall
   //! (the drop then advances to its angle; a flatter start makes it recede).
   Real initialCapAngleDeg = 180;
+  int dimension = 3;
+  //! When set, the final particles are written here as (radial distance, height) / R0 with an
+  //! interface flag, for the figure of the drops (scripts/plot_contact_angles.py).
+  std::string profileCsv;
 };
 
 inline SessileResult runSessileDrop(Real targetDeg, Real radiusOverDx, Real endTime, const SessileOptions& options = {}) {
+  const int dim = options.dimension, up = dim - 1;
   const Real R0 = 1e-3, dx = R0 / radiusOverDx, sigma = 0.0728, cutoff = 4 * dx, h = 1.4 * dx;
   const Real theta = targetDeg * std::numbers::pi / 180;
+  const Real cellVolume = std::pow(dx, dim);
   SolverSettings st;
-  st.dimension = 3;
+  st.dimension = dim;
   st.particleSpacing = dx;
   st.smoothingLengthRatio = h / dx;
   st.gravity = Vec3::Zero();
@@ -59,26 +76,33 @@ inline SessileResult runSessileDrop(Real targetDeg, Real radiusOverDx, Real endT
   water.soundSpeed = 15;
   water.dynamicViscosity = 0.03;
   WettingInputs in;
+  in.dimension = dim;
   in.cutoff = cutoff;
   in.surfaceTension = sigma;
-  in.liquidNumberDensity = 1 / (dx * dx * dx);
+  in.liquidNumberDensity = 1 / cellVolume;
   in.contactAngles = {theta};
-  in.wallNumberDensity = {1 / (dx * dx * dx)};
-  in.lambda = pairwiseForceLambda(3, cutoff);
+  in.wallNumberDensity = {1 / cellVolume};
+  in.lambda = pairwiseForceLambda(dim, cutoff);
   st.pairwise = wettingTable(in);
   st.pairForceInWallPressure = options.pairForceInWallPressure;
   st.densityUpdate = options.density;
   if (options.density == DensityUpdate::Continuity) st.densityDiffusion = 0;
   Domain domain;
-  domain.symmetryPlanes = {{0, 0.0, +1}, {1, 0.0, +1}};
+  domain.symmetryPlanes = {{0, 0.0, +1}};
+  if (dim == 3) domain.symmetryPlanes.push_back({1, 0.0, +1});
   Solver s(st, MaterialTable({water}), domain);
 
-  const CapGeometry cap = equilibriumCap(R0, theta, 3);
+  const CapGeometry cap = equilibriumCap(R0, theta, dim);
   const int layers = static_cast<int>(std::ceil(std::max(cutoff, 2 * h) / dx)) + 1;
   const Real reach = std::ceil((std::max(cap.baseRadius, R0) + cutoff) / dx + 3) * dx;
   const Real margin = std::ceil(cutoff / dx + 1) * dx;
   wall::ParticleWall plate("plate");
-  wall::addSlab(plate, Vec3(-margin, -margin, -layers * dx), Vec3(reach, reach, 0), Vec3(0, 0, 1), dx, 3, 0);
+  Vec3 plateLower(-margin, -margin, -margin), plateUpper(reach, reach, reach), normal = Vec3::Zero();
+  plateLower[up] = -layers * dx;
+  plateUpper[up] = 0;
+  normal[up] = 1;
+  if (dim == 2) plateLower[2] = plateUpper[2] = 0;
+  wall::addSlab(plate, plateLower, plateUpper, normal, dx, dim, 0);
   s.addWall(plate);
 
   std::mt19937 rng(3);
@@ -86,22 +110,25 @@ inline SessileResult runSessileDrop(Real targetDeg, Real radiusOverDx, Real endT
   GlobalId id = 0;
   const CapGeometry start = options.initialCapAngleDeg >= 180
                                 ? CapGeometry{R0, 0, 2 * R0}
-                                : equilibriumCap(R0, options.initialCapAngleDeg * std::numbers::pi / 180, 3);
-  const Vec3 centre(0, 0, start.height - start.sphereRadius);
+                                : equilibriumCap(R0, options.initialCapAngleDeg * std::numbers::pi / 180, dim);
+  Vec3 centre = Vec3::Zero();
+  centre[up] = start.height - start.sphereRadius;
   const Real extent = start.sphereRadius + dx;
-  for (auto p : latticePoints(Vec3::Zero(), Vec3(extent, extent, start.height + dx), dx, 3)) {
+  Vec3 fillUpper(extent, extent, extent);
+  fillUpper[up] = start.height + dx;
+  if (dim == 2) fillUpper[2] = 0;
+  for (auto p : latticePoints(Vec3::Zero(), fillUpper, dx, dim)) {
     if ((p - centre).norm() >= start.sphereRadius) continue;
-    p[0] = std::abs(p[0] + jitter(rng));
-    p[1] = std::abs(p[1] + jitter(rng));
-    p[2] = std::max(Real(0.3) * dx, p[2] + jitter(rng));
-    s.fluid().add(p, Vec3::Zero(), latticeParticleMass(1000, dx, 3), 0, id++);
+    for (int a = 0; a < dim; ++a) p[a] = a == up ? std::max(Real(0.3) * dx, p[a] + jitter(rng)) : std::abs(p[a] + jitter(rng));
+    s.fluid().add(p, Vec3::Zero(), latticeParticleMass(1000, dx, dim), 0, id++);
   }
 
   SessileResult r;
   r.particles = static_cast<int>(s.fluid().ownedCount());
   r.targetBaseRadius = cap.baseRadius / R0;
   const Real capillarySpeed = std::sqrt(sigma / (1000 * R0));
-  Real sumFit = 0, sumVolume = 0, sumBase = 0;
+  const Real copies = dim == 3 ? 4 : 2;  // the quarter (half) and its mirror images
+  Real sumFit = 0, sumVolume = 0, sumBase = 0, sumFittedBase = 0;
   int samples = 0;
   Real nextSample = 0.75 * endTime;
   while (s.time() < endTime) {
@@ -115,25 +142,47 @@ inline SessileResult runSessileDrop(Real targetDeg, Real radiusOverDx, Real endT
     Real volume = 0;
     int firstLayer = 0;
     for (Index i = 0; i < f.ownedCount(); ++i) {
-      volume += 4 * f.mass[i] / water.referenceDensity;
-      if (f.position[i][2] < dx) ++firstLayer;
+      volume += copies * f.mass[i] / water.referenceDensity;
+      if (f.position[i][up] < dx) ++firstLayer;
     }
     std::vector<Vec3> surface;
     for (const Index i : interfaceParticles(sums, h)) {
       const Vec3 x = f.position[i];
-      if (x[2] <= cutoff) continue;
+      if (x[up] <= cutoff) continue;
       for (const Real sx : {-1.0, 1.0})
-        for (const Real sy : {-1.0, 1.0}) surface.emplace_back(sx * x[0], sy * x[1], x[2]);
+        for (const Real sy : {-1.0, 1.0}) {
+          if (dim == 2 && sy < 0) continue;
+          surface.emplace_back(sx * x[0], dim == 3 ? sy * x[1] : x[1], x[2]);
+        }
     }
-    const Real base = std::sqrt(4 * firstLayer * dx * dx / std::numbers::pi);
-    sumFit += capContactAngle(fitSphere(surface, 3), 0, 2);
-    sumVolume += firstLayer > 0 ? capContactAngleFromVolume(volume, base, 3) : std::numbers::pi;
+    const Real base = dim == 3 ? std::sqrt(4 * firstLayer * dx * dx / std::numbers::pi) : firstLayer * dx;
+    const SphereFit sphere = fitSphere(surface, dim);
+    const Real centreToWall = sphere.centre[up];
+    sumFit += capContactAngle(sphere, 0, up);
+    sumFittedBase += std::sqrt(std::max(Real(0), sphere.radius * sphere.radius - centreToWall * centreToWall)) / R0;
+    sumVolume += firstLayer > 0 ? capContactAngleFromVolume(volume, base, dim) : std::numbers::pi;
     sumBase += base / R0;
     ++samples;
+    r.fitCentreUp = centreToWall / R0;
+    r.fitRadius = sphere.radius / R0;
   }
   r.fittedAngleDeg = sumFit / samples * 180 / std::numbers::pi;
   r.volumeAngleDeg = sumVolume / samples * 180 / std::numbers::pi;
   r.baseRadius = sumBase / samples;
+  r.fittedBaseRadius = sumFittedBase / samples;
+  if (!options.profileCsv.empty()) {
+    std::ofstream out(options.profileCsv);
+    out << "radial_over_R0,height_over_R0,interface\n";
+    const auto& f = s.fluid();
+    std::vector<char> onInterface(f.ownedCount(), 0);
+    for (const Index i : interfaceParticles(s.samePhaseInterfaceSums(), h)) onInterface[i] = 1;
+    for (Index i = 0; i < f.ownedCount(); ++i) {
+      const Vec3& x = f.position[i];
+      const Real radial = dim == 3 ? std::hypot(x[0], x[1]) : std::abs(x[0]);
+      out << radial / R0 << ',' << x[up] / R0 << ',' << int(onInterface[i]) << '\n';
+    }
+    if (!out) throw std::runtime_error("cannot write " + options.profileCsv);
+  }
   return r;
 }
 

@@ -4,7 +4,9 @@
 // - full resolution, R0/dx = 16: |θ − θ0| ≤ 5° at 60°, 90°, 120°, ≤ 8° at 150°, ≤ 4.5° at 30°; base
 //   radius within 5 % of the equilibrium cap;
 // - reduced, R0/dx = 8: |θ − θ0| ≤ 10°, base radius within 10 %.
-// Writes contact_angles_R<n>.csv in the working directory.
+// Base radius: the first fluid layer's footprint (what `pfsph run` reports as contact radius); the
+// fitted cap's base is written beside it. Writes contact_angles_R<n>.csv and each drop's particles,
+// sessile_profile_R<n>_<θ0>.csv, in the working directory (scripts/plot_contact_angles.py draws them).
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -21,8 +23,12 @@ struct Tolerances {
 };
 
 void runContactAngles(double radiusOverDx, const Tolerances& tol) {
-  std::ofstream csv("contact_angles_R" + std::to_string(static_cast<int>(radiusOverDx)) + ".csv");
-  csv << "target_deg,fit_deg,volume_deg,base_radius_over_R0,target_base_radius_over_R0,max_speed_over_capillary,particles\n";
+  // Appended rather than "R" + to_string(...): GCC 12's -Wrestrict misfires on that concatenation.
+  std::string resolution = "R";
+  resolution += std::to_string(static_cast<int>(radiusOverDx));
+  std::ofstream csv("contact_angles_" + resolution + ".csv");
+  csv << "target_deg,fit_deg,volume_deg,base_radius_over_R0,fitted_base_radius_over_R0,target_base_radius_over_R0,"
+         "fit_centre_height_over_R0,fit_radius_over_R0,max_speed_over_capillary,particles,profile_csv\n";
   const double targets[5] = {30, 60, 90, 120, 150};
   for (int n = 0; n < 5; ++n) {
     const double target = targets[n];
@@ -30,12 +36,16 @@ void runContactAngles(double radiusOverDx, const Tolerances& tol) {
     // a/R0 = 2.01 and rising, max |u| 0.37 √(σ/ρR0)); 60 ms settles it at R0/dx = 8, but not at 12
     // (38.8° by volume, max |u| 0.35 √(σ/ρR0)), so finer runs get 120 ms.
     const double endTime = target < 45 ? (radiusOverDx > 10 ? 0.12 : 0.06) : 0.03;
-    const auto r = sessile::runSessileDrop(target, radiusOverDx, endTime);
+    sessile::SessileOptions options;
+    options.profileCsv = "sessile_profile_";
+    options.profileCsv += resolution + "_" + std::to_string(static_cast<int>(target)) + ".csv";
+    const auto r = sessile::runSessileDrop(target, radiusOverDx, endTime, options);
     csv << target << ',' << r.fittedAngleDeg << ',' << r.volumeAngleDeg << ',' << r.baseRadius << ','
-        << r.targetBaseRadius << ',' << r.maxSpeedLate << ',' << r.particles << '\n';
+        << r.fittedBaseRadius << ',' << r.targetBaseRadius << ',' << r.fitCentreUp << ',' << r.fitRadius << ','
+        << r.maxSpeedLate << ',' << r.particles << ',' << options.profileCsv << std::endl;
     std::cout << "sessile drop theta0 = " << target << " deg, R0/dx = " << radiusOverDx << " (" << r.particles
               << " particles): fit " << r.fittedAngleDeg << " deg, volume/base " << r.volumeAngleDeg
-              << " deg, a/R0 = " << r.baseRadius << " (equilibrium " << r.targetBaseRadius
+              << " deg, a/R0 = " << r.baseRadius << " (fitted cap " << r.fittedBaseRadius << ", equilibrium " << r.targetBaseRadius
               << "), max |u|/sqrt(sigma/(rho R0)) late = " << r.maxSpeedLate << "\n";
     const double measured = target < 45 ? r.volumeAngleDeg : r.fittedAngleDeg;
     EXPECT_NEAR(measured, target, tol.angleDeg[n]) << target;

@@ -1,4 +1,4 @@
-// Scratch driver (not a ctest): one sessile drop, `sessile_scan θ0 R0/dx end_time pairForceInWallPressure(0|1) continuity(0|1) [initial cap angle, deg]`.
+// Scratch driver (not a ctest): one sessile drop, `sessile_scan θ0 R0/dx end_time pairForceInWallPressure(0|1) continuity(0|1) [initial cap angle, deg] [dimension] [profile.csv]`.
 #include <cstdlib>
 #include <iostream>
 
@@ -13,8 +13,10 @@ int main(int argc, char** argv) {
   o.pairForceInWallPressure = std::atoi(argv[4]) != 0;
   if (std::atoi(argv[5]) != 0) o.density = sph::DensityUpdate::Continuity;
   if (argc > 6) o.initialCapAngleDeg = std::atof(argv[6]);
+  if (argc > 7) o.dimension = std::atoi(argv[7]);
+  if (argc > 8) o.profileCsv = argv[8];
   const auto r = sessile::runSessileDrop(std::atof(argv[1]), std::atof(argv[2]), std::atof(argv[3]), o);
   std::cout << "theta0 " << argv[1] << " fit " << r.fittedAngleDeg << " volume " << r.volumeAngleDeg << " a/R0 "
-            << r.baseRadius << " target " << r.targetBaseRadius << " umax " << r.maxSpeedLate << " N " << r.particles
+            << r.baseRadius << " fitted a/R0 " << r.fittedBaseRadius << " target " << r.targetBaseRadius << " fit centre " << r.fitCentreUp << " fit radius " << r.fitRadius << " umax " << r.maxSpeedLate << " N " << r.particles
             << "\n";
 }
