@@ -14,7 +14,7 @@
 //   wall plane at the first wall layer + dx/2 (up = 0); cos θ = (z_w − z_c)/R_s;
 // - base radius of the fitted cap where its sphere cuts the wall plane, √(R_s² − (z_w − z_c)²): the
 //   contact line a goniometer reads off a profile. Under a drop above 90° the first fluid layer's
-//   footprint overstates it by about cot(180° − θ) dx/2 (+11 % at 150°, R0/dx = 16);
+//   footprint overstates it by up to cot(180° − θ) dx (150° at R0/dx = 8: 0.72 R0 against 0.50);
 // - base radius from the area of the first fluid layer (up < dx): π a² = 4 N₁ dx² (3D), a = N₁ dx
 //   (2D), and θ from the volume and that radius (the cap formula): the figures for flat caps (30°),
 //   where a fit through a few layers is ill-conditioned.

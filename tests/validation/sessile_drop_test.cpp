@@ -4,8 +4,11 @@
 // - full resolution, R0/dx = 16: |θ − θ0| ≤ 5° at 60°, 90°, 120°, ≤ 8° at 150°, ≤ 4.5° at 30°; base
 //   radius within 5 % of the equilibrium cap;
 // - reduced, R0/dx = 8: |θ − θ0| ≤ 10°, base radius within 10 %.
-// Base radius: the first fluid layer's footprint (what `pfsph run` reports as contact radius); the
-// fitted cap's base is written beside it. Writes contact_angles_R<n>.csv and each drop's particles,
+// Base radius: where the fitted cap meets the wall plane for θ0 ≥ 60° (the contact line a goniometer
+// reads off the profile); the first fluid layer's footprint for 30° (the figure its angle comes from).
+// The footprint is the cross-section of the layer 0 < z < dx, widest at its top above 90°, so it
+// overstates the base there by up to cot(180° − θ) dx (150° at R0/dx = 8: 0.72 R0 against a fitted
+// 0.48 and an equilibrium 0.50); both are written. Writes contact_angles_R<n>.csv and each drop's particles,
 // sessile_profile_R<n>_<θ0>.csv, in the working directory (scripts/plot_contact_angles.py draws them).
 #include <gtest/gtest.h>
 
@@ -47,9 +50,9 @@ void runContactAngles(double radiusOverDx, const Tolerances& tol) {
               << " particles): fit " << r.fittedAngleDeg << " deg, volume/base " << r.volumeAngleDeg
               << " deg, a/R0 = " << r.baseRadius << " (fitted cap " << r.fittedBaseRadius << ", equilibrium " << r.targetBaseRadius
               << "), max |u|/sqrt(sigma/(rho R0)) late = " << r.maxSpeedLate << "\n";
-    const double measured = target < 45 ? r.volumeAngleDeg : r.fittedAngleDeg;
-    EXPECT_NEAR(measured, target, tol.angleDeg[n]) << target;
-    EXPECT_NEAR(r.baseRadius / r.targetBaseRadius, 1.0, tol.baseRadius) << target;
+    const bool flatCap = target < 45;
+    EXPECT_NEAR(flatCap ? r.volumeAngleDeg : r.fittedAngleDeg, target, tol.angleDeg[n]) << target;
+    EXPECT_NEAR((flatCap ? r.baseRadius : r.fittedBaseRadius) / r.targetBaseRadius, 1.0, tol.baseRadius) << target;
   }
 }
 
