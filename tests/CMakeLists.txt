@@ -40,6 +40,7 @@ pfsph_add_test(NAME wall_unit_tests LABEL unit SOURCES
   wall/mesh_wall_test.cpp
   wall/wall_motion_test.cpp
   wall/face_loads_test.cpp
+  wall/ridge_on_tube_test.cpp
 )
 target_compile_definitions(wall_unit_tests PRIVATE PFSPH_MESH_DIR="${PROJECT_SOURCE_DIR}/meshes")
 pfsph_add_test(NAME physics_tests LABEL physics TIMEOUT 900 SOURCES
@@ -56,6 +57,7 @@ pfsph_add_test(NAME validation_tests LABEL validation TIMEOUT 3600 SOURCES
   validation/flat_slab_test.cpp
   validation/sessile_drop_test.cpp
   wall/leak_scan_test.cpp
+  wall/wettability_test.cpp
 )
 target_compile_definitions(validation_tests PRIVATE PFSPH_MESH_DIR="${PROJECT_SOURCE_DIR}/meshes")
 # Research driver for the contact-angle cases (one drop per call, model switches on the command line).

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <numbers>
 
 #include <Eigen/Geometry>  // cross
 
@@ -39,6 +40,29 @@ TriangleSoup boxSoup(const sph::Vec3& lo, const sph::Vec3& hi, const std::string
   for (const auto& q : quads) {
     soup.add(corner(q[0]), corner(q[1]), corner(q[2]), 0);
     soup.add(corner(q[0]), corner(q[2]), corner(q[3]), 0);
+  }
+  return soup;
+}
+
+TriangleSoup cylinderSoup(const sph::Vec3& start, const sph::Vec3& end, sph::Real radius, int segments,
+                          const std::string& name) {
+  const sph::Vec3 axis = end - start;
+  if (!(axis.norm() > 0) || !(radius > 0) || segments < 3)
+    throw std::invalid_argument("cylinderSoup '" + name + "': needs a non-zero axis, a positive radius and at least 3 segments");
+  const sph::Vec3 a = axis.normalized();
+  const sph::Vec3 u = a.unitOrthogonal(), v = a.cross(u);  // (u, v, a) right-handed
+  TriangleSoup soup;
+  soup.surfaceNames = {name};
+  auto rim = [&](const sph::Vec3& centre, int k) {
+    const double angle = 2 * std::numbers::pi * (k % segments) / segments;  // the seam closes exactly
+    return sph::Vec3(centre + radius * (std::cos(angle) * u + std::sin(angle) * v));
+  };
+  for (int k = 0; k < segments; ++k) {
+    // Side quad, counter-clockwise seen from outside (angle grows from u towards v about a).
+    soup.add(rim(start, k), rim(start, k + 1), rim(end, k + 1), 0);
+    soup.add(rim(start, k), rim(end, k + 1), rim(end, k), 0);
+    soup.add(end, rim(end, k), rim(end, k + 1), 0);        // end cap faces +a
+    soup.add(start, rim(start, k + 1), rim(start, k), 0);  // start cap faces −a
   }
   return soup;
 }

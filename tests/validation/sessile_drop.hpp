@@ -30,6 +30,7 @@
 #include "sph/diagnostics.hpp"
 #include "sph/droplet_shape.hpp"
 #include "sph/lattice.hpp"
+#include "mirrored_drop.hpp"
 #include "sph/solver.hpp"
 #include "wall/primitives.hpp"
 
@@ -127,7 +128,6 @@ inline SessileResult runSessileDrop(Real targetDeg, Real radiusOverDx, Real endT
   r.particles = static_cast<int>(s.fluid().ownedCount());
   r.targetBaseRadius = cap.baseRadius / R0;
   const Real capillarySpeed = std::sqrt(sigma / (1000 * R0));
-  const Real copies = dim == 3 ? 4 : 2;  // the quarter (half) and its mirror images
   Real sumFit = 0, sumVolume = 0, sumBase = 0, sumFittedBase = 0;
   int samples = 0;
   Real nextSample = 0.75 * endTime;
@@ -137,34 +137,15 @@ inline SessileResult runSessileDrop(Real targetDeg, Real radiusOverDx, Real endT
     r.maxSpeedLate = std::max(r.maxSpeedLate, maxSpeed(s.fluid()) / capillarySpeed);
     if (s.time() < nextSample) continue;
     nextSample += endTime / 40;
-    const PhaseInterfaceSums sums = s.samePhaseInterfaceSums();
-    const auto& f = s.fluid();
-    Real volume = 0;
-    int firstLayer = 0;
-    for (Index i = 0; i < f.ownedCount(); ++i) {
-      volume += copies * f.mass[i] / water.referenceDensity;
-      if (f.position[i][up] < dx) ++firstLayer;
-    }
-    std::vector<Vec3> surface;
-    for (const Index i : interfaceParticles(sums, h)) {
-      const Vec3 x = f.position[i];
-      if (x[up] <= cutoff) continue;
-      for (const Real sx : {-1.0, 1.0})
-        for (const Real sy : {-1.0, 1.0}) {
-          if (dim == 2 && sy < 0) continue;
-          surface.emplace_back(sx * x[0], dim == 3 ? sy * x[1] : x[1], x[2]);
-        }
-    }
-    const Real base = dim == 3 ? std::sqrt(4 * firstLayer * dx * dx / std::numbers::pi) : firstLayer * dx;
-    const SphereFit sphere = fitSphere(surface, dim);
-    const Real centreToWall = sphere.centre[up];
-    sumFit += capContactAngle(sphere, 0, up);
-    sumFittedBase += std::sqrt(std::max(Real(0), sphere.radius * sphere.radius - centreToWall * centreToWall)) / R0;
-    sumVolume += firstLayer > 0 ? capContactAngleFromVolume(volume, base, dim) : std::numbers::pi;
-    sumBase += base / R0;
+    const auto c = mirrored_drop::sampleCap(s.fluid(), interfaceParticles(s.samePhaseInterfaceSums(), h), Vec3::Zero(),
+                                            dim, dx, cutoff, water.referenceDensity, [](Index) { return true; });
+    sumFit += c.fittedAngle;
+    sumFittedBase += c.fittedBaseRadius / R0;
+    sumVolume += c.volumeAngle;
+    sumBase += c.footprintRadius / R0;
     ++samples;
-    r.fitCentreUp = centreToWall / R0;
-    r.fitRadius = sphere.radius / R0;
+    r.fitCentreUp = c.sphere.centre[up] / R0;
+    r.fitRadius = c.sphere.radius / R0;
   }
   r.fittedAngleDeg = sumFit / samples * 180 / std::numbers::pi;
   r.volumeAngleDeg = sumVolume / samples * 180 / std::numbers::pi;

@@ -205,3 +205,24 @@ TEST(WallMesh, MeshesDirectoryPartsLoadClosedWithTheirVolume) {
 }
 
 }  // namespace
+
+TEST(WallMesh, CylinderSoupIsAClosedOutwardPrism) {
+  // A tilted cylinder: the mesh is closed, needs no reorientation, and has the prism's volume and
+  // area, N/2 sin(2π/N) R² L and N 2 sin(π/N) R L + 2 (N/2 sin(2π/N) R²), to round-off.
+  const int N = 64;
+  const Real R = 0.002, L = 0.01;
+  const Vec3 start(0.001, -0.002, 0.003), end = start + L * Vec3(1, 2, 2).normalized();
+  const WallMesh tube(cylinderSoup(start, end, R, N, "tube"), {}, "tube");
+  const Real capArea = 0.5 * N * std::sin(2 * std::numbers::pi / N) * R * R;
+  EXPECT_TRUE(tube.isClosed());
+  EXPECT_EQ(tube.repair().reorientedTriangles, 0u);
+  EXPECT_EQ(tube.triangleCount(), 4u * N);
+  EXPECT_NEAR(tube.volume(), capArea * L, 1e-12 * capArea * L);
+  EXPECT_NEAR(tube.area(), N * 2 * std::sin(std::numbers::pi / N) * R * L + 2 * capArea, 1e-12 * R * L);
+  // A point on the axis is inside, one just beyond the side is not; the side's normal is radial.
+  const Vec3 middle = 0.5 * (start + end), radial = (end - start).normalized().unitOrthogonal();
+  EXPECT_TRUE(tube.inside(middle));
+  EXPECT_FALSE(tube.inside(middle + 1.01 * R * radial));
+  EXPECT_GT(tube.nearest(middle + 1.01 * R * radial).normal.dot(radial), std::cos(std::numbers::pi / N) - 1e-12);
+  EXPECT_THROW(cylinderSoup(start, start, R, N), std::invalid_argument);
+}

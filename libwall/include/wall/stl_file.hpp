@@ -37,6 +37,12 @@ struct TriangleSoup {
 //! top (+z) face. Box walls in scenes and tests are built from it, through the same path as an STL.
 TriangleSoup boxSoup(const sph::Vec3& lower, const sph::Vec3& upper, const std::string& name = "box");
 
+//! The closed circular cylinder of `radius` whose axis runs from `start` to `end`, as a regular
+//! prism of `segments` sides (vertices on the circle) with fan-triangulated end caps, outward, one
+//! surface `name`. A tube of a heat-exchanger bundle, built in code.
+TriangleSoup cylinderSoup(const sph::Vec3& start, const sph::Vec3& end, sph::Real radius, int segments,
+                          const std::string& name = "cylinder");
+
 //! Reads a binary or ASCII STL. Binary is recognised by its size (84 + 50 × count bytes), so a
 //! binary header that happens to start with "solid" is still read as binary.
 TriangleSoup readStl(const std::filesystem::path& file);
