@@ -50,6 +50,7 @@ pfsph_add_test(NAME physics_tests LABEL physics TIMEOUT 900 SOURCES
   validation/static_droplet_reduced_test.cpp
   wall/coupling_test.cpp
   wall/leak_test.cpp
+  wall/wettability_reduced_test.cpp
 )
 target_compile_definitions(physics_tests PRIVATE PFSPH_MESH_DIR="${PROJECT_SOURCE_DIR}/meshes")
 pfsph_add_test(NAME validation_tests LABEL validation TIMEOUT 3600 SOURCES
