@@ -74,7 +74,10 @@ def main():
     bx.plot(target, [float(r["target_base_radius_over_R0"]) for r in rows], "k-", label="equilibrium cap")
     bx.plot(target, [float(r["base_radius_over_R0"]) for r in rows], "o", label="first-layer footprint")
     if "fitted_base_radius_over_R0" in rows[0]:
-        bx.plot(target, [float(r["fitted_base_radius_over_R0"]) for r in rows], "^", mfc="none", label="fitted cap")
+        bx.plot(target, [float(r["fitted_base_radius_over_R0"]) for r in rows], "^", mfc="none", label="fitted sphere")
+    if "equimolar_base_radius_over_R0" in rows[0]:
+        bx.plot(target, [float(r["equimolar_base_radius_over_R0"]) for r in rows], "s", mfc="none",
+                label="equimolar cap")
     bx.set(xlabel="target θ0 [deg]", ylabel="base radius a / R0")
     bx.legend(fontsize=8)
     if "profile_csv" in rows[0]:

@@ -30,6 +30,7 @@ pfsph_add_test(NAME sph_unit_tests LABEL unit SOURCES
   sph/pairwise_force_test.cpp
   sph/solver_features_test.cpp
   sph/droplet_shape_test.cpp
+  sph/mirrored_drop_test.cpp
   sph/multiphase_density_test.cpp
   sph/continuity_density_test.cpp
   sph/checkpoint_test.cpp

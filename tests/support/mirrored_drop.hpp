@@ -48,10 +48,36 @@ struct CapSample {
   sph::SphereFit sphere;
   Real fittedAngle = 0;      //!< [rad] sphere fit, wall plane up = 0
   Real fittedBaseRadius = 0; //!< [m] where the fitted sphere cuts the wall plane
+  //! [m] where the equimolar sphere cuts the wall plane: concentric with the fit, its cap above the
+  //! wall holds the drop's volume (Gibbs' dividing surface). The fit runs through the centres of the
+  //! outermost particles, about dx/2 inside the liquid's surface, which would shorten the base by
+  //! that over sin θ.
+  Real equimolarBaseRadius = 0;
+  Real surfaceOffset = 0;    //!< [m] equimolar radius − fitted radius
   Real footprintRadius = 0;  //!< [m] from the first fluid layer's area (up < dx)
   Real volumeAngle = 0;      //!< [rad] from the volume and the footprint radius (flat caps)
   Real volume = 0;           //!< [m³] (area in 2D) of the whole drop at the rest density
 };
+
+//! Volume (3D) or area (2D) above the wall plane of the sphere (circle) of `radius` centred at
+//! `centreHeight` above it.
+inline Real capVolume(Real centreHeight, Real radius, int dimension) {
+  const Real h = std::clamp(radius + centreHeight, Real(0), 2 * radius);  // height of the part above the wall
+  if (dimension == 3) return std::numbers::pi * h * h * (3 * radius - h) / 3;
+  const Real a = std::acos(std::clamp(-centreHeight / radius, Real(-1), Real(1)));  // half-angle at the centre
+  return radius * radius * (a - std::sin(a) * std::cos(a));
+}
+
+//! The radius of the sphere centred at `centreHeight` whose cap above the wall holds `volume`
+//! (bisection from the fitted radius `guess`).
+inline Real equimolarRadius(Real centreHeight, Real volume, int dimension, Real guess) {
+  Real lo = std::max(Real(0), -centreHeight), hi = 2 * guess + std::abs(centreHeight);
+  for (int k = 0; k < 100; ++k) {
+    const Real mid = 0.5 * (lo + hi);
+    (capVolume(centreHeight, mid, dimension) < volume ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
 
 //! Samples the drop's shape: `interface` from sph::interfaceParticles, `restDensity` of the liquid.
 inline CapSample sampleCap(const sph::FluidParticles& f, const std::vector<Index>& interface, const Vec3& axis,
@@ -70,6 +96,9 @@ inline CapSample sampleCap(const sph::FluidParticles& f, const std::vector<Index
   c.fittedAngle = sph::capContactAngle(c.sphere, 0, up);
   const Real centreHeight = c.sphere.centre[up];
   c.fittedBaseRadius = std::sqrt(std::max(Real(0), c.sphere.radius * c.sphere.radius - centreHeight * centreHeight));
+  const Real equimolar = equimolarRadius(c.sphere.centre[up], c.volume, dimension, c.sphere.radius);
+  c.surfaceOffset = equimolar - c.sphere.radius;
+  c.equimolarBaseRadius = std::sqrt(std::max(Real(0), equimolar * equimolar - centreHeight * centreHeight));
   // π a² = 4 N₁ dx² for the quarter's first layer (3D); 2 a = 2 N₁ dx for the half (2D).
   c.footprintRadius = dimension == 3 ? std::sqrt(4 * firstLayer * dx * dx / std::numbers::pi) : firstLayer * dx;
   c.volumeAngle = firstLayer > 0 ? sph::capContactAngleFromVolume(c.volume, c.footprintRadius, dimension) : std::numbers::pi;

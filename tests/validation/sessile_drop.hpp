@@ -12,9 +12,11 @@
 // - interface particles by the same-phase kernel gradient (sph::interfaceParticles), mirrored into
 //   the other quadrants (half), those within H_pf of the wall left out; Kåsa sphere (circle) fit;
 //   wall plane at the first wall layer + dx/2 (up = 0); cos θ = (z_w − z_c)/R_s;
-// - base radius of the fitted cap where its sphere cuts the wall plane, √(R_s² − (z_w − z_c)²): the
-//   contact line a goniometer reads off a profile. Under a drop above 90° the first fluid layer's
-//   footprint overstates it by up to cot(180° − θ) dx (150° at R0/dx = 8: 0.72 R0 against 0.50);
+// - base radius where the equimolar sphere cuts the wall plane: concentric with the fit, its cap
+//   holds the drop's volume (the fit runs through the outermost particles' centres, about dx/2 inside
+//   the surface); the fitted sphere's own base, √(R_s² − (z_w − z_c)²), is written beside it. Under a
+//   drop above 90° the first fluid layer's footprint overstates the base by up to cot(180° − θ) dx
+//   (150° at R0/dx = 8: 0.72 R0 against 0.50);
 // - base radius from the area of the first fluid layer (up < dx): π a² = 4 N₁ dx² (3D), a = N₁ dx
 //   (2D), and θ from the volume and that radius (the cap formula): the figures for flat caps (30°),
 //   where a fit through a few layers is ill-conditioned.
@@ -43,6 +45,8 @@ struct SessileResult {
   Real volumeAngleDeg = 0;   //!< from volume and base radius
   Real baseRadius = 0;       //!< a / R0 from the first layer's footprint
   Real fittedBaseRadius = 0; //!< a / R0 where the fitted cap meets the wall plane
+  Real equimolarBaseRadius = 0; //!< a / R0 where the equimolar cap meets it (mirrored_drop.hpp)
+  Real surfaceOffset = 0;    //!< equimolar − fitted sphere radius / dx
   Real targetBaseRadius = 0; //!< equilibrium a / R0 at the target angle
   Real fitCentreUp = 0;      //!< last sample's fitted centre above the wall plane / R0
   Real fitRadius = 0;        //!< last sample's fitted radius / R0
@@ -128,7 +132,7 @@ inline SessileResult runSessileDrop(Real targetDeg, Real radiusOverDx, Real endT
   r.particles = static_cast<int>(s.fluid().ownedCount());
   r.targetBaseRadius = cap.baseRadius / R0;
   const Real capillarySpeed = std::sqrt(sigma / (1000 * R0));
-  Real sumFit = 0, sumVolume = 0, sumBase = 0, sumFittedBase = 0;
+  Real sumFit = 0, sumVolume = 0, sumBase = 0, sumFittedBase = 0, sumEquimolarBase = 0, sumOffset = 0;
   int samples = 0;
   Real nextSample = 0.75 * endTime;
   while (s.time() < endTime) {
@@ -141,6 +145,8 @@ inline SessileResult runSessileDrop(Real targetDeg, Real radiusOverDx, Real endT
                                             dim, dx, cutoff, water.referenceDensity, [](Index) { return true; });
     sumFit += c.fittedAngle;
     sumFittedBase += c.fittedBaseRadius / R0;
+    sumEquimolarBase += c.equimolarBaseRadius / R0;
+    sumOffset += c.surfaceOffset / dx;
     sumVolume += c.volumeAngle;
     sumBase += c.footprintRadius / R0;
     ++samples;
@@ -151,6 +157,8 @@ inline SessileResult runSessileDrop(Real targetDeg, Real radiusOverDx, Real endT
   r.volumeAngleDeg = sumVolume / samples * 180 / std::numbers::pi;
   r.baseRadius = sumBase / samples;
   r.fittedBaseRadius = sumFittedBase / samples;
+  r.equimolarBaseRadius = sumEquimolarBase / samples;
+  r.surfaceOffset = sumOffset / samples;
   if (!options.profileCsv.empty()) {
     std::ofstream out(options.profileCsv);
     out << "radial_over_R0,height_over_R0,interface\n";

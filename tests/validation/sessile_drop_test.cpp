@@ -4,11 +4,11 @@
 // - full resolution, R0/dx = 16: |θ − θ0| ≤ 5° at 60°, 90°, 120°, ≤ 8° at 150°, ≤ 4.5° at 30°; base
 //   radius within 5 % of the equilibrium cap;
 // - reduced, R0/dx = 8: |θ − θ0| ≤ 10°, base radius within 10 %.
-// Base radius: where the fitted cap meets the wall plane for θ0 ≥ 60° (the contact line a goniometer
-// reads off the profile); the first fluid layer's footprint for 30° (the figure its angle comes from).
-// The footprint is the cross-section of the layer 0 < z < dx, widest at its top above 90°, so it
-// overstates the base there by up to cot(180° − θ) dx (150° at R0/dx = 8: 0.72 R0 against a fitted
-// 0.48 and an equilibrium 0.50); both are written. Writes contact_angles_R<n>.csv and each drop's particles,
+// Base radius: where the equimolar cap (concentric with the fit, holding the drop's volume) meets the
+// wall plane for θ0 ≥ 60°; the first fluid layer's footprint for 30° (the figure its angle comes
+// from). The footprint is the cross-section of the layer 0 < z < dx, widest at its top above 90°, so
+// it overstates the base there by up to cot(180° − θ) dx (150° at R0/dx = 8: 0.72 R0 against 0.50);
+// the fitted sphere's own base lies about dx/(2 sin θ) short. All three are written. Writes contact_angles_R<n>.csv and each drop's particles,
 // sessile_profile_R<n>_<θ0>.csv, in the working directory (scripts/plot_contact_angles.py draws them).
 #include <gtest/gtest.h>
 
@@ -30,7 +30,8 @@ void runContactAngles(double radiusOverDx, const Tolerances& tol) {
   std::string resolution = "R";
   resolution += std::to_string(static_cast<int>(radiusOverDx));
   std::ofstream csv("contact_angles_" + resolution + ".csv");
-  csv << "target_deg,fit_deg,volume_deg,base_radius_over_R0,fitted_base_radius_over_R0,target_base_radius_over_R0,"
+  csv << "target_deg,fit_deg,volume_deg,base_radius_over_R0,fitted_base_radius_over_R0,equimolar_base_radius_over_R0,"
+         "surface_offset_over_dx,target_base_radius_over_R0,"
          "fit_centre_height_over_R0,fit_radius_over_R0,max_speed_over_capillary,particles,profile_csv\n";
   const double targets[5] = {30, 60, 90, 120, 150};
   for (int n = 0; n < 5; ++n) {
@@ -44,15 +45,15 @@ void runContactAngles(double radiusOverDx, const Tolerances& tol) {
     options.profileCsv += resolution + "_" + std::to_string(static_cast<int>(target)) + ".csv";
     const auto r = sessile::runSessileDrop(target, radiusOverDx, endTime, options);
     csv << target << ',' << r.fittedAngleDeg << ',' << r.volumeAngleDeg << ',' << r.baseRadius << ','
-        << r.fittedBaseRadius << ',' << r.targetBaseRadius << ',' << r.fitCentreUp << ',' << r.fitRadius << ','
+        << r.fittedBaseRadius << ',' << r.equimolarBaseRadius << ',' << r.surfaceOffset << ',' << r.targetBaseRadius << ',' << r.fitCentreUp << ',' << r.fitRadius << ','
         << r.maxSpeedLate << ',' << r.particles << ',' << options.profileCsv << std::endl;
     std::cout << "sessile drop theta0 = " << target << " deg, R0/dx = " << radiusOverDx << " (" << r.particles
               << " particles): fit " << r.fittedAngleDeg << " deg, volume/base " << r.volumeAngleDeg
-              << " deg, a/R0 = " << r.baseRadius << " (fitted cap " << r.fittedBaseRadius << ", equilibrium " << r.targetBaseRadius
+              << " deg, a/R0 = " << r.baseRadius << " (equimolar cap " << r.equimolarBaseRadius << ", fitted " << r.fittedBaseRadius << ", equilibrium " << r.targetBaseRadius
               << "), max |u|/sqrt(sigma/(rho R0)) late = " << r.maxSpeedLate << "\n";
     const bool flatCap = target < 45;
     EXPECT_NEAR(flatCap ? r.volumeAngleDeg : r.fittedAngleDeg, target, tol.angleDeg[n]) << target;
-    EXPECT_NEAR((flatCap ? r.baseRadius : r.fittedBaseRadius) / r.targetBaseRadius, 1.0, tol.baseRadius) << target;
+    EXPECT_NEAR((flatCap ? r.baseRadius : r.equimolarBaseRadius) / r.targetBaseRadius, 1.0, tol.baseRadius) << target;
   }
 }
 

@@ -72,7 +72,7 @@ inline int wallLayers(Real dx) { return static_cast<int>(std::ceil(std::max(4 * 
 
 struct TwoSurfaceDrops {
   Real coatedDeg = 0, bareDeg = 0;            //!< sphere-fit angles
-  Real coatedBase = 0, bareBase = 0;          //!< fitted cap's base radius / R0
+  Real coatedBase = 0, bareBase = 0;          //!< equimolar cap's base radius / R0 (mirrored_drop.hpp)
   Real coatedTargetBase = 0, bareTargetBase = 0;
   std::size_t wallParticles = 0, fluidParticles = 0;
 };
@@ -134,8 +134,8 @@ inline TwoSurfaceDrops runTwoSurfaceDrops(Real radiusOverDx, Real endTime, Real 
                                                [&](Index i) { return f.position[i][0] > 0; });
     r.coatedDeg += coated.fittedAngle / kDegree;
     r.bareDeg += bare.fittedAngle / kDegree;
-    r.coatedBase += coated.fittedBaseRadius / R0;
-    r.bareBase += bare.fittedBaseRadius / R0;
+    r.coatedBase += coated.equimolarBaseRadius / R0;
+    r.bareBase += bare.equimolarBaseRadius / R0;
     ++samples;
   }
   r.coatedDeg /= samples;
