@@ -60,8 +60,9 @@ std::string describeScene(const SceneDescription& s, BuiltScene& b) {
   out += "  not modelled: weak compressibility (c0 far below water's real sound speed, so water-hammer peaks rho c U\n"
          "    are not reproduced); a static contact angle without hysteresis; no heat transfer, phase change or roughness\n";
   if (s.fluids[0].surfaceTension > 0)
-    out += "  note: PF-SPH contact angles are not yet within the seed paper's tolerances: measured at R0/dx = 8,\n"
-           "    60 deg -> 62-66, 90 -> 91-96, 120 -> 136-141, 30 -> 51, and a 150 deg drop leaves the wall (README, 'What is modelled')\n";
+    out += "  note: PF-SPH contact angles depend on the resolution: on a flat wall, measured at R0/dx = 8,\n"
+           "    30 deg -> 31.5, 60 -> 55.8, 90 -> 79.9, 120 -> 112.5, 150 -> 148.3; at R0/dx = 16, 60 -> 63.2, 90 -> 87.8,\n"
+           "    120 -> 122.3, 150 -> 151.6 (docs/ARCHITECTURE.md, 'Contact angles')\n";
   return out;
 }
 
