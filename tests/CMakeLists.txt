@@ -64,7 +64,8 @@ pfsph_add_test(NAME validation_tests LABEL validation TIMEOUT 3600 SOURCES
 target_compile_definitions(validation_tests PRIVATE PFSPH_MESH_DIR="${PROJECT_SOURCE_DIR}/meshes")
 # Research driver for the contact-angle cases (one drop per call, model switches on the command line).
 add_executable(sessile_scan EXCLUDE_FROM_ALL validation/sessile_scan.cpp)
-target_link_libraries(sessile_scan PRIVATE pfsph::sph pfsph::wall)
+target_link_libraries(sessile_scan PRIVATE pfsph::sph pfsph::wall GTest::gtest)
+target_compile_definitions(sessile_scan PRIVATE PFSPH_MESH_DIR="${PROJECT_SOURCE_DIR}/meshes")
 target_include_directories(sessile_scan PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
 pfsph_project_options(sessile_scan)
 if(PFSPH_BUILD_APPS)

@@ -1,10 +1,22 @@
-// Scratch driver (not a ctest): one sessile drop, `sessile_scan θ0 R0/dx end_time pairForceInWallPressure(0|1) continuity(0|1) [initial cap angle, deg] [dimension] [profile.csv]`.
+// Scratch driver (not a ctest) for the contact-angle cases:
+//   one sessile drop: `sessile_scan θ0 R0/dx end_time pairForceInWallPressure(0|1) continuity(0|1)
+//                      [initial cap angle, deg] [dimension] [profile.csv]`;
+//   one ridge on a tube (tests/wall/part_wettability.hpp): `sessile_scan ridge θ0 R0/dx end_time`.
 #include <cstdlib>
+#include <cstring>
 #include <iostream>
 
+#include "../wall/part_wettability.hpp"
 #include "sessile_drop.hpp"
 
 int main(int argc, char** argv) {
+  if (argc == 5 && std::strcmp(argv[1], "ridge") == 0) {
+    const auto r = part_wettability::runRidgeOnTube(std::atof(argv[2]), std::atof(argv[3]), std::atof(argv[4]));
+    std::cout << "ridge theta0 " << argv[2] << " R0/dx " << argv[3] << " end " << argv[4] << ": " << r.angleDeg
+              << " deg, contact at " << r.contactHalfAngleDeg << " (reference " << r.referenceHalfAngleDeg
+              << "), arc radius/ref " << r.arcRadius << ", centre/ref " << r.arcCentre << ", umax " << r.maxSpeedLate << "\n";
+    return 0;
+  }
   if (argc < 6) {
     std::cerr << "usage: sessile_scan theta0_deg R0_over_dx end_time_s pair_in_wall_pressure continuity\n";
     return 2;

@@ -166,6 +166,7 @@ struct RidgeResult {
   Real arcRadius = 0;       //!< fitted / reference
   Real arcCentre = 0;       //!< height of the fitted centre above the tube axis / reference
   Real contactHalfAngleDeg = 0, referenceHalfAngleDeg = 0;
+  Real maxSpeedLate = 0;    //!< max |u| over the averaging window / √(σ/(ρ R0))
   std::size_t wallParticles = 0, fluidParticles = 0;
 };
 
@@ -216,8 +217,10 @@ inline RidgeResult runRidgeOnTube(Real thetaDeg, Real radiusOverDx, Real endTime
   int samples = 0;
   Real nextSample = 0.75 * endTime, area = 0, arcRadius = 0, arcCentre = 0, halfAngle = 0;
   const auto& f = s.fluid();
+  const Real capillarySpeed = std::sqrt(kSigma / (kRestDensity * R0));
   while (s.time() < endTime) {
     s.step();
+    if (s.time() >= 0.75 * endTime) r.maxSpeedLate = std::max(r.maxSpeedLate, maxSpeed(f) / capillarySpeed);
     if (s.time() < nextSample) continue;
     nextSample += endTime / 40;
     std::vector<Vec3> section;  // (x, z, 0) for the 2D circle fit
@@ -252,7 +255,8 @@ inline void checkRidge(Real thetaDeg, Real radiusOverDx, Real endTime, Real tole
   std::cout << "ridge on a tube, theta0 = " << thetaDeg << " deg, R0/dx = " << radiusOverDx << " (" << r.wallParticles
             << " wall, " << r.fluidParticles << " fluid particles): " << r.angleDeg << " deg; contact at "
             << r.contactHalfAngleDeg << " deg from the top (reference " << r.referenceHalfAngleDeg
-            << "); arc radius / reference " << r.arcRadius << ", arc centre height / reference " << r.arcCentre << "\n";
+            << "); arc radius / reference " << r.arcRadius << ", arc centre height / reference " << r.arcCentre
+            << ", max |u| late / sqrt(sigma/(rho R0)) " << r.maxSpeedLate << "\n";
   EXPECT_NEAR(r.angleDeg, thetaDeg, tolerance);
 }
 
