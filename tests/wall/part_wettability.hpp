@@ -67,6 +67,16 @@ inline PairwiseForceTable meshWettingTable(const wall::WallMesh& mesh, const std
 
 inline int wallLayers(Real dx) { return static_cast<int>(std::ceil(std::max(4 * dx, 2 * 1.4 * dx) / dx)) + 1; }
 
+//! The part's wall particles inside `region` on the fluid's lattice, `wallLayers` deep.
+inline std::size_t addPartWall(wall::ParticleWall& wall, const wall::WallMesh& mesh, Real dx,
+                               const Eigen::AlignedBox3d& region) {
+  wall::MeshWallOptions o;
+  o.spacing = dx;
+  o.layers = wallLayers(dx);
+  o.regionOfInterest = region;
+  return wall::addMeshWall(wall, mesh, o).particles;
+}
+
 // ---------------------------------------------------------------------------------------------
 // Two drops on the plate with two wettabilities
 
@@ -94,15 +104,11 @@ inline TwoSurfaceDrops runTwoSurfaceDrops(Real radiusOverDx, Real endTime, Real 
   domain.symmetryPlanes = {{0, -c, +1}, {0, c, -1}, {1, 0.0, +1}};
   Solver s(st, MaterialTable({water}), domain);
 
-  const int layers = wallLayers(dx);
   const Real margin = std::ceil(cutoff / dx + 1) * dx;
   wall::ParticleWall wall("plate");
-  wall::MeshWallOptions o;
-  o.spacing = dx;
-  o.layers = layers;
-  o.regionOfInterest = Eigen::AlignedBox3d(Vec3(-c - margin, -margin, -(layers + 1) * dx), Vec3(c + margin, 2.5 * R0, dx));
   TwoSurfaceDrops r;
-  r.wallParticles = wall::addMeshWall(wall, plate, o).particles;
+  r.wallParticles = addPartWall(wall, plate, dx,
+                                {Vec3(-c - margin, -margin, -(wallLayers(dx) + 1) * dx), Vec3(c + margin, 2.5 * R0, dx)});
   s.addWall(wall);
 
   std::mt19937 rng(3);
@@ -190,15 +196,10 @@ inline RidgeResult runRidgeOnTube(Real thetaDeg, Real radiusOverDx, Real endTime
   domain.symmetryPlanes = {{0, 0.0, +1}};
   Solver s(st, MaterialTable({water}), domain);
 
-  const int layers = wallLayers(dx);
   const Real margin = std::ceil(cutoff / dx + 1) * dx;
   wall::ParticleWall wall("tube");
-  wall::MeshWallOptions o;
-  o.spacing = dx;
-  o.layers = layers;
-  o.regionOfInterest = Eigen::AlignedBox3d(Vec3(-margin, 0, 0), Vec3(Rt + 2 * R0, period, Rt + dx));
   RidgeResult r;
-  r.wallParticles = wall::addMeshWall(wall, tube, o).particles;
+  r.wallParticles = addPartWall(wall, tube, dx, {Vec3(-margin, 0, 0), Vec3(Rt + 2 * R0, period, Rt + dx)});
   wall.wrapInto(domain);
   s.addWall(wall);
 
