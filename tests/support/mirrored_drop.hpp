@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <numbers>
 #include <vector>
 
@@ -92,13 +93,21 @@ inline CapSample sampleCap(const sph::FluidParticles& f, const std::vector<Index
     c.volume += copies * f.mass[i] / restDensity;
     if (f.position[i][up] < dx) ++firstLayer;
   }
-  c.sphere = sph::fitSphere(interfacePoints(f, interface, axis, dimension, skipHeight, member), dimension);
-  c.fittedAngle = sph::capContactAngle(c.sphere, 0, up);
-  const Real centreHeight = c.sphere.centre[up];
-  c.fittedBaseRadius = std::sqrt(std::max(Real(0), c.sphere.radius * c.sphere.radius - centreHeight * centreHeight));
-  const Real equimolar = equimolarRadius(c.sphere.centre[up], c.volume, dimension, c.sphere.radius);
-  c.surfaceOffset = equimolar - c.sphere.radius;
-  c.equimolarBaseRadius = std::sqrt(std::max(Real(0), equimolar * equimolar - centreHeight * centreHeight));
+  const auto points = interfacePoints(f, interface, axis, dimension, skipHeight, member);
+  if (points.size() > static_cast<std::size_t>(dimension) * 4) {
+    c.sphere = sph::fitSphere(points, dimension);
+    c.fittedAngle = sph::capContactAngle(c.sphere, 0, up);
+    const Real centreHeight = c.sphere.centre[up];
+    c.fittedBaseRadius = std::sqrt(std::max(Real(0), c.sphere.radius * c.sphere.radius - centreHeight * centreHeight));
+    const Real equimolar = equimolarRadius(c.sphere.centre[up], c.volume, dimension, c.sphere.radius);
+    c.surfaceOffset = equimolar - c.sphere.radius;
+    c.equimolarBaseRadius = std::sqrt(std::max(Real(0), equimolar * equimolar - centreHeight * centreHeight));
+  } else {
+    // A cap no higher than skipHeight leaves nothing to fit (a flat 30° cap at low resolution); only
+    // the volume and footprint figures stand.
+    const Real nan = std::numeric_limits<Real>::quiet_NaN();
+    c.fittedAngle = c.fittedBaseRadius = c.equimolarBaseRadius = c.surfaceOffset = nan;
+  }
   // π a² = 4 N₁ dx² for the quarter's first layer (3D); 2 a = 2 N₁ dx for the half (2D).
   c.footprintRadius = dimension == 3 ? std::sqrt(4 * firstLayer * dx * dx / std::numbers::pi) : firstLayer * dx;
   c.volumeAngle = firstLayer > 0 ? sph::capContactAngleFromVolume(c.volume, c.footprintRadius, dimension) : std::numbers::pi;
