@@ -2,6 +2,7 @@
 
 #include <fmt/core.h>
 
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <numbers>
@@ -68,6 +69,20 @@ void RunSeries::sample(Real dt, long long steps) {
   // Wetted area: fluid particles within one dx of the surface (the first fluid layer sits dx/2 off
   // it), dx² each; contact radius from that area as a disc, r_c = √(A/π).
   const Real D0 = built_.numbers.haveDroplet ? built_.numbers.diameter : 0;
+  // A half, quarter or octant run stands for the whole mirrored scene: its wetted area counts once per
+  // mirror image, so that a quarter drop's contact radius is the whole drop's, and its force sums the
+  // images, which cancels the components normal to the planes and doubles the others (each axis
+  // counted once; the parts are taken to be symmetric about the planes as the fluid is).
+  Real images = 1;
+  Vec3 forceImages = Vec3::Ones();
+  std::array<bool, 3> mirrored{false, false, false};
+  for (const auto& plane : scene_.symmetry) mirrored[static_cast<std::size_t>(plane.axis)] = true;
+  for (int a = 0; a < 3; ++a)
+    if (mirrored[static_cast<std::size_t>(a)]) {
+      images *= 2;
+      forceImages *= 2;
+      forceImages[a] = 0;
+    }
   int surface = 0;
   for (std::size_t k = 0; k < built_.walls.size(); ++k) {
     const auto& mesh = *built_.meshes[k];
@@ -79,8 +94,8 @@ void RunSeries::sample(Real dt, long long steps) {
       if (near.distance < dx) ++wetted[static_cast<std::size_t>(near.surface)];
     }
     for (std::size_t m = 0; m < wetted.size(); ++m, ++surface) {
-      const Vec3 F = wall.totalFluidForce(surface);
-      const Real area = wetted[m] * dx * dx, radius = std::sqrt(area / std::numbers::pi);
+      const Vec3 F = wall.totalFluidForce(surface).cwiseProduct(forceImages);
+      const Real area = images * wetted[m] * dx * dx, radius = std::sqrt(area / std::numbers::pi);
       out_ << fmt::format(",{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g}", F.x(), F.y(), F.z(),
                           wall.meanNormalStress(surface, built_.surfaceAreas[static_cast<std::size_t>(surface)]), area, radius,
                           D0 > 0 ? 2 * radius / D0 : 0.0);

@@ -7,6 +7,7 @@
 #include <sstream>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <functional>
 #include <numbers>
 
@@ -289,3 +290,57 @@ TEST(RunSeries, WettedAreaForceAndProvenance) {
 
 }  // namespace
 
+
+namespace {
+
+// One row of the series of a film scene: the columns by name.
+std::map<std::string, double> firstSeriesRow(const std::string& name, const std::string& text) {
+  const auto scene = loadScene(writeScene(name + ".yaml", text));
+  auto built = buildScene(scene);
+  RunSeries series(fs::temp_directory_path() / ("pfsph_series_" + name), scene, built, "pfsph run " + name);
+  built.solver->evaluate();
+  built.solver->updateOutputFields();
+  series.sample(0, 0);
+  std::ifstream in(series.path());
+  std::string line, header, row;
+  for (int k = 0; k < 3; ++k) std::getline(in, line);
+  std::getline(in, header);
+  std::getline(in, row);
+  std::stringstream h(header), r(row);
+  std::map<std::string, double> out;
+  for (std::string n, v; std::getline(h, n, ',') && std::getline(r, v, ',');) out[n] = std::stod(v);
+  return out;
+}
+
+std::string filmScene(const std::string& lower, const std::string& symmetry) {
+  return "name: film\n"
+         "fluids:\n  - name: water\n    density: 1000\n    viscosity: 1.0e-3\n"
+         "bodies:\n  - shape: box\n    fluid: water\n    lower: " + lower + "\n    upper: [1.0e-3, 1.0e-3, 0.3e-3]\n"
+         "walls:\n  - name: plate\n    stl: " + kMeshes + "/flat_plate.stl\n" + symmetry +
+         "resolution:\n  dx: 1.0e-4\n"
+         "end_time: 1.0e-4\n"
+         "output:\n  directory: out\n  interval: 1.0e-4\n"
+         "domain:\n  lower: [-2.0e-3, -2.0e-3, -1.0e-3]\n  upper: [2.0e-3, 2.0e-3, 1.0e-3]\n";
+}
+
+}  // namespace
+
+// A quarter run stands for the whole scene: the series of a 2 × 2 mm film run as a quarter (mirror
+// planes x = 0 and y = 0) reports the whole film's wetted area, contact radius and force, as the run
+// of the whole film does.
+TEST(RunSeries, QuarterRunReportsTheWholeMirroredScene) {
+  const auto whole = firstSeriesRow("film_whole", filmScene("[-1.0e-3, -1.0e-3, 0]", ""));
+  const auto quarter = firstSeriesRow(
+      "film_quarter", filmScene("[0, 0, 0]", "symmetry:\n  - {axis: x, at: 0.0, fluid_side: \"+\"}\n"
+                                             "  - {axis: y, at: 0.0, fluid_side: \"+\"}\n"));
+  EXPECT_EQ(whole.at("fluid_particles"), 4 * quarter.at("fluid_particles"));
+  EXPECT_NEAR(whole.at("plate/flat_plate:wetted_area_m2"), 4e-6, 1e-12);
+  EXPECT_NEAR(quarter.at("plate/flat_plate:wetted_area_m2"), 4e-6, 1e-12);
+  EXPECT_NEAR(quarter.at("plate/flat_plate:contact_radius_m"), std::sqrt(4e-6 / std::numbers::pi), 5e-12);  // 9 digits
+  const double Fz = whole.at("plate/flat_plate:force_z_N");
+  EXPECT_LT(Fz, 0);
+  // Measured agreement 4e-7; what is checked is the image count (a factor 2 or 4 off otherwise).
+  EXPECT_NEAR(quarter.at("plate/flat_plate:force_z_N"), Fz, 1e-6 * std::abs(Fz));
+  EXPECT_EQ(quarter.at("plate/flat_plate:force_x_N"), 0);
+  EXPECT_EQ(quarter.at("plate/flat_plate:force_y_N"), 0);
+}
