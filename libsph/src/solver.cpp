@@ -216,6 +216,7 @@ FluidState Solver::prepareFields(Real t) {
   refreshMirrorKinematics();
   updateNeighbourhoods();
   FluidState s = makeState(t);
+  s.wallNoSlip = settings_.wallNoSlip;
   if (settings_.densityUpdate == DensityUpdate::Summation) {
     double start = omp_get_wtime();
     sumDensity(s);

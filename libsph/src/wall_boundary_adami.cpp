@@ -40,7 +40,13 @@ void extrapolateWallValues(FluidState& s) {
         // (g − a_w): the wall's own acceleration enters as an inertial body force on the fluid.
         Real p = (pressureSum + (s.gravity - w.view.accelerationOf(k)).dot(densityMoment)) / weightSum;
         w.pressure[k] = clip ? std::max(p, Real(0)) : p;
-        w.velocity[k] = 2 * w.view.velocityOf(k) - velocitySum / weightSum;
+        const Vec3 smoothed = velocitySum / weightSum;
+        if (s.wallNoSlip) {
+          w.velocity[k] = 2 * w.view.velocityOf(k) - smoothed;
+        } else {
+          const Vec3 n = w.view.normal[k];
+          w.velocity[k] = smoothed + 2 * (w.view.velocityOf(k) - smoothed).dot(n) * n;
+        }
       } else {
         w.pressure[k] = 0;
         w.velocity[k] = w.view.velocityOf(k);

@@ -124,3 +124,27 @@ TEST(WallPressure, PairAccelerationsNearWallsAreTheForcePassPairwiseTerms) {
 }
 
 }  // namespace
+
+TEST(WallVelocity, FreeSlipGhostsKeepTheTangentialFlowAndReverseTheNormalOne) {
+  // Fluid moving uniformly at u over a wall at rest: a no-slip ghost moves at −u (Adami eq. 23), a
+  // free-slip ghost keeps u along the wall and reverses only its normal part, so the wall exerts no
+  // shear while it stays impermeable.
+  FilmOnWall film;
+  const Vec3 u(0.3, -0.2, 0.05);
+  for (auto& v : film.lattice.fluid.velocity) v = u;
+  FluidState noSlip = film.lattice.state();
+  extrapolateWallValues(noSlip);
+  const std::vector<Vec3> noSlipGhosts = film.lattice.walls[0].velocity;
+  FluidState freeSlip = film.lattice.state();
+  freeSlip.wallNoSlip = false;
+  extrapolateWallValues(freeSlip);
+  const auto& wall = film.lattice.walls[0];
+  int reached = 0;
+  for (std::size_t k = 0; k < wall.velocity.size(); ++k) {
+    if (wall.wallToFluid.near(static_cast<Index>(k)).empty()) continue;
+    ++reached;
+    EXPECT_LT((noSlipGhosts[k] + u).norm(), 1e-12);
+    EXPECT_LT((wall.velocity[k] - Vec3(u.x(), u.y(), -u.z())).norm(), 1e-12);
+  }
+  EXPECT_GT(reached, 100);
+}

@@ -67,6 +67,9 @@ struct FluidState {
   //! Pairwise acceleration a_f^pf of each fluid particle (owned and halo; zero far from walls), which
   //! extrapolateWallValues counts as a body force when set. Null: only gravity and the wall's motion.
   const std::vector<Vec3>* pairAcceleration = nullptr;
+  //! No-slip walls (Adami's ghost velocity 2 u_w − ũ) or free-slip ones, whose ghost velocity keeps
+  //! only the no-penetration part, 2 u_w·n − ũ·n along the normal and ũ along the wall.
+  bool wallNoSlip = true;
 };
 
 //! Stages compute the owned particles (the first ownedCount()); the solver copies the results to the

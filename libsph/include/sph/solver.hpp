@@ -76,6 +76,8 @@ struct SolverSettings {
   //! back only with s_ls, and drops sit too non-wetting (docs/ARCHITECTURE.md, "Contact angles").
   //! Only PF-SPH scenes with walls are affected; false keeps plain Adami for comparison.
   bool pairForceInWallPressure = true;
+  //! No-slip walls (the default) or free-slip ones (no shear stress; the wall stays impermeable).
+  bool wallNoSlip = true;
 };
 
 //! The stages of a force evaluation, for the cost accounting below (docs/performance.md).
