@@ -65,3 +65,15 @@ TEST(FlatSlab, TwoDimensionalInGasAtDensityRatio1000GivesTheInputSurfaceTension)
   EXPECT_TRUE(r.measured);
   EXPECT_NEAR(r.ratio, 1.0, 0.03);
 }
+
+// 3D at density ratio 1000 (air at 1 kg/m³, γ = 1.4, μ = 1.8e-5 Pa s): the stored 3D factor for a
+// liquid in gas came from density ratio 1, so this checks whether it carries over to water/air.
+// Measured (session 11, 8192 particles, 64854 steps, about 40 min on one core): 1.021 (uncalibrated
+// 1.181).
+TEST(FlatSlab, InGasAtDensityRatio1000GivesTheInputSurfaceTension) {
+  const auto r = runSlab(LiquidSurroundings::Gas, 5, 3, true, 1.0);
+  report("3D, in gas at density ratio 1000 without pairwise force, summation density", r);
+  EXPECT_TRUE(r.measured);
+  RecordProperty("sigma_ratio", std::to_string(r.ratio));
+  EXPECT_NEAR(r.ratio, 1.0, 0.03);
+}

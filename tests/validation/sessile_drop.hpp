@@ -65,6 +65,15 @@ struct SessileOptions {
   //! When set, the final particles are written here as (radial distance, height) / R0 with an
   //! interface flag, for the figure of the drops (scripts/plot_contact_angles.py).
   std::string profileCsv;
+  //! μ of the liquid [Pa s]: 30 × water's, so that drops settle quickly (the equilibrium does not
+  //! depend on it).
+  Real viscosity = 0.03;
+  //! The plate's viscous condition; the equilibrium does not depend on it either.
+  bool wallNoSlip = true;
+  //! c0 of the liquid [m/s].
+  Real soundSpeed = 15;
+  //! The plate's particle spacing / dx.
+  Real wallSpacingRatio = 1;
 };
 
 inline SessileResult runSessileDrop(Real targetDeg, Real radiusOverDx, Real endTime, const SessileOptions& options = {}) {
@@ -78,18 +87,20 @@ inline SessileResult runSessileDrop(Real targetDeg, Real radiusOverDx, Real endT
   st.smoothingLengthRatio = h / dx;
   st.gravity = Vec3::Zero();
   Material water;
-  water.soundSpeed = 15;
-  water.dynamicViscosity = 0.03;
+  water.soundSpeed = options.soundSpeed;
+  water.dynamicViscosity = options.viscosity;
   WettingInputs in;
   in.dimension = dim;
   in.cutoff = cutoff;
   in.surfaceTension = sigma;
   in.liquidNumberDensity = 1 / cellVolume;
   in.contactAngles = {theta};
-  in.wallNumberDensity = {1 / cellVolume};
+  const Real wallDx = options.wallSpacingRatio * dx;
+  in.wallNumberDensity = {1 / std::pow(wallDx, dim)};
   in.lambda = pairwiseForceLambda(dim, cutoff);
   st.pairwise = wettingTable(in);
   st.pairForceInWallPressure = options.pairForceInWallPressure;
+  st.wallNoSlip = options.wallNoSlip;
   st.densityUpdate = options.density;
   if (options.density == DensityUpdate::Continuity) st.densityDiffusion = 0;
   Domain domain;
@@ -98,16 +109,16 @@ inline SessileResult runSessileDrop(Real targetDeg, Real radiusOverDx, Real endT
   Solver s(st, MaterialTable({water}), domain);
 
   const CapGeometry cap = equilibriumCap(R0, theta, dim);
-  const int layers = static_cast<int>(std::ceil(std::max(cutoff, 2 * h) / dx)) + 1;
+  const int layers = static_cast<int>(std::ceil(std::max(cutoff, 2 * h) / wallDx)) + 1;
   const Real reach = std::ceil((std::max(cap.baseRadius, R0) + cutoff) / dx + 3) * dx;
   const Real margin = std::ceil(cutoff / dx + 1) * dx;
   wall::ParticleWall plate("plate");
   Vec3 plateLower(-margin, -margin, -margin), plateUpper(reach, reach, reach), normal = Vec3::Zero();
-  plateLower[up] = -layers * dx;
+  plateLower[up] = -layers * wallDx;
   plateUpper[up] = 0;
   normal[up] = 1;
   if (dim == 2) plateLower[2] = plateUpper[2] = 0;
-  wall::addSlab(plate, plateLower, plateUpper, normal, dx, dim, 0);
+  wall::addSlab(plate, plateLower, plateUpper, normal, wallDx, dim, 0);
   s.addWall(plate);
 
   std::mt19937 rng(3);

@@ -1,15 +1,31 @@
 // Scratch driver (not a ctest) for the contact-angle cases:
 //   one sessile drop: `sessile_scan θ0 R0/dx end_time pairForceInWallPressure(0|1) continuity(0|1)
-//                      [initial cap angle, deg] [dimension] [profile.csv]`;
-//   one ridge on a tube (tests/wall/part_wettability.hpp): `sessile_scan ridge θ0 R0/dx end_time`.
+//                      [initial cap angle, deg] [dimension] [profile.csv] [viscosity, Pa s] [no-slip (0|1)] [wall spacing / dx] [c0, m/s]`;
+//   one ridge on a tube (tests/wall/part_wettability.hpp): `sessile_scan ridge θ0 R0/dx end_time`;
+//   a free 2D drop started as an ellipse (elliptic_drop.hpp):
+//     `sessile_scan ellipse e R0/dx end_time viscosity [anneal] [c0, m/s] [H_pf/dx]`.
 #include <cstdlib>
 #include <cstring>
 #include <iostream>
 
 #include "../wall/part_wettability.hpp"
+#include "elliptic_drop.hpp"
 #include "sessile_drop.hpp"
 
 int main(int argc, char** argv) {
+  if (argc >= 6 && std::strcmp(argv[1], "ellipse") == 0) {
+    elliptic_drop::EllipticDropOptions o;
+    o.elongation = std::atof(argv[2]);
+    o.radiusOverDx = std::atof(argv[3]);
+    o.endTime = std::atof(argv[4]);
+    o.viscosity = std::atof(argv[5]);
+    if (argc > 6) o.anneal = std::atof(argv[6]);
+    if (argc > 7) o.soundSpeed = std::atof(argv[7]);
+    if (argc > 8) o.cutoffOverDx = std::atof(argv[8]);
+    for (const auto& a : elliptic_drop::runEllipticDrop(o))
+      std::cout << "t " << a.time << " aspect " << a.aspect << " umax " << a.maxSpeed << "\n";
+    return 0;
+  }
   if (argc == 5 && std::strcmp(argv[1], "ridge") == 0) {
     const auto r = part_wettability::runRidgeOnTube(std::atof(argv[2]), std::atof(argv[3]), std::atof(argv[4]));
     std::cout << "ridge theta0 " << argv[2] << " R0/dx " << argv[3] << " end " << argv[4] << ": " << r.angleDeg
@@ -26,7 +42,11 @@ int main(int argc, char** argv) {
   if (std::atoi(argv[5]) != 0) o.density = sph::DensityUpdate::Continuity;
   if (argc > 6) o.initialCapAngleDeg = std::atof(argv[6]);
   if (argc > 7) o.dimension = std::atoi(argv[7]);
-  if (argc > 8) o.profileCsv = argv[8];
+  if (argc > 8 && std::strcmp(argv[8], "-") != 0) o.profileCsv = argv[8];
+  if (argc > 9) o.viscosity = std::atof(argv[9]);
+  if (argc > 10) o.wallNoSlip = std::atoi(argv[10]) != 0;
+  if (argc > 11) o.wallSpacingRatio = std::atof(argv[11]);
+  if (argc > 12) o.soundSpeed = std::atof(argv[12]);
   const auto r = sessile::runSessileDrop(std::atof(argv[1]), std::atof(argv[2]), std::atof(argv[3]), o);
   std::cout << "theta0 " << argv[1] << " fit " << r.fittedAngleDeg << " volume " << r.volumeAngleDeg << " a/R0 "
             << r.baseRadius << " fitted a/R0 " << r.fittedBaseRadius << " equimolar a/R0 " << r.equimolarBaseRadius << " offset/dx " << r.surfaceOffset << " target " << r.targetBaseRadius << " fit centre " << r.fitCentreUp << " fit radius " << r.fitRadius << " umax " << r.maxSpeedLate << " N " << r.particles

@@ -7,6 +7,7 @@
 
 #include <iostream>
 
+#include "elliptic_drop.hpp"
 #include "static_droplet.hpp"
 
 TEST(StaticDropletReduced, FreeSurfaceOctantAtEightParticlesPerRadiusFollowsLaplace) {
@@ -28,4 +29,17 @@ TEST(StaticDropletReduced, TwoDimensionalInAirAtDensityRatio1000FollowsLaplace) 
             << ", max |u| / sqrt(sigma/(rho R)) = " << r.spuriousSpeed << "\n";
   RecordProperty("sigma_ratio", std::to_string(r.laplaceRatio));
   EXPECT_NEAR(r.laplaceRatio, 1.0, 0.10);
+}
+
+// A free 2D drop started as an ellipse (aspect 1.09 on the lattice) relaxes to its Laplace
+// equilibrium, a circle (elliptic_drop.hpp): R0/dx = 8, c0 = 15 m/s, 40 ms (about 10 s). Tolerance:
+// aspect within 0.02 of 1, a fifth of the start's elongation; a drop held by the packing's yield
+// stays near its start (1.085–1.095 from R0/dx = 12 on at this c0). Measured: 0.995.
+TEST(EllipticDrop, RelaxesToACircleAtEightParticlesPerRadius) {
+  elliptic_drop::EllipticDropOptions o;
+  o.radiusOverDx = 8;
+  const auto history = elliptic_drop::runEllipticDrop(o);
+  std::cout << "elliptic drop, R0/dx = 8, c0 = 15 m/s: aspect " << history.front().aspect << " at "
+            << history.front().time << " s, " << history.back().aspect << " at " << history.back().time << " s\n";
+  EXPECT_NEAR(history.back().aspect, 1.0, 0.02);
 }

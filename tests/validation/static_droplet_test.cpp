@@ -1,14 +1,15 @@
 // Static droplet, 3D octant, free surface (issue #3, validation 1): label `validation`.
 // Tolerance: σ_eff within 10 % of σ at R/dx = 8 (the issue's reduced figure), 5 % at R/dx = 12.
 // In air at density ratio 1 (s_gg = s_ll): R/dx = 10, 5 %. In air at density ratio 1000 (no pairwise
-// force on the gas): a 2D quarter at R/dx = 8, 10 % (the reduced figure; at about 250 s it is too slow
-// for the default suite until issue #6's speed-ups).
+// force on the gas): 3D octants at R/dx = 8 (10 %) and 10 (5 %); the 2D quarter at R/dx = 8 runs in
+// the default suite (static_droplet_reduced_test.cpp).
 #include <gtest/gtest.h>
 
 #include <fstream>
 #include <iostream>
 #include <string>
 
+#include "elliptic_drop.hpp"
 #include "static_droplet.hpp"
 
 namespace {
@@ -47,6 +48,19 @@ TEST(StaticDroplet, InAirAtDensityRatio1FollowsLaplace) {
   EXPECT_NEAR(r.laplaceRatio, 1.0, 0.05);
 }
 
+// Water/air at density ratio 1000 in 3D (the seed's Fig. 2 case): octants at R/dx = 8 (10 %) and 10
+// (5 %), air without pairwise force, summation density, the 3D λ_eff of a liquid in gas (measured at
+// density ratio 1; the ratio-1000 slab reads 1.021 with it). Measured (session 11): R/dx = 8, 0.976
+// (about 45 min on one core).
+TEST(StaticDroplet, InAirAtDensityRatio1000FollowsLaplace) {
+  for (const double resolution : {8.0, 10.0}) {
+    const auto r = droplet::runStaticDroplet(3, resolution, 0.024, droplet::Surroundings::AirAtDensityRatio1000);
+    report("3D octant in air at density ratio 1000, R/dx = " + std::to_string(resolution), r);
+    writeProfile(r, "static_droplet_air1000_profile_R" + std::to_string(static_cast<int>(resolution)) + ".csv");
+    EXPECT_NEAR(r.laplaceRatio, 1.0, resolution >= 10 ? 0.05 : 0.10) << resolution;
+  }
+}
+
 // The cross-check of issue #3: interior pressure against 1/R over three radii at one dx (R/dx = 8, 10,
 // 12 at dx = 0.125 mm, free-surface octants with the calibrated λ, 12 ms each). A least-squares fit
 // p_in = p0 + 2 σ_s / R separates the curvature term from a curvature-independent offset p0.
@@ -70,4 +84,20 @@ TEST(StaticDroplet, InteriorPressureAgainstCurvatureOverThreeRadii) {
   std::cout << "three radii: sigma_s/sigma = " << slope / sigma << " (continuum lambda: " << slope / sigma * factor
             << "), p0 = " << offset << " Pa = " << offset / (7.06 * sigma / (4 * dx)) << " of 7.06 sigma/H\n";
   EXPECT_NEAR(slope / sigma, 1.0, 0.05);
+}
+
+// The elliptic drop at R0/dx = 16 (elliptic_drop.hpp; tolerance as in the reduced test, aspect within
+// 0.02 of 1): with c0 = 15 m/s, what the sessile validation uses, and with 40 m/s. Measured
+// (session 11): 1.085 with 15 m/s, a miss (the packing's yield, docs/ARCHITECTURE.md), and 0.996
+// with 40 m/s.
+TEST(EllipticDrop, RelaxesToACircleAtSixteenParticlesPerRadius) {
+  for (const double soundSpeed : {15.0, 40.0}) {
+    elliptic_drop::EllipticDropOptions o;
+    o.radiusOverDx = 16;
+    o.soundSpeed = soundSpeed;
+    const auto history = elliptic_drop::runEllipticDrop(o);
+    std::cout << "elliptic drop, R0/dx = 16, c0 = " << soundSpeed << " m/s: aspect " << history.back().aspect << " at "
+              << history.back().time << " s, max |u| " << history.back().maxSpeed << " sqrt(sigma/(rho R0))\n";
+    EXPECT_NEAR(history.back().aspect, 1.0, 0.02) << soundSpeed;
+  }
 }

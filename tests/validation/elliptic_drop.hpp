@@ -1,0 +1,84 @@
+// A free 2D drop started as an ellipse (issue #3: does a PF-SPH drop relax to its Laplace
+// equilibrium, a circle?). Quarter by two mirror planes, no wall, summation density, σ = 0.0728 N/m,
+// R0 = 1 mm, H_pf = 4 dx, Wendland C2 at h = 1.4 dx, the continuum λ, lattice start inside the
+// ellipse of semi-axes R0 (1 + e) and R0 / (1 + e), jittered by 0.1 dx. The aspect ratio is
+// √(Σx² / Σy²) of the particles (1 for a circle). A liquid relaxes to 1; a particle packing with a
+// yield stress stops short of it (docs/ARCHITECTURE.md, "Hysteresis and the yield of the particle
+// packing"). An optional Langevin anneal kicks the velocities during the first half.
+#pragma once
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include "sph/diagnostics.hpp"
+#include "sph/lattice.hpp"
+#include "sph/solver.hpp"
+
+namespace elliptic_drop {
+
+using namespace sph;
+
+struct EllipticDropOptions {
+  Real elongation = 0.05;       //!< e: semi-axes R0 (1 + e), R0 / (1 + e)
+  Real radiusOverDx = 16;
+  Real endTime = 0.04;          //!< [s]
+  Real viscosity = 0.03;        //!< [Pa s]
+  Real soundSpeed = 15;         //!< c0 [m/s]
+  Real cutoffOverDx = 4;        //!< H_pf / dx
+  Real anneal = 0;              //!< Langevin thermal speed / √(σ/(ρR0)), falling to 0 at endTime / 2
+};
+
+struct AspectSample {
+  Real time = 0, aspect = 0, maxSpeed = 0;  //!< [s], –, / √(σ/(ρR0))
+};
+
+//! Aspect ratio and max speed at 20 times over the run; the last is the result.
+inline std::vector<AspectSample> runEllipticDrop(const EllipticDropOptions& o) {
+  const Real R0 = 1e-3, dx = R0 / o.radiusOverDx, sigma = 0.0728, cutoff = o.cutoffOverDx * dx;
+  SolverSettings st;
+  st.dimension = 2;
+  st.particleSpacing = dx;
+  st.gravity = Vec3::Zero();
+  Material water;
+  water.soundSpeed = o.soundSpeed;
+  water.dynamicViscosity = o.viscosity;
+  const Real n = 1 / (dx * dx);
+  st.pairwise = PairwiseForceTable(cutoff, 1, 0);
+  st.pairwise.setFluidFluid(0, 0, sigma / (pairwiseForceLambda(2, cutoff) * n * n));
+  st.pairwise.setSurfaceTension(sigma);
+  Domain domain;
+  domain.symmetryPlanes = {{0, 0.0, +1}, {1, 0.0, +1}};
+  Solver s(st, MaterialTable({water}), domain);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<Real> jitter(-0.1 * dx, 0.1 * dx);
+  const Real a = R0 * (1 + o.elongation), b = R0 / (1 + o.elongation);
+  GlobalId id = 0;
+  for (auto p : latticePoints(Vec3::Zero(), Vec3(a + dx, a + dx, 0), dx, 2)) {
+    if ((p.x() / a) * (p.x() / a) + (p.y() / b) * (p.y() / b) >= 1) continue;
+    for (int k = 0; k < 2; ++k) p[k] = std::abs(p[k] + jitter(rng));
+    s.fluid().add(p, Vec3::Zero(), latticeParticleMass(1000, dx, 2), 0, id++);
+  }
+  std::normal_distribution<Real> normal(0, 1);
+  const Real capillarySpeed = std::sqrt(sigma / (1000 * R0)), tau = 5e-4;  // Langevin relaxation time
+  std::vector<AspectSample> out;
+  Real next = o.endTime / 20;
+  while (s.time() < o.endTime) {
+    const Real dt = s.step();
+    const Real thermal = o.anneal * capillarySpeed * std::max(Real(0), 1 - s.time() / (0.5 * o.endTime));
+    auto& f = s.fluid();
+    if (thermal > 0) {
+      const Real keep = 1 - dt / tau, kick = thermal * std::sqrt(2 * dt / tau);
+      for (Index i = 0; i < f.ownedCount(); ++i)
+        for (int k = 0; k < 2; ++k) f.velocity[i][k] = keep * f.velocity[i][k] + kick * normal(rng);
+    }
+    if (s.time() < next) continue;
+    next += o.endTime / 20;
+    Real xx = 0, yy = 0;
+    for (Index i = 0; i < f.ownedCount(); ++i) xx += f.position[i].x() * f.position[i].x(), yy += f.position[i].y() * f.position[i].y();
+    out.push_back({s.time(), std::sqrt(xx / yy), maxSpeed(f) / capillarySpeed});
+  }
+  return out;
+}
+
+}  // namespace elliptic_drop
