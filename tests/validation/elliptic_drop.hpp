@@ -27,6 +27,7 @@ struct EllipticDropOptions {
   Real soundSpeed = 15;         //!< c0 [m/s]
   Real cutoffOverDx = 4;        //!< H_pf / dx
   Real anneal = 0;              //!< Langevin thermal speed / √(σ/(ρR0)), falling to 0 at endTime / 2
+  DensityUpdate density = DensityUpdate::Summation;  //!< continuity runs without diffusion
 };
 
 struct AspectSample {
@@ -40,6 +41,8 @@ inline std::vector<AspectSample> runEllipticDrop(const EllipticDropOptions& o) {
   st.dimension = 2;
   st.particleSpacing = dx;
   st.gravity = Vec3::Zero();
+  st.densityUpdate = o.density;
+  if (o.density == DensityUpdate::Continuity) st.densityDiffusion = 0;
   Material water;
   water.soundSpeed = o.soundSpeed;
   water.dynamicViscosity = o.viscosity;

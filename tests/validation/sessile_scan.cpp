@@ -3,7 +3,7 @@
 //                      [initial cap angle, deg] [dimension] [profile.csv] [viscosity, Pa s] [no-slip (0|1)] [wall spacing / dx] [c0, m/s]`;
 //   one ridge on a tube (tests/wall/part_wettability.hpp): `sessile_scan ridge θ0 R0/dx end_time`;
 //   a free 2D drop started as an ellipse (elliptic_drop.hpp):
-//     `sessile_scan ellipse e R0/dx end_time viscosity [anneal] [c0, m/s] [H_pf/dx]`.
+//     `sessile_scan ellipse e R0/dx end_time viscosity [anneal] [c0, m/s] [H_pf/dx] [continuity (0|1)]`.
 #include <cstdlib>
 #include <cstring>
 #include <iostream>
@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
     if (argc > 6) o.anneal = std::atof(argv[6]);
     if (argc > 7) o.soundSpeed = std::atof(argv[7]);
     if (argc > 8) o.cutoffOverDx = std::atof(argv[8]);
+    if (argc > 9 && std::atoi(argv[9]) != 0) o.density = sph::DensityUpdate::Continuity;
     for (const auto& a : elliptic_drop::runEllipticDrop(o))
       std::cout << "t " << a.time << " aspect " << a.aspect << " umax " << a.maxSpeed << "\n";
     return 0;
