@@ -134,9 +134,11 @@ std::size_t Solver::neighbourListBytes() const {
 
 FluidState Solver::makeState(Real t) {
   const Real eta = settings_.viscosityEtaRatio * kernel_.smoothingLength();
-  return FluidState{kernel_, domain_, materials_,    restDensity_,    fluid_,           fluidNeighbours_,
-                    walls_,  gravityAt(t), eta * eta, operatorScales_.pressure, operatorScales_.viscous, settings_.pairwise,
-                    settings_.densitySummation, settings_.densityUpdate, settings_.densityDiffusion, &workspace_};
+  FluidState s{kernel_, domain_, materials_,    restDensity_,    fluid_,           fluidNeighbours_,
+               walls_,  gravityAt(t), eta * eta, operatorScales_.pressure, operatorScales_.viscous, settings_.pairwise,
+               settings_.densitySummation, settings_.densityUpdate, settings_.densityDiffusion, &workspace_};
+  s.wallNoSlip = settings_.wallNoSlip;
+  return s;
 }
 
 Vec3 Solver::gravityAt(Real t) const {
@@ -216,7 +218,6 @@ FluidState Solver::prepareFields(Real t) {
   refreshMirrorKinematics();
   updateNeighbourhoods();
   FluidState s = makeState(t);
-  s.wallNoSlip = settings_.wallNoSlip;
   if (settings_.densityUpdate == DensityUpdate::Summation) {
     double start = omp_get_wtime();
     sumDensity(s);
