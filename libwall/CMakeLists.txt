@@ -9,6 +9,10 @@ add_library(pfsph_wall
   src/mesh_wall.cpp
   src/wall_motion.cpp
   src/face_loads.cpp
+  src/mass_properties.cpp
+  src/rigid_body.cpp
+  src/dem_contact.cpp
+  src/rigid_body_system.cpp
 )
 add_library(pfsph::wall ALIAS pfsph_wall)
 set_target_properties(pfsph_wall PROPERTIES EXPORT_NAME wall OUTPUT_NAME pfsph_wall)

@@ -42,6 +42,7 @@ pfsph_add_test(NAME wall_unit_tests LABEL unit SOURCES
   wall/wall_motion_test.cpp
   wall/face_loads_test.cpp
   wall/ridge_on_tube_test.cpp
+  wall/rigid_body_test.cpp
 )
 target_compile_definitions(wall_unit_tests PRIVATE PFSPH_MESH_DIR="${PROJECT_SOURCE_DIR}/meshes")
 pfsph_add_test(NAME physics_tests LABEL physics TIMEOUT 900 SOURCES
@@ -50,6 +51,7 @@ pfsph_add_test(NAME physics_tests LABEL physics TIMEOUT 900 SOURCES
   validation/poiseuille_test.cpp
   validation/static_droplet_reduced_test.cpp
   wall/coupling_test.cpp
+  wall/free_body_coupling_test.cpp
   wall/leak_test.cpp
   wall/wettability_reduced_test.cpp
 )
@@ -58,6 +60,7 @@ pfsph_add_test(NAME validation_tests LABEL validation TIMEOUT 3600 SOURCES
   validation/static_droplet_test.cpp
   validation/flat_slab_test.cpp
   validation/sessile_drop_test.cpp
+  validation/floating_box_test.cpp
   wall/leak_scan_test.cpp
   wall/wettability_test.cpp
 )

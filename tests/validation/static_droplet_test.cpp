@@ -52,13 +52,21 @@ TEST(StaticDroplet, InAirAtDensityRatio1FollowsLaplace) {
 // (5 %), air without pairwise force, summation density, the 3D λ_eff of a liquid in gas (measured at
 // density ratio 1; the ratio-1000 slab reads 1.021 with it). Measured (session 11): R/dx = 8, 0.976
 // (about 45 min on one core).
-TEST(StaticDroplet, InAirAtDensityRatio1000FollowsLaplace) {
-  for (const double resolution : {8.0, 10.0}) {
-    const auto r = droplet::runStaticDroplet(3, resolution, 0.024, droplet::Surroundings::AirAtDensityRatio1000);
-    report("3D octant in air at density ratio 1000, R/dx = " + std::to_string(resolution), r);
-    writeProfile(r, "static_droplet_air1000_profile_R" + std::to_string(static_cast<int>(resolution)) + ".csv");
-    EXPECT_NEAR(r.laplaceRatio, 1.0, resolution >= 10 ? 0.05 : 0.10) << resolution;
-  }
+namespace {
+void checkDropletInAirAtDensityRatio1000(double resolution, double tolerance) {
+  const auto r = droplet::runStaticDroplet(3, resolution, 0.024, droplet::Surroundings::AirAtDensityRatio1000);
+  report("3D octant in air at density ratio 1000, R/dx = " + std::to_string(resolution), r);
+  writeProfile(r, "static_droplet_air1000_profile_R" + std::to_string(static_cast<int>(resolution)) + ".csv");
+  EXPECT_NEAR(r.laplaceRatio, 1.0, tolerance) << resolution;
+}
+}  // namespace
+
+TEST(StaticDroplet, InAirAtDensityRatio1000FollowsLaplaceAtEightParticlesPerRadius) {
+  checkDropletInAirAtDensityRatio1000(8.0, 0.10);
+}
+
+TEST(StaticDroplet, InAirAtDensityRatio1000FollowsLaplaceAtTenParticlesPerRadius) {
+  checkDropletInAirAtDensityRatio1000(10.0, 0.05);
 }
 
 // The cross-check of issue #3: interior pressure against 1/R over three radii at one dx (R/dx = 8, 10,
