@@ -83,6 +83,23 @@ TEST(FreeBodyCoupling, BoxOfHalfTheWatersDensityFloatsAtItsArchimedesDraft) {
     }
   }
   const Real draft = draftNow(), expected = rhoBox / water.referenceDensity * hb;
+  // Cross-check of the level: the top particle of each dx-wide column away from the box, + dx/2.
+  Real topSum = 0;
+  int columns = 0;
+  for (int c = 0; c < 60; ++c) {
+    const Real x0 = c * dx;
+    if (x0 > 0.5 * (W - b) - 4 * dx && x0 < 0.5 * (W + b) + 4 * dx) continue;
+    Real top = -1;
+    for (Index i = 0; i < solver.fluid().ownedCount(); ++i)
+      if (solver.fluid().position[i].x() >= x0 && solver.fluid().position[i].x() < x0 + dx)
+        top = std::max(top, solver.fluid().position[i].y());
+    topSum += top + 0.5 * dx;
+    ++columns;
+  }
+  const Real bottom = bodies.body(0).state().centre.y() - 0.5 * hb;
+  std::cout << "floating box: level from the top particles minus the box bottom " << (topSum / columns - bottom) / dx
+            << " dx; fluid force on the box / weight " << bodies.fluidForce(0).y() / (-bodies.body(0).weight(settings.gravity).y())
+            << "\n";
   const Real tilt = 2 * std::asin(bodies.body(0).state().orientation.z()) * 180 / 3.14159265358979;
   std::cout << "floating box: draft " << draft / dx << " dx against Archimedes " << expected / dx << " dx (tilt " << tilt
             << " deg, heave speed " << bodies.body(0).centreVelocity().y() << " m/s)\n";

@@ -278,3 +278,46 @@ TEST(RigidBodySystem, RestartResumesBitForBitWithTheContactSprings) {
   EXPECT_EQ(a.system->body(0).state().centre, b.system->body(0).state().centre);
   EXPECT_EQ(a.system->body(0).state().angularMomentum, b.system->body(0).state().angularMomentum);
 }
+
+TEST(DemContact, TwoFreeSpheresCollideWithTheSetRestitutionAndKeepTheirMomentum) {
+  // Head-on, no gravity, the second sphere twice as dense: the contact forces are equal and opposite,
+  // so momentum and angular momentum about the origin are kept, and the relative speed reverses by e.
+  const Real radius = 4 * kDx, e = 0.7;
+  RigidBodySystem system(law(1e5, e, 0.3), Vec3::Zero());
+  for (const Real side : {-1.0, 1.0}) {
+    // Off-centre by dx/2 in y, so that the contact also turns them.
+    const Vec3 centre(side * (radius + kDx), side * 0.25 * kDx, 0);
+    MassProperties m;
+    m.mass = (side > 0 ? 2 : 1) * kSteel * 4.0 / 3 * std::numbers::pi * std::pow(radius, 3);
+    m.centre = centre;
+    m.inertia = 0.4 * m.mass * radius * radius * Eigen::Matrix3d::Identity();
+    system.addBody(side > 0 ? "right" : "left", m, latticeSphere(centre, radius, kDx));
+  }
+  system.body(0).setVelocity(Vec3(0.4, 0, 0), Vec3::Zero());
+  system.body(1).setVelocity(Vec3(-0.1, 0, 0), Vec3::Zero());
+  const auto momentum = [&]() -> Vec3 { return system.body(0).momentum() + system.body(1).momentum(); };
+  const auto angularMomentum = [&]() -> Vec3 {
+    Vec3 total = Vec3::Zero();
+    for (std::size_t b = 0; b < 2; ++b) {
+      const RigidBody& body = system.body(b);
+      total += body.state().centre.cross(body.momentum()) + body.state().angularMomentum;
+    }
+    return total;
+  };
+  const Vec3 p0 = momentum(), l0 = angularMomentum();
+  const Real approach = 0.5;
+  Real t = 0;
+  bool touched = false;
+  for (int k = 0; k < 20000; ++k, t += 2e-5) {
+    system.advance(t, 2e-5);
+    if (system.openContacts() > 0) touched = true;
+    if (touched && system.openContacts() == 0) break;
+  }
+  ASSERT_TRUE(touched);
+  const Real separation = system.body(1).centreVelocity().x() - system.body(0).centreVelocity().x();
+  std::cout << "two spheres: restitution " << separation / approach << " (set " << e << "), momentum change "
+            << (momentum() - p0).norm() / p0.norm() << ", angular momentum change " << (angularMomentum() - l0).norm() << "\n";
+  EXPECT_LT((momentum() - p0).norm(), 1e-12 * p0.norm());
+  EXPECT_LT((angularMomentum() - l0).norm(), 1e-12 * (l0.norm() + p0.norm() * radius));
+  EXPECT_NEAR(separation / approach / e, 1.0, 0.05);
+}
