@@ -44,8 +44,7 @@ wall::ContactLaw quietContacts(Real dx) {
 
 TEST(FreeBodyCoupling, BoxOfHalfTheWatersDensityFloatsAtItsArchimedesDraft) {
   // 2D: a tank 60 dx wide with water 30 dx deep; a box 16 × 10 dx of density 500 kg/m³ set down on the
-  // surface sinks and settles. Archimedes: draft d = (ρ_b/ρ_w) h = 5 dx. The water level comes from
-  // the fluid's volume Σ m/ρ (continuity density, no free-surface detection): level = (ΣV + b d)/W.
+  // surface sinks and settles. Archimedes: draft d = (ρ_b/ρ_w) h = 5 dx below the water level.
   const Real dx = 5e-3, g = 9.81, W = 60 * dx, H = 30 * dx, b = 16 * dx, hb = 10 * dx, rhoBox = 500;
   SolverSettings settings;
   settings.dimension = 2;
@@ -67,42 +66,35 @@ TEST(FreeBodyCoupling, BoxOfHalfTheWatersDensityFloatsAtItsArchimedesDraft) {
   RigidBodySystem bodies(quietContacts(dx), settings.gravity);
   bodies.addBody("box", wall::rectangleMassProperties(lower, upper, rhoBox), rectangleBody(lower, upper, dx));
   solver.addWall(bodies);
-  Real lastDraft = 0, drift = 0;
-  const auto draftNow = [&] {
-    Real volume = 0;
-    for (Index i = 0; i < solver.fluid().ownedCount(); ++i) volume += solver.fluid().mass[i] / solver.fluid().density[i];
-    const Real bottom = bodies.body(0).state().centre.y() - 0.5 * hb;
-    return (volume / W - bottom) / (1 - b / W);
-  };
-  while (solver.time() < 2.0) {
-    solver.step();
-    if (solver.time() > 1.8) {
-      const Real d = draftNow();
-      drift = std::max(drift, std::abs(d - lastDraft));
-      lastDraft = d;
+  const auto bottom = [&] { return bodies.body(0).state().centre.y() - 0.5 * hb; };
+  // The water level: the top particle of each dx-wide column more than 4 dx from the box, + dx/2
+  // (the surface lies dx/2 beyond the last particle layer, as a wall does).
+  const auto level = [&] {
+    Real sum = 0;
+    int columns = 0;
+    for (int c = 0; c * dx < W; ++c) {
+      const Real x0 = c * dx;
+      if (x0 > 0.5 * (W - b) - 4 * dx && x0 < 0.5 * (W + b) + 4 * dx) continue;
+      Real top = -1;
+      for (Index i = 0; i < solver.fluid().ownedCount(); ++i)
+        if (solver.fluid().position[i].x() >= x0 && solver.fluid().position[i].x() < x0 + dx)
+          top = std::max(top, solver.fluid().position[i].y());
+      sum += top + 0.5 * dx;
+      ++columns;
     }
-  }
-  const Real draft = draftNow(), expected = rhoBox / water.referenceDensity * hb;
-  // Cross-check of the level: the top particle of each dx-wide column away from the box, + dx/2.
-  Real topSum = 0;
-  int columns = 0;
-  for (int c = 0; c < 60; ++c) {
-    const Real x0 = c * dx;
-    if (x0 > 0.5 * (W - b) - 4 * dx && x0 < 0.5 * (W + b) + 4 * dx) continue;
-    Real top = -1;
-    for (Index i = 0; i < solver.fluid().ownedCount(); ++i)
-      if (solver.fluid().position[i].x() >= x0 && solver.fluid().position[i].x() < x0 + dx)
-        top = std::max(top, solver.fluid().position[i].y());
-    topSum += top + 0.5 * dx;
-    ++columns;
-  }
-  const Real bottom = bodies.body(0).state().centre.y() - 0.5 * hb;
-  std::cout << "floating box: level from the top particles minus the box bottom " << (topSum / columns - bottom) / dx
-            << " dx; fluid force on the box / weight " << bodies.fluidForce(0).y() / (-bodies.body(0).weight(settings.gravity).y())
-            << "\n";
+    return sum / columns;
+  };
+  while (solver.time() < 2.0) solver.step();
+  const Real draft = level() - bottom(), expected = rhoBox / water.referenceDensity * hb;
+  // Cross-check: the level from the fluid's volume Σ m/ρ, (ΣV + b d)/W.
+  Real volume = 0;
+  for (Index i = 0; i < solver.fluid().ownedCount(); ++i) volume += solver.fluid().mass[i] / solver.fluid().density[i];
+  const Real volumeDraft = (volume / W - bottom()) / (1 - b / W);
   const Real tilt = 2 * std::asin(bodies.body(0).state().orientation.z()) * 180 / 3.14159265358979;
-  std::cout << "floating box: draft " << draft / dx << " dx against Archimedes " << expected / dx << " dx (tilt " << tilt
-            << " deg, heave speed " << bodies.body(0).centreVelocity().y() << " m/s)\n";
+  const Real support = bodies.fluidForce(0).y() / (-bodies.body(0).weight(settings.gravity).y());
+  std::cout << "floating box: draft " << draft / dx << " dx against Archimedes " << expected / dx << " dx (from the fluid's volume "
+            << volumeDraft / dx << " dx), fluid force / weight " << support << ", tilt " << tilt << " deg, heave speed "
+            << bodies.body(0).centreVelocity().y() << " m/s\n";
   EXPECT_NEAR(draft / expected, 1.0, 0.05);  // the 5 %
   EXPECT_LT(std::abs(tilt), 2.0);
 }
