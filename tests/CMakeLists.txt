@@ -51,7 +51,6 @@ pfsph_add_test(NAME physics_tests LABEL physics TIMEOUT 900 SOURCES
   validation/poiseuille_test.cpp
   validation/static_droplet_reduced_test.cpp
   wall/coupling_test.cpp
-  wall/free_body_coupling_test.cpp
   wall/leak_test.cpp
   wall/wettability_reduced_test.cpp
 )

@@ -1,6 +1,6 @@
 // Fluid–wall coupling through libwall's walls (issue #4): a vessel made from a mesh carries the
 // water's weight, fluid and wall momentum balance, and a moving wall drives Couette flow with the
-// viscous shear force μU/L.
+// viscous shear force μU/L. A free body (issue #8) takes the fluid's momentum to round-off.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -12,6 +12,8 @@
 #include "sph/solver.hpp"
 #include "wall/mesh_wall.hpp"
 #include "wall/primitives.hpp"
+#include "wall/rigid_body_system.hpp"
+#include "wall/mass_properties.hpp"
 
 using namespace sph;
 using wall::MeshWallOptions;
@@ -59,21 +61,29 @@ TEST(MeshWallCoupling, VesselFromAMeshCarriesTheWatersWeight) {
   EXPECT_NEAR(floorPressure / (water.referenceDensity * g * H), 1.0, 0.03);
 }
 
-TEST(MeshWallCoupling, FluidAndWallMomentumBalanceWithoutGravity) {
-  // A block of water thrown at the flat plate of meshes/ (top face at z = 0): the momentum the
-  // fluid loses is what the wall receives, step by step, to round-off.
-  const Real dx = 5e-4;
+// A block of water 4 × 4 × 2.75 mm thrown down and sideways at 1 m/s, no gravity: the momentum tests'
+// set-up (the fluid's loss against what a wall or a free body takes).
+std::unique_ptr<Solver> thrownWaterBlock(Real dx) {
   SolverSettings settings;
   settings.particleSpacing = dx;
   settings.gravity = Vec3::Zero();
   Material water;
   water.soundSpeed = 20;
   water.dynamicViscosity = 1e-3;
-  Solver solver(settings, MaterialTable({water}), Domain{});
+  auto solver = std::make_unique<Solver>(settings, MaterialTable({water}), Domain{});
   const Real mass = latticeParticleMass(water.referenceDensity, dx, 3);
   GlobalId id = 0;
   for (const auto& p : latticePoints(Vec3(-2e-3, -2e-3, 0.5 * dx), Vec3(2e-3, 2e-3, 3e-3), dx, 3))
-    solver.fluid().add(p, Vec3(0.3, 0.1, -1.0), mass, 0, id++);
+    solver->fluid().add(p, Vec3(0.3, 0.1, -1.0), mass, 0, id++);
+  return solver;
+}
+
+TEST(MeshWallCoupling, FluidAndWallMomentumBalanceWithoutGravity) {
+  // A block of water thrown at the flat plate of meshes/ (top face at z = 0): the momentum the
+  // fluid loses is what the wall receives, step by step, to round-off.
+  const Real dx = 5e-4;
+  const auto owned = thrownWaterBlock(dx);
+  Solver& solver = *owned;
   const WallMesh plate = WallMesh::fromFile(std::filesystem::path(PFSPH_MESH_DIR) / "flat_plate.stl");
   ParticleWall walls("plate");
   MeshWallOptions o;
@@ -139,6 +149,34 @@ TEST(MovingWallCoupling, CouetteFlowSettlesToTheLinearProfileAndShearForce) {
   EXPECT_LT(profileError, 0.02);
   EXPECT_NEAR(shear, 1.0, 0.03);
   EXPECT_NEAR(bottomShear, 1.0, 0.03);
+}
+
+TEST(FreeBodyCoupling, FluidAndFreeBodyKeepTheirMomentumWithoutGravity) {
+  // A block of water thrown at a free steel cube (3 wall layers): whatever the fluid loses, the
+  // cube gains, step by step, to round-off.
+  const Real dx = 5e-4;
+  const auto owned = thrownWaterBlock(dx);
+  Solver& solver = *owned;
+  const wall::WallMesh cube(wall::boxSoup(Vec3(-2e-3, -2e-3, -4e-3), Vec3(2e-3, 2e-3, 0)), {}, "cube");
+  ParticleWall shape("cube");
+  MeshWallOptions o;
+  o.spacing = dx;
+  o.layers = 3;
+  wall::addMeshWall(shape, cube, o);
+  wall::ContactLaw contact;  // no contact happens here; any valid law will do
+  contact.normalStiffness = 1e3;
+  contact.radius = 0.5 * dx;
+  wall::RigidBodySystem bodies(contact, Vec3::Zero());
+  bodies.addBody("cube", wall::massPropertiesOf(cube, 7800), shape);
+  solver.addWall(bodies);
+  const Vec3 initial = totalMomentum(solver.fluid()) + bodies.body(0).momentum();
+  for (int n = 0; n < 300; ++n) solver.step();
+  const Vec3 body = bodies.body(0).momentum(), total = totalMomentum(solver.fluid()) + body;
+  const Real scale = totalMass(solver.fluid()) * 1.0;
+  std::cout << "free cube: momentum taken from the fluid " << body.transpose() << " kg m/s, fluid + cube changed by "
+            << (total - initial).norm() / scale << " relative\n";
+  EXPECT_LT(body.z(), -0.05 * scale);  // the cube has taken a good part of the downward momentum
+  EXPECT_LT((total - initial).norm(), 1e-10 * scale);
 }
 
 }  // namespace
