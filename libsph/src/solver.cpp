@@ -98,11 +98,12 @@ void Solver::updateNeighbourhoods() {
   bool rebuild = fluidMovedBeyondSkin();
   for (auto& w : walls_) {
     const auto view = w.wall->wallParticles();
-    const bool moved = w.wall->consumeMovedFlag() || w.view.position.data() != view.position.data() ||
+    const bool moved = w.wall->consumeMovedFlag() || !w.gridBuilt || w.view.position.data() != view.position.data() ||
                        w.view.size() != view.size();
     w.view = view;
     if (moved) {
       w.grid.build(w.view.position, radius, domain_, dim);
+      w.gridBuilt = true;
       rebuild = true;
     }
   }

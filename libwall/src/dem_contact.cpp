@@ -30,9 +30,10 @@ bool MeshSurface::probe(const Vec3& x, Real range, Real& distance, Vec3& normal)
   if (n.distance > range) return false;
   const Vec3 d = x - n.point;
   // Which side: the face normal's, robust at edges and vertices where d is not along it.
-  const bool outside = d.dot(n.normal) >= 0;
-  distance = outside ? n.distance : -n.distance;
-  normal = n.distance > 1e-12 * (1 + x.norm()) ? Vec3((outside ? 1 : -1) * d / n.distance) : n.normal;
+  const bool free = (d.dot(n.normal) >= 0) != vessel_;
+  distance = free ? n.distance : -n.distance;
+  const Vec3 faceNormal = vessel_ ? Vec3(-n.normal) : n.normal;
+  normal = n.distance > 1e-12 * (1 + x.norm()) ? Vec3((free ? 1 : -1) * d / n.distance) : faceNormal;
   return true;
 }
 

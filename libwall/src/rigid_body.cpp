@@ -55,19 +55,17 @@ void RigidBody::setVelocity(const Vec3& velocity, const Vec3& angularVelocity) {
   state_.velocity = joint_.kind == Joint::Kind::Free ? velocity : w.cross(state_.centre - joint_.point);
 }
 
+Vec3 RigidBody::angularAcceleration(const Vec3& torque) const {
+  if (joint_.kind == Joint::Kind::Hinge) return joint_.axis.dot(torque) / hingeInertia_ * joint_.axis;
+  // Euler's equations in world axes: I ω̇ = τ − ω × (I ω), L = I ω.
+  return worldInverseInertia(state_.orientation) * (torque - angularVelocity().cross(state_.angularMomentum));
+}
+
 Vec3 RigidBody::accelerationAt(const Vec3& x, const Vec3& force, const Vec3& torque) const {
   const Vec3 w = angularVelocity();
-  const Vec3 o = rotationCentre();
-  Vec3 alpha;
-  if (joint_.kind == Joint::Kind::Hinge) {
-    alpha = joint_.axis.dot(torque) / hingeInertia_ * joint_.axis;
-  } else {
-    // Euler's equations in world axes: I ω̇ = τ − ω × (I ω), L = I ω.
-    alpha = worldInverseInertia(state_.orientation) * (torque - w.cross(state_.angularMomentum));
-  }
-  const Vec3 r = x - o;
+  const Vec3 r = x - rotationCentre();
   const Vec3 origin = joint_.kind == Joint::Kind::Free ? Vec3(force / mass_.mass) : Vec3::Zero();
-  return origin + alpha.cross(r) + w.cross(w.cross(r));
+  return origin + angularAcceleration(torque).cross(r) + w.cross(w.cross(r));
 }
 
 void RigidBody::kick(Real h, const Vec3& force, const Vec3& torque) {

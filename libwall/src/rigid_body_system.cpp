@@ -14,11 +14,11 @@ namespace wall {
 
 namespace {
 // Outer-layer test on a hash of the body's particles: is any particle within dx/2 of x + dx n?
-std::vector<bool> outerLayer(const ParticleWall& shape, Real dx) {
-  const auto cellOf = [dx](const Vec3& x) {
-    return std::array<long long, 3>{static_cast<long long>(std::floor(x.x() / dx)),
-                                    static_cast<long long>(std::floor(x.y() / dx)),
-                                    static_cast<long long>(std::floor(x.z() / dx))};
+std::vector<bool> outerLayer(std::span<const Vec3> x, std::span<const Vec3> normals, Real dx) {
+  const auto cellOf = [dx](const Vec3& p) {
+    return std::array<long long, 3>{static_cast<long long>(std::floor(p.x() / dx)),
+                                    static_cast<long long>(std::floor(p.y() / dx)),
+                                    static_cast<long long>(std::floor(p.z() / dx))};
   };
   struct Hash {
     std::size_t operator()(const std::array<long long, 3>& c) const {
@@ -26,11 +26,10 @@ std::vector<bool> outerLayer(const ParticleWall& shape, Real dx) {
     }
   };
   std::unordered_map<std::array<long long, 3>, std::vector<std::size_t>, Hash> cells;
-  const auto x = shape.positions();
   for (std::size_t k = 0; k < x.size(); ++k) cells[cellOf(x[k])].push_back(k);
   std::vector<bool> outer(x.size(), true);
   for (std::size_t k = 0; k < x.size(); ++k) {
-    const Vec3 probe = x[k] + dx * shape.normals()[k];
+    const Vec3 probe = x[k] + dx * normals[k];
     const auto c = cellOf(probe);
     for (long long i = -1; i <= 1 && outer[k]; ++i)
       for (long long j = -1; j <= 1 && outer[k]; ++j)
@@ -43,48 +42,46 @@ std::vector<bool> outerLayer(const ParticleWall& shape, Real dx) {
   }
   return outer;
 }
+
+// A body's wall follows the body: the WallMotion reads its current state, whatever the time asked.
+class BodyMotion : public WallMotion {
+ public:
+  BodyMotion(const RigidBodySystem& system, std::size_t body)
+      : WallMotion(system.body(body).mass().centre), system_(system), body_(body) {}
+  RigidKinematics at(Real /*time*/) const override { return system_.kinematics(body_); }
+
+ private:
+  const RigidBodySystem& system_;
+  std::size_t body_;
+};
 }  // namespace
 
 RigidBodySystem::RigidBodySystem(const ContactLaw& contact, const Vec3& gravity) : contact_(contact), gravity_(gravity) {
   contact_.validate();
 }
 
-std::size_t RigidBodySystem::addBody(const std::string& name, const MassProperties& mass, const ParticleWall& shape,
-                                     const Joint& joint) {
-  if (shape.size() == 0) throw std::invalid_argument("rigid body '" + name + "': it has no wall particles");
-  if (reference_.size() + shape.size() > 0x7fffffffu)
-    throw std::invalid_argument("rigid body '" + name + "': too many wall particles");
-  Body b{name, RigidBody(mass, joint)};
-  b.first = reference_.size();
-  b.count = shape.size();
-  const Real dx = 2 * contact_.radius;
-  const auto outer = outerLayer(shape, dx);
+std::size_t RigidBodySystem::addBody(const MassProperties& mass, ParticleWall& wall, const Joint& joint) {
+  if (wall.size() == 0) throw std::invalid_argument("rigid body '" + wall.name() + "': it has no wall particles");
+  if (wall.motion()) throw std::invalid_argument("rigid body '" + wall.name() + "': the wall already has a motion");
+  if (contactParticles_.size() + wall.size() > 0x7fffffffu)
+    throw std::invalid_argument("rigid body '" + wall.name() + "': too many wall particles");
+  Body b{RigidBody(mass, joint), &wall};
+  const int index = static_cast<int>(bodies_.size());
+  const auto outer = outerLayer(wall.positions(), wall.normals(), 2 * contact_.radius);
   const Vec3 centre = b.body.rotationCentre();
-  for (std::size_t k = 0; k < shape.size(); ++k) {
-    const Vec3 x = shape.positions()[k];
-    reference_.push_back(x);
-    referenceNormal_.push_back(shape.normals()[k]);
-    position_.push_back(x);
-    normal_.push_back(shape.normals()[k]);
-    velocity_.push_back(Vec3::Zero());
-    acceleration_.push_back(Vec3::Zero());
-    force_.push_back(Vec3::Zero());
-    volume_.push_back(shape.wallParticles().volume[k]);
-    surface_.push_back(shape.surfaces()[k]);
-    owner_.push_back(static_cast<int>(bodies_.size()));
-    if (outer[k]) {
-      contactParticles_.push_back(static_cast<std::uint32_t>(b.first + k));
-      b.reach = std::max(b.reach, (x - centre).norm() + contact_.radius);
-    }
+  for (std::size_t k = 0; k < wall.size(); ++k) {
+    if (!outer[k]) continue;
+    const Vec3 x = wall.positions()[k];
+    contactParticles_.push_back({index, static_cast<std::uint32_t>(k), x});
+    b.reach = std::max(b.reach, (x - centre).norm() + contact_.radius);
   }
   // The mass a contact at the body's reach feels (translation and the turn it makes), for the
   // sub-step only: m_c = 1 / (1/m + reach² / I_min), or I_min / reach² on a joint.
   const Eigen::Matrix3d inertia = joint.kind == Joint::Kind::Free ? mass.inertia : mass.inertiaAbout(joint.point);
   const Real inertiaMin = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(inertia).eigenvalues().minCoeff();
-  const Real turning = b.reach * b.reach / inertiaMin;
-  b.contactMass = 1 / ((joint.kind == Joint::Kind::Free ? 1 / mass.mass : 0) + turning);
+  b.contactMass = 1 / ((joint.kind == Joint::Kind::Free ? 1 / mass.mass : 0) + b.reach * b.reach / inertiaMin);
   bodies_.push_back(std::move(b));
-  moved_ = true;
+  wall.setMotion(std::make_shared<BodyMotion>(*this, bodies_.size() - 1), now_);
   return bodies_.size() - 1;
 }
 
@@ -95,54 +92,48 @@ void RigidBodySystem::addSurface(std::shared_ptr<const ContactSurface> surface) 
 
 std::size_t RigidBodySystem::contactParticleCount(std::size_t b) const {
   return static_cast<std::size_t>(std::count_if(contactParticles_.begin(), contactParticles_.end(),
-                                                [&](std::uint32_t k) { return owner_[k] == static_cast<int>(b); }));
+                                                [&](const ContactParticle& c) { return c.body == static_cast<int>(b); }));
 }
 
-sph::WallParticlesView RigidBodySystem::wallParticles() const {
-  return {position_, velocity_, acceleration_, normal_, volume_, surface_};
+RigidKinematics RigidBodySystem::kinematics(std::size_t index) const {
+  const Body& b = bodies_[index];
+  const RigidBody& body = b.body;
+  RigidKinematics k;
+  k.rotation = body.rotation();
+  k.displacement = body.state().centre - body.mass().centre;
+  k.velocity = body.centreVelocity();
+  k.acceleration = body.accelerationAt(body.state().centre, load(b), loadTorque(b));
+  k.angularVelocity = body.angularVelocity();
+  k.angularAcceleration = body.angularAcceleration(loadTorque(b));
+  return k;
 }
 
-bool RigidBodySystem::consumeMovedFlag() {
-  const bool moved = moved_;
-  moved_ = false;
-  return moved;
+void RigidBodySystem::placeWalls() {
+  for (Body& b : bodies_) b.wall->moveTo(now_);
 }
 
-void RigidBodySystem::placeParticles() {
-  for (const Body& b : bodies_) {
-    const Eigen::Matrix3d r = b.body.rotation();
-    const Vec3 f = load(b), tau = loadTorque(b);
-    for (std::size_t k = b.first; k < b.first + b.count; ++k) {
-      position_[k] = b.body.placeOf(reference_[k]);
-      normal_[k] = r * referenceNormal_[k];
-      velocity_[k] = b.body.velocityAt(position_[k]);
-      acceleration_[k] = b.body.accelerationAt(position_[k], f, tau);
-    }
-  }
-  moved_ = true;
-}
-
-void RigidBodySystem::takeFluidForces(std::span<const Vec3> force) {
-  if (force.size() != force_.size()) throw std::logic_error("rigid bodies: force array has the wrong size");
-  std::copy(force.begin(), force.end(), force_.begin());
+void RigidBodySystem::takeFluidForces() {
   for (Body& b : bodies_) {
     const Vec3 o = b.body.rotationCentre();
     b.fluidForce.setZero();
     b.fluidTorque.setZero();
-    for (std::size_t k = b.first; k < b.first + b.count; ++k) {
-      b.fluidForce += force[k];
-      b.fluidTorque += (position_[k] - o).cross(force[k]);
+    const auto x = b.wall->positions();
+    const auto f = b.wall->fluidForce();
+    for (std::size_t k = 0; k < x.size(); ++k) {
+      b.fluidForce += f[k];
+      b.fluidTorque += (x[k] - o).cross(f[k]);
     }
   }
 }
 
-void RigidBodySystem::receiveForces(std::span<const Vec3> force) {
-  takeFluidForces(force);
-  placeParticles();  // the wall accelerations now include the fluid's load
+void RigidBodySystem::receiveForces(std::span<const Vec3> /*none: the walls have theirs*/) {
+  takeFluidForces();
+  placeWalls();  // the wall accelerations now include the fluid's load
 }
 
-void RigidBodySystem::advanceToHalfStep(Real /*time*/, Real dt) {
+void RigidBodySystem::advanceToHalfStep(Real time, Real dt) {
   stepStart_.clear();
+  now_ = time + 0.5 * dt;
   for (Body& b : bodies_) {
     stepStart_.push_back(b.body.state());
     // The fluid's predictor: x* = x + Δt/2 v, v* = v + Δt/2 a(t).
@@ -150,7 +141,7 @@ void RigidBodySystem::advanceToHalfStep(Real /*time*/, Real dt) {
     b.body.drift(0.5 * dt);
     b.body.kick(0.5 * dt, f, tau);
   }
-  placeParticles();
+  placeWalls();
 }
 
 void RigidBodySystem::findCandidates(Real dt) {
@@ -176,17 +167,22 @@ void RigidBodySystem::findCandidates(Real dt) {
     const Real accel = load(bodies_[b]).norm() / body.mass().mass;
     travel[b] = 2 * speed * dt + accel * dt * dt + 0.5 * r;
   }
+  std::vector<Vec3> place(contactParticles_.size());
+  for (std::size_t i = 0; i < place.size(); ++i)
+    place[i] = bodies_[contactParticles_[i].body].body.placeOf(contactParticles_[i].reference);
   TangentialSprings kept;
-  for (const std::uint32_t i : contactParticles_) {
-    const int bi = owner_[i];
-    for (std::size_t s = 0; s < surfaces_.size(); ++s) {
+  const auto keep = [&](ContactKey key) {
+    const auto spring = springs_.find(key);
+    if (spring != springs_.end()) kept.insert(*spring);
+  };
+  for (std::uint32_t i = 0; i < place.size(); ++i) {
+    const int bi = contactParticles_[i].body;
+    for (std::uint32_t s = 0; s < surfaces_.size(); ++s) {
       Real distance;
       Vec3 n;
-      if (!surfaces_[s]->probe(position_[i], r + travel[bi], distance, n) || distance > r + travel[bi]) continue;
-      candidates_.push_back({i, static_cast<std::uint32_t>(s), -1,
-                             groupOf(bi, -1 - static_cast<int>(s), bodies_[bi].body.mass().mass)});
-      const auto spring = springs_.find(surfaceContactKey(i, static_cast<std::uint32_t>(s)));
-      if (spring != springs_.end()) kept.insert(*spring);
+      if (!surfaces_[s]->probe(place[i], r + travel[bi], distance, n) || distance > r + travel[bi]) continue;
+      candidates_.push_back({i, s, true, groupOf(bi, -1 - static_cast<int>(s), bodies_[bi].body.mass().mass)});
+      keep(surfaceContactKey(i, s));
     }
   }
   // Body pairs by their bounding spheres, then particle pairs.
@@ -196,13 +192,12 @@ void RigidBodySystem::findCandidates(Real dt) {
       const Vec3 oa = bodies_[a].body.rotationCentre(), oc = bodies_[c].body.rotationCentre();
       if ((oa - oc).norm() > bodies_[a].reach + bodies_[c].reach + reach) continue;
       const Real ma = bodies_[a].body.mass().mass, mc = bodies_[c].body.mass().mass;
-      for (const std::uint32_t i : contactParticles_) {
-        if (owner_[i] != static_cast<int>(a) || (position_[i] - oc).norm() > bodies_[c].reach + reach) continue;
-        for (const std::uint32_t j : contactParticles_) {
-          if (owner_[j] != static_cast<int>(c) || (position_[i] - position_[j]).norm() > reach) continue;
-          candidates_.push_back({i, j, static_cast<int>(c), groupOf(static_cast<int>(a), static_cast<int>(c), ma * mc / (ma + mc))});
-          const auto spring = springs_.find(particleContactKey(i, j));
-          if (spring != springs_.end()) kept.insert(*spring);
+      for (std::uint32_t i = 0; i < place.size(); ++i) {
+        if (contactParticles_[i].body != static_cast<int>(a) || (place[i] - oc).norm() > bodies_[c].reach + reach) continue;
+        for (std::uint32_t j = 0; j < place.size(); ++j) {
+          if (contactParticles_[j].body != static_cast<int>(c) || (place[i] - place[j]).norm() > reach) continue;
+          candidates_.push_back({i, j, false, groupOf(static_cast<int>(a), static_cast<int>(c), ma * mc / (ma + mc))});
+          keep(particleContactKey(i, j));
         }
       }
     }
@@ -212,8 +207,11 @@ void RigidBodySystem::findCandidates(Real dt) {
 int RigidBodySystem::substepsFor(Real dt) const {
   Real h = dt;
   for (const Candidate& c : candidates_) {
-    Real m = bodies_[owner_[c.i]].contactMass;
-    if (c.otherBody >= 0) m = m * bodies_[c.otherBody].contactMass / (m + bodies_[c.otherBody].contactMass);
+    Real m = bodies_[contactParticles_[c.i].body].contactMass;
+    if (!c.withSurface) {
+      const Real other = bodies_[contactParticles_[c.j].body].contactMass;
+      m = m * other / (m + other);
+    }
     const Real contactTime = std::numbers::pi * std::sqrt(m / (groupSize_[c.group] * contact_.normalStiffness));
     h = std::min(h, contactTime / 40);
   }
@@ -233,22 +231,22 @@ void RigidBodySystem::computeContacts(Real h) {
   const Real r = contact_.radius;
   struct Touch {
     Real overlap;
-    Vec3 normal, xi, xj;
+    Vec3 normal, xi;
   };
   std::vector<Touch> touch(candidates_.size());
   std::vector<int> touching(groupSize_.size(), 0);
   for (std::size_t c = 0; c < candidates_.size(); ++c) {
     const Candidate& k = candidates_[c];
-    const RigidBody& bi = bodies_[owner_[k.i]].body;
-    touch[c].xi = bi.placeOf(reference_[k.i]);
-    if (k.otherBody < 0) {
+    const ContactParticle& pi = contactParticles_[k.i];
+    touch[c].xi = bodies_[pi.body].body.placeOf(pi.reference);
+    if (k.withSurface) {
       Real distance;
-      Vec3 n;
+      Vec3 n = Vec3::UnitZ();
       touch[c].overlap = surfaces_[k.j]->probe(touch[c].xi, 2 * r, distance, n) ? r - distance : -1;
       touch[c].normal = n;
     } else {
-      touch[c].xj = bodies_[k.otherBody].body.placeOf(reference_[k.j]);
-      const Vec3 d = touch[c].xi - touch[c].xj;
+      const ContactParticle& pj = contactParticles_[k.j];
+      const Vec3 d = touch[c].xi - bodies_[pj.body].body.placeOf(pj.reference);
       const Real dist = d.norm();
       touch[c].overlap = 2 * r - dist;
       touch[c].normal = dist > 0 ? Vec3(d / dist) : Vec3::UnitZ();
@@ -257,34 +255,33 @@ void RigidBodySystem::computeContacts(Real h) {
   }
   for (std::size_t c = 0; c < candidates_.size(); ++c) {
     const Candidate& k = candidates_[c];
-    const ContactKey key = k.otherBody < 0 ? surfaceContactKey(k.i, k.j) : particleContactKey(k.i, k.j);
+    const ContactKey key = k.withSurface ? surfaceContactKey(k.i, k.j) : particleContactKey(k.i, k.j);
     if (!(touch[c].overlap > 0)) {
       springs_.erase(key);
       continue;
     }
-    Body& bi = bodies_[owner_[k.i]];
+    Body& bi = bodies_[contactParticles_[k.i].body];
+    Body* bj = k.withSurface ? nullptr : &bodies_[contactParticles_[k.j].body];
     const Vec3 n = touch[c].normal;
     const Vec3 point = touch[c].xi - (r - 0.5 * touch[c].overlap) * n;
     Vec3 relative = bi.body.velocityAt(point);
-    if (k.otherBody >= 0) relative -= bodies_[k.otherBody].body.velocityAt(point);
+    if (bj) relative -= bj->body.velocityAt(point);
     // A new contact starts with a relaxed spring (Eigen leaves a default-constructed vector unset).
     Vec3& spring = springs_.try_emplace(key, Vec3::Zero()).first->second;
     const Vec3 f = wall::contactForce(contact_, touch[c].overlap, n, relative, groupMass_[k.group], touching[k.group], h, spring);
     bi.contactForce += f;
     bi.contactTorque += (point - bi.body.rotationCentre()).cross(f);
-    if (k.otherBody >= 0) {
-      Body& bj = bodies_[k.otherBody];
-      bj.contactForce -= f;
-      bj.contactTorque -= (point - bj.body.rotationCentre()).cross(f);
+    if (bj) {
+      bj->contactForce -= f;
+      bj->contactTorque -= (point - bj->body.rotationCentre()).cross(f);
     }
   }
 }
 
-void RigidBodySystem::completeStep(Real /*time*/, Real dt, std::span<const Vec3> force) {
-  takeFluidForces(force);
+void RigidBodySystem::completeStep(Real time, Real dt, std::span<const Vec3> /*none: the walls have theirs*/) {
+  takeFluidForces();
   for (std::size_t b = 0; b < bodies_.size(); ++b)
     if (b < stepStart_.size()) bodies_[b].body.setState(stepStart_[b]);
-  placeParticles();
   findCandidates(dt);
   const int n = substepsFor(dt);
   const Real h = dt / n;
@@ -297,13 +294,13 @@ void RigidBodySystem::completeStep(Real /*time*/, Real dt, std::span<const Vec3>
     for (Body& b : bodies_) b.body.kick(0.5 * h, load(b), loadTorque(b));
   }
   lastSubsteps_ = n;
-  placeParticles();
+  now_ = time + dt;
+  placeWalls();
 }
 
 void RigidBodySystem::advance(Real time, Real dt) {
-  const std::vector<Vec3> none(force_.size(), Vec3::Zero());
   advanceToHalfStep(time, dt);
-  completeStep(time, dt, none);
+  completeStep(time, dt, {});
 }
 
 RigidBodySystem::Snapshot RigidBodySystem::snapshot() const {
@@ -333,7 +330,7 @@ void RigidBodySystem::restore(const Snapshot& s) {
     bodies_[b].contactTorque = s.contactTorque[b];
   }
   springs_ = s.springs;
-  placeParticles();
+  placeWalls();
 }
 
 }  // namespace wall

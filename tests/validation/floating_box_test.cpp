@@ -64,7 +64,9 @@ TEST(FreeBodyCoupling, BoxOfHalfTheWatersDensityFloatsAtItsArchimedesDraft) {
   solver.addWall(tank);
   const Vec3 lower(0.5 * (W - b), H, 0), upper(0.5 * (W + b), H + hb, 0);
   RigidBodySystem bodies(quietContacts(dx), settings.gravity);
-  bodies.addBody("box", wall::rectangleMassProperties(lower, upper, rhoBox), rectangleBody(lower, upper, dx));
+  ParticleWall box = rectangleBody(lower, upper, dx);
+  solver.addWall(box);  // the body's wall first, then the system that moves it
+  bodies.addBody(wall::rectangleMassProperties(lower, upper, rhoBox), box);
   solver.addWall(bodies);
   const auto bottom = [&] { return bodies.body(0).state().centre.y() - 0.5 * hb; };
   // The water level: the top particle of each dx-wide column more than 4 dx from the box, + dx/2

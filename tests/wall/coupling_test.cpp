@@ -167,7 +167,8 @@ TEST(FreeBodyCoupling, FluidAndFreeBodyKeepTheirMomentumWithoutGravity) {
   contact.normalStiffness = 1e3;
   contact.radius = 0.5 * dx;
   wall::RigidBodySystem bodies(contact, Vec3::Zero());
-  bodies.addBody("cube", wall::massPropertiesOf(cube, 7800), shape);
+  solver.addWall(shape);  // the body's wall first, then the system that moves it
+  bodies.addBody(wall::massPropertiesOf(cube, 7800), shape);
   solver.addWall(bodies);
   const Vec3 initial = totalMomentum(solver.fluid()) + bodies.body(0).momentum();
   for (int n = 0; n < 300; ++n) solver.step();

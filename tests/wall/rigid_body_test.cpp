@@ -106,8 +106,9 @@ Real pendulumPeriod(const Joint& joint) {
   const WallMesh rod(boxSoup(lo, hi), {}, "rod");
   const MassProperties m = massPropertiesOf(rod, kSteel);
   const Vec3 g(0, -9.81, 0);
+  ParticleWall shape = particlesOf(rod, 0.01);
   RigidBodySystem system(law(1e6, 0.5, 0.5), g);
-  system.addBody("rod", m, particlesOf(rod, 0.01), joint);
+  system.addBody(m, shape, joint);
   // Swing it out by 10° about z through the pivot, then let it go from rest.
   RigidBodyState s = system.body(0).state();
   const Real theta0 = 10 * std::numbers::pi / 180;
@@ -164,7 +165,7 @@ TEST(DemContact, SphereDroppedOnAPlateReboundsWithTheSetRestitution) {
   for (const Real e : {0.3, 0.6, 0.9}) {
     const Real radius = 5 * kDx;
     const Vec3 centre(0, 0, radius + 2 * kDx);
-    const ParticleWall sphere = latticeSphere(centre, radius, kDx);
+    ParticleWall sphere = latticeSphere(centre, radius, kDx);
     MassProperties m;
     m.mass = kSteel * 4.0 / 3 * std::numbers::pi * std::pow(radius, 3);
     m.centre = centre;
@@ -172,7 +173,7 @@ TEST(DemContact, SphereDroppedOnAPlateReboundsWithTheSetRestitution) {
     // Stiff enough that a 0.5 m/s impact on one particle compresses it by 1 % of dx.
     const Real v = 0.5, stiffness = m.mass * std::pow(v / (0.01 * kDx), 2);
     RigidBodySystem system(law(stiffness, e, 0.3), Vec3(0, 0, -9.81));
-    system.addBody("sphere", m, sphere);
+    system.addBody(m, sphere);
     system.addSurface(std::make_shared<PlaneSurface>(Vec3::Zero(), Vec3::UnitZ()));
     system.body(0).setVelocity(Vec3(0, 0, -v), Vec3::Zero());
     Real t = 0, before = 0, after = 0;
@@ -200,6 +201,7 @@ TEST(DemContact, SphereDroppedOnAPlateReboundsWithTheSetRestitution) {
 
 namespace {
 struct SlidingBlock {
+  std::unique_ptr<ParticleWall> shape;
   std::unique_ptr<RigidBodySystem> system;
   Real dt = 1e-4;
 };
@@ -215,7 +217,8 @@ SlidingBlock blockOnSlope(Real angleDeg, Real friction) {
   const Real stiffness = m.mass * 9.81 / (64 * 1e-3 * kDx);
   SlidingBlock s;
   s.system = std::make_unique<RigidBodySystem>(law(stiffness, 0.3, friction), g);
-  s.system->addBody("block", m, particlesOf(block, kDx));
+  s.shape = std::make_unique<ParticleWall>(particlesOf(block, kDx));
+  s.system->addBody(m, *s.shape);
   s.system->addSurface(std::make_shared<PlaneSurface>(Vec3::Zero(), Vec3::UnitZ()));
   return s;
 }
@@ -283,6 +286,7 @@ TEST(DemContact, TwoFreeSpheresCollideWithTheSetRestitutionAndKeepTheirMomentum)
   // Head-on, no gravity, the second sphere twice as dense: the contact forces are equal and opposite,
   // so momentum and angular momentum about the origin are kept, and the relative speed reverses by e.
   const Real radius = 4 * kDx, e = 0.7;
+  std::vector<std::unique_ptr<ParticleWall>> shapes;
   RigidBodySystem system(law(1e5, e, 0.3), Vec3::Zero());
   for (const Real side : {-1.0, 1.0}) {
     // Off-centre by dx/2 in y, so that the contact also turns them.
@@ -291,7 +295,8 @@ TEST(DemContact, TwoFreeSpheresCollideWithTheSetRestitutionAndKeepTheirMomentum)
     m.mass = (side > 0 ? 2 : 1) * kSteel * 4.0 / 3 * std::numbers::pi * std::pow(radius, 3);
     m.centre = centre;
     m.inertia = 0.4 * m.mass * radius * radius * Eigen::Matrix3d::Identity();
-    system.addBody(side > 0 ? "right" : "left", m, latticeSphere(centre, radius, kDx));
+    shapes.push_back(std::make_unique<ParticleWall>(latticeSphere(centre, radius, kDx)));
+    system.addBody(m, *shapes.back());
   }
   system.body(0).setVelocity(Vec3(0.4, 0, 0), Vec3::Zero());
   system.body(1).setVelocity(Vec3(-0.1, 0, 0), Vec3::Zero());

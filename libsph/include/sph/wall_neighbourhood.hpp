@@ -13,6 +13,7 @@ struct WallNeighbourhood {
   WallCoupling* wall = nullptr;
   WallParticlesView view;
   CellGrid grid;                 //!< bins the wall particles (rebuilt only when they move)
+  bool gridBuilt = false;        //!< a wall without particles reports no move, yet needs its (empty) grid once
   NeighborList fluidToWall;      //!< for each fluid particle, its wall neighbours
   NeighborList wallToFluid;      //!< for each wall particle, its fluid neighbours
   std::vector<Real> pressure;    //!< extrapolated wall pressure (Adami, Hu & Adams 2012, eq. 27)

@@ -51,14 +51,16 @@ class PlaneSurface : public ContactSurface {
   Vec3 point_, normal_;
 };
 
-//! A part from an STL file (closed or open), by its closest point (an AABB tree in WallMesh).
+//! A part from an STL file (closed or open), by its closest point (an AABB tree in WallMesh). The
+//! free side is where the face normals point, or the inside for a vessel (`vessel`).
 class MeshSurface : public ContactSurface {
  public:
-  explicit MeshSurface(const WallMesh& mesh) : mesh_(mesh) {}  // not owned; must outlive this
+  explicit MeshSurface(const WallMesh& mesh, bool vessel = false) : mesh_(mesh), vessel_(vessel) {}  // mesh not owned
   bool probe(const Vec3& x, Real range, Real& distance, Vec3& normal) const override;
 
  private:
   const WallMesh& mesh_;
+  bool vessel_;
 };
 
 //! The tangential springs of the contacts that are closed, keyed by the two contact ends. Kept

@@ -1,8 +1,9 @@
 #pragma once
 //! A wall made of particles: the libwall side of sph::WallCoupling.
 //!
-//! This is the one wall-particle store of libwall. Boxes and planes fill it now (wall/primitives.hpp);
-//! STL parts and prescribed or free motion build on it in later issues. The wall keeps the last force
+//! This is the one wall-particle store of libwall: boxes and planes (wall/primitives.hpp) and STL parts
+//! (wall/mesh_wall.hpp) fill it; it is fixed, follows a prescribed motion, or is a free body's
+//! (wall/rigid_body_system.hpp drives it through a WallMotion that reads the body). The wall keeps the last force
 //! the fluid put on each of its particles, for diagnostics (total load per surface).
 #include <memory>
 #include <optional>
@@ -39,6 +40,8 @@ class ParticleWall : public sph::WallCoupling {
   std::span<const Vec3> velocities() const { return velocity_; }
   //! The prescribed motion, or nullptr for a fixed wall.
   const WallMotion* motion() const { return motion_.get(); }
+  //! The particles' places at t = 0 (a moving wall's reference; empty for a fixed wall).
+  std::span<const Vec3> referencePositions() const { return referencePosition_; }
   //! Sum of −F·n over the particles of `surface`, divided by its wetted area: the mean normal stress
   //! the fluid puts on that surface [Pa] (area from the part's mesh, e.g. WallMesh::area).
   Real meanNormalStress(int surface, Real area) const;

@@ -56,6 +56,8 @@ class RigidBody {
   //! Acceleration of the material point now at `x` under a total load (force, torque about
   //! rotationCentre(), gravity included by the caller through load()).
   Vec3 accelerationAt(const Vec3& x, const Vec3& force, const Vec3& torque) const;
+  //! α = ω̇ under a torque about rotationCentre() (Euler's equations; on a hinge along its axis).
+  Vec3 angularAcceleration(const Vec3& torque) const;
 
   //! The body's weight and the torque it has about rotationCentre(), for gravity g.
   Vec3 weight(const Vec3& gravity) const { return mass_.mass * gravity; }
