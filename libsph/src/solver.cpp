@@ -96,6 +96,7 @@ void Solver::updateNeighbourhoods() {
   const Real radius = interactionRadius() + neighbourSkin();
   const int dim = settings_.dimension;
   bool rebuild = fluidMovedBeyondSkin();
+  std::vector<WallNeighbourhood*> movedWalls;
   for (auto& w : walls_) {
     const auto view = w.wall->wallParticles();
     const bool moved = w.wall->consumeMovedFlag() || !w.gridBuilt || w.view.position.data() != view.position.data() ||
@@ -104,9 +105,26 @@ void Solver::updateNeighbourhoods() {
     if (moved) {
       w.grid.build(w.view.position, radius, domain_, dim);
       w.gridBuilt = true;
-      rebuild = true;
+      movedWalls.push_back(&w);
     }
   }
+  const Real nearRadius = interactionRadius() > kernel_.supportRadius() ? kernel_.supportRadius() + neighbourSkin() : 0;
+  if (!rebuild && !movedWalls.empty() && neighbourBuilds_ > 0) {
+    // Only walls moved (a prescribed or free wall moves every step): their lists with the fluid are
+    // rebuilt, the fluid's own list and grid stay. The fluid grid bins the particles where they were
+    // at the last build, less than half the skin away, which the list radius covers.
+    const double start = omp_get_wtime();
+    std::span<const Vec3> x = fluid_.position;
+    long long built = 0;
+    for (WallNeighbourhood* w : movedWalls) {
+      w->fluidToWall.build(w->grid, w->view.position, x, /*excludeSelf=*/false, nearRadius);
+      w->wallToFluid.build(fluidGrid_, x, w->view.position, /*excludeSelf=*/false, nearRadius);
+      built += w->fluidToWall.totalPairs() + w->wallToFluid.totalPairs();
+    }
+    account(Stage::Neighbours, start, built);
+    return;
+  }
+  rebuild = rebuild || !movedWalls.empty();
   if (!rebuild) return;
   const double start = omp_get_wtime();
   buildMirrorHalo(radius);
@@ -114,7 +132,6 @@ void Solver::updateNeighbourhoods() {
   fluidGrid_.build(x, radius, domain_, dim);
   // With a pairwise-force cutoff beyond the kernel support, each row keeps the pairs within support +
   // skin first, so that the kernel passes read only those (NeighborList::near).
-  const Real nearRadius = interactionRadius() > kernel_.supportRadius() ? kernel_.supportRadius() + neighbourSkin() : 0;
   fluidNeighbours_.build(fluidGrid_, x, x, /*excludeSelf=*/true, nearRadius);
   for (auto& w : walls_) {
     w.fluidToWall.build(w.grid, w.view.position, x, /*excludeSelf=*/false, nearRadius);
