@@ -44,6 +44,12 @@ sg_tube_bundle.stl (ASCII, 2 solids forming one closed surface)
     rings at z = 0, so their union is watertight, has no T-junction and no
     coincident faces (it does not self-intersect).
 
+sphere_4mm.stl (binary, 1 solid)
+    A sphere of diameter 4 centred at the origin, 32 segments around z x 16
+    in latitude (a UV sphere, vertices on the nominal radius): a free body
+    dropped onto a plate or into a pool. Its volume is checked against the
+    sphere's within 3 % (the polygonal solid is 1.6 % smaller).
+
 plate_two_surfaces.stl (ASCII, 2 solids)
     The 20 x 20 x 2 plate of flat_plate.stl with two wettabilities:
     `coated` = the half of the top face with x < 0 (hydrophobic coating),
@@ -350,6 +356,27 @@ def plate_two_surfaces():
 
 # (file, builder, format, header text, how to check: "each" solid closed or their "union",
 #  relative volume tolerance against the analytic value)
+def sphere_4mm():
+    r, n_around, n_lat = 2.0 * MM, 32, 16
+    m = Mesh("sphere_4mm")
+    top = m.vertex(point(0.0, 0.0, r))
+    rings = []
+    for i in range(1, n_lat):
+        theta = math.pi * i / n_lat
+        rings.append([m.vertex(point(r * math.sin(theta) * math.cos(2 * math.pi * j / n_around),
+                                     r * math.sin(theta) * math.sin(2 * math.pi * j / n_around),
+                                     r * math.cos(theta))) for j in range(n_around)])
+    bottom = m.vertex(point(0.0, 0.0, -r))
+    for j in range(n_around):
+        k = (j + 1) % n_around
+        m.tri(top, rings[0][j], rings[0][k])  # counter-clockwise seen from outside
+        for a, b in zip(rings, rings[1:]):
+            m.tri(a[j], b[j], b[k])
+            m.tri(a[j], b[k], a[k])
+        m.tri(bottom, rings[-1][k], rings[-1][j])
+    return [m], 4.0 / 3.0 * math.pi * r ** 3
+
+
 PARTS = [
     ("flat_plate.stl", flat_plate, "binary", "pfsph flat plate 20x20x2 mm, top z=0, units m", "each", 0.01),
     ("pipe_straight.stl", pipe_straight, "binary",
@@ -358,6 +385,7 @@ PARTS = [
      "pfsph 90deg elbow ID10 wall1 mm bend R15 mm, 48x24 seg, units m", "each", 0.01),
     ("sg_tube_bundle.stl", sg_tube_bundle, "ascii", None, "union", 1e-6),
     ("plate_two_surfaces.stl", plate_two_surfaces, "ascii", None, "union", 0.01),
+    ("sphere_4mm.stl", sphere_4mm, "binary", "pfsph sphere D4 mm at the origin, 32x16 seg, units m", "each", 0.03),
 ]
 
 

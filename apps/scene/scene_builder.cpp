@@ -13,6 +13,7 @@
 #include "sph/lattice.hpp"
 #include "sph/pairwise_calibration.hpp"
 #include "sph/pairwise_force.hpp"
+#include "wall/mass_properties.hpp"
 
 namespace pfsph_scene {
 
@@ -97,7 +98,8 @@ BuiltScene buildScene(const SceneDescription& s) {
     for (std::size_t k = 0; k < s.walls.size(); ++k) {
       const auto& mesh = *built.meshes[k];
       const bool solid = mesh.isClosed() ? mesh.inside(p) != s.walls[k].fluidInside : false;
-      if (solid || mesh.nearest(p).distance < 0.5 * dx) return static_cast<int>(k);
+      // A lattice point dx/2 from a wall face is where the first fluid layer belongs: allow for round-off.
+      if (solid || mesh.nearest(p).distance < 0.5 * dx * (1 - 1e-9)) return static_cast<int>(k);
     }
     return -1;
   };
@@ -228,6 +230,8 @@ BuiltScene buildScene(const SceneDescription& s) {
     if (speed > fastest) fastest = speed, reason = what;
   };
   for (const auto& b : s.bodies) consider(b.velocity.norm(), "the bodies' initial speed");
+  for (const auto& w : s.walls)
+    if (w.motion.kind == MotionSpec::Kind::Free) consider(w.motion.vector.norm(), "the free walls' initial speed");
   consider(std::sqrt(2 * s.gravity.norm() * (domain.upper - domain.lower).dot(s.gravity.normalized().cwiseAbs())),
            "the free-fall speed over the domain's height");
   if (liquid.surfaceTension > 0 && num.haveDroplet)
@@ -320,6 +324,33 @@ BuiltScene buildScene(const SceneDescription& s) {
   }
 
   const int layers = static_cast<int>(std::ceil(std::max(built.solver->kernel().supportRadius(), settings.pairwise.cutoff()) / dx));
+  // Free bodies (issue #8): their mass from the closed part, and one system that moves them all.
+  std::vector<wall::MassProperties> freeMass(s.walls.size());
+  Real heaviest = 0;
+  for (std::size_t k = 0; k < s.walls.size(); ++k) {
+    if (s.walls[k].motion.kind != MotionSpec::Kind::Free) continue;
+    if (!s.symmetry.empty())
+      fail(s.walls[k].line, wallKey(k) + ".motion",
+           "a free body cannot run with symmetry planes (its mirror images are not modelled); run the whole scene");
+    if (!built.meshes[k]->isClosed())
+      fail(s.walls[k].line, wallKey(k) + ".motion", "a free body needs a closed part (it has a volume, hence a mass)");
+    freeMass[k] = wall::massPropertiesOf(*built.meshes[k], s.walls[k].motion.density);
+    heaviest = std::max(heaviest, freeMass[k].mass);
+  }
+  if (heaviest > 0) {
+    wall::ContactLaw law;
+    law.radius = 0.5 * dx;
+    law.restitution = s.contact.restitution;
+    law.friction = s.contact.friction;
+    // Default stiffness: the heaviest body's weight, or its momentum at the scene's fastest speed
+    // arriving on one particle contact, compresses it by about 1 % of dx.
+    law.normalStiffness = s.contact.stiffness ? *s.contact.stiffness
+                                              : heaviest * (s.gravity.norm() + fastest * fastest / dx) / (0.01 * dx);
+    built.bodies = std::make_unique<wall::RigidBodySystem>(law, s.gravity);
+    for (std::size_t k = 0; k < s.walls.size(); ++k)
+      if (s.walls[k].motion.kind == MotionSpec::Kind::None)
+        built.bodies->addSurface(std::make_shared<wall::MeshSurface>(*built.meshes[k], s.walls[k].fluidInside));
+  }
   int surfaceOffset = 0;
   for (std::size_t k = 0; k < s.walls.size(); ++k) {
     const WallSpec& w = s.walls[k];
@@ -329,7 +360,8 @@ BuiltScene buildScene(const SceneDescription& s) {
     o.layers = layers;
     o.fluidSide = w.fluidInside ? wall::MeshWallOptions::FluidSide::Inside : wall::MeshWallOptions::FluidSide::Outside;
     o.openThickness = w.thickness;
-    o.regionOfInterest = Eigen::AlignedBox3d(domain.lower, domain.upper);
+    // A free body needs all of its particles wherever it goes.
+    if (w.motion.kind != MotionSpec::Kind::Free) o.regionOfInterest = Eigen::AlignedBox3d(domain.lower, domain.upper);
     o.surfaceOffset = surfaceOffset;
     wall::MeshWallCount count;
     try {
@@ -346,9 +378,29 @@ BuiltScene buildScene(const SceneDescription& s) {
       case MotionSpec::Kind::Rotation:
         particles->setMotion(std::make_shared<wall::SteadyRotation>(w.motion.centre, w.motion.vector, w.motion.rate));
         break;
+      case MotionSpec::Kind::Free: {
+        wall::Joint joint;
+        joint.point = w.motion.jointPoint;
+        joint.axis = w.motion.jointAxis;
+        joint.kind = w.motion.joint == MotionSpec::Joint::Hinge        ? wall::Joint::Kind::Hinge
+                     : w.motion.joint == MotionSpec::Joint::FixedPoint ? wall::Joint::Kind::FixedPoint
+                                                                       : wall::Joint::Kind::Free;
+        try {
+          const std::size_t b = built.bodies->addBody(freeMass[k], *particles, joint);
+          built.bodies->body(b).setVelocity(w.motion.vector, w.motion.angularVelocity);
+        } catch (const std::invalid_argument& e) {
+          fail(w.line, wallKey(k) + ".motion", e.what());
+        }
+        break;
+      }
     }
     built.solver->addWall(*particles);
     built.walls.push_back(std::move(particles));
+  }
+  // After the bodies' walls: in each phase of a step the system acts once they all have.
+  if (built.bodies) {
+    built.bodies->placeWalls();
+    built.solver->addWall(*built.bodies);
   }
   return built;
 }

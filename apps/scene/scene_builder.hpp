@@ -9,6 +9,7 @@
 #include "scene_description.hpp"
 #include "sph/solver.hpp"
 #include "wall/mesh_wall.hpp"
+#include "wall/rigid_body_system.hpp"
 
 namespace pfsph_scene {
 
@@ -23,6 +24,9 @@ struct BuiltScene {
   std::unique_ptr<sph::Solver> solver;
   std::vector<std::unique_ptr<wall::WallMesh>> meshes;      //!< one per wall, same order as the scene
   std::vector<std::unique_ptr<wall::ParticleWall>> walls;   //!< coupled to the solver
+  //! The free walls' bodies, coupled after all walls; null without free walls. The solver's wall k
+  //! is walls[k] for every k < walls.size().
+  std::unique_ptr<wall::RigidBodySystem> bodies;
   std::vector<std::string> surfaceNames;   //!< "wall/surface" for each global surface id
   std::vector<Real> surfaceAreas;          //!< [m²] for each global surface id
   std::vector<std::size_t> fluidParticlesPerBody;

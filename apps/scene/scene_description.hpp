@@ -37,10 +37,22 @@ struct BodySpec {
 };
 
 struct MotionSpec {
-  enum class Kind { None, ConstantVelocity, Harmonic, Rotation } kind = Kind::None;
-  Vec3 vector = Vec3::Zero();   //!< velocity, amplitude or axis
+  enum class Kind { None, ConstantVelocity, Harmonic, Rotation, Free } kind = Kind::None;
+  Vec3 vector = Vec3::Zero();   //!< velocity, amplitude or axis; a free body's initial velocity
   Vec3 centre = Vec3::Zero();   //!< rotation centre
   Real rate = 0;                //!< frequency [Hz] or angular speed [rad/s]
+  // A free body (issue #8): moved by the fluid, gravity and contacts.
+  Real density = 0;                         //!< [kg/m³] of the solid (mass from the closed part)
+  Vec3 angularVelocity = Vec3::Zero();      //!< initial [rad/s]
+  enum class Joint { None, FixedPoint, Hinge } joint = Joint::None;
+  Vec3 jointPoint = Vec3::Zero(), jointAxis = Vec3::UnitZ();
+};
+
+//! DEM contact between free bodies and with the fixed walls (wall/dem_contact.hpp).
+struct ContactSpec {
+  std::optional<Real> stiffness;  //!< k_n per particle contact [N/m]; by default from the scene (docs/scenes.md)
+  Real restitution = 0.5;
+  Real friction = 0.5;
 };
 
 struct WallSpec {
@@ -76,6 +88,7 @@ struct SceneDescription {
   std::vector<BodySpec> bodies;
   std::vector<WallSpec> walls;
   std::vector<SymmetrySpec> symmetry;
+  ContactSpec contact;
   Real dx = 0;                           //!< resolved from dx or particles_per_radius
   Real smoothingLengthRatio = 1.4;       //!< h/dx
   Real pairwiseCutoffRatio = 4;          //!< H_pf/dx

@@ -239,8 +239,31 @@ MotionSpec readMotion(const Reader& r, const YAML::Node& n, const std::string& w
     m.vector = r.vector3(r.required(n, "axis", where), where + ".axis");
     if (!(m.vector.norm() > 0)) r.fail(n["axis"], where + ".axis", "must not be the zero vector");
     m.rate = r.number(r.required(n, "angular_speed", where), where + ".angular_speed");
+  } else if (type == "free") {
+    r.allowOnly(n, where, {"type", "density", "velocity", "angular_velocity", "joint"});
+    m.kind = MotionSpec::Kind::Free;
+    m.density = r.positive(r.required(n, "density", where), where + ".density");
+    if (const auto v = n["velocity"]) m.vector = r.vector3(v, where + ".velocity");
+    if (const auto v = n["angular_velocity"]) m.angularVelocity = r.vector3(v, where + ".angular_velocity");
+    if (const auto j = n["joint"]) {
+      const std::string at = where + ".joint";
+      r.requireMap(j, at);
+      const std::string kind = r.text(r.required(j, "type", at), at + ".type");
+      if (kind == "hinge") {
+        r.allowOnly(j, at, {"type", "point", "axis"});
+        m.joint = MotionSpec::Joint::Hinge;
+        m.jointAxis = r.vector3(r.required(j, "axis", at), at + ".axis");
+        if (!(m.jointAxis.norm() > 0)) r.fail(j["axis"], at + ".axis", "must not be the zero vector");
+      } else if (kind == "fixed_point") {
+        r.allowOnly(j, at, {"type", "point"});
+        m.joint = MotionSpec::Joint::FixedPoint;
+      } else {
+        r.fail(j["type"], at + ".type", "unknown joint '" + kind + "' (expected hinge or fixed_point)");
+      }
+      m.jointPoint = r.vector3(r.required(j, "point", at), at + ".point");
+    }
   } else {
-    r.fail(n["type"], where + ".type", "unknown motion '" + type + "' (expected constant_velocity, harmonic or rotation)");
+    r.fail(n["type"], where + ".type", "unknown motion '" + type + "' (expected constant_velocity, harmonic, rotation or free)");
   }
   return m;
 }
@@ -303,7 +326,8 @@ SceneDescription readScene(const YAML::Node& root, const std::filesystem::path& 
   const Reader r(file);
   if (root.IsNull()) throw SceneError(sceneMessage(file, 0, "", "the file is empty (a scene file is a mapping of keys, docs/scenes.md)"));
   if (!root.IsMap()) throw SceneError(sceneMessage(file, 0, "", "a scene file is a mapping of keys (docs/scenes.md)"));
-  r.allowOnly(root, "", {"name", "fluids", "gas", "bodies", "walls", "symmetry", "resolution", "gravity", "end_time", "output", "domain"});
+  r.allowOnly(root, "", {"name", "fluids", "gas", "bodies", "walls", "symmetry", "contact", "resolution", "gravity", "end_time",
+                         "output", "domain"});
   SceneDescription s;
   s.file = file;
   s.name = root["name"] ? r.text(root["name"], "name") : file.stem().string();
@@ -347,6 +371,17 @@ SceneDescription readScene(const YAML::Node& root, const std::filesystem::path& 
       p.fluidSide = side == "+" ? +1 : -1;
       s.symmetry.push_back(p);
     }
+  }
+
+  if (const auto c = root["contact"]) {
+    r.allowOnly(c, "contact", {"stiffness", "restitution", "friction"});
+    if (const auto v = c["stiffness"]) s.contact.stiffness = r.positive(v, "contact.stiffness");
+    if (const auto v = c["restitution"]) {
+      s.contact.restitution = r.positive(v, "contact.restitution");
+      if (s.contact.restitution > 1) r.fail(v, "contact.restitution", "must lie in (0, 1]");
+    }
+    if (const auto v = c["friction"]) s.contact.friction = r.number(v, "contact.friction");
+    if (s.contact.friction < 0) r.fail(c["friction"], "contact.friction", "must not be negative");
   }
 
   const auto res = r.required(root, "resolution", "");

@@ -344,3 +344,44 @@ TEST(RunSeries, QuarterRunReportsTheWholeMirroredScene) {
   EXPECT_EQ(quarter.at("plate/flat_plate:force_x_N"), 0);
   EXPECT_EQ(quarter.at("plate/flat_plate:force_y_N"), 0);
 }
+
+// Free walls (issue #8): `motion: {type: free, density}` makes the wall a rigid body with the mass of
+// its closed part, moved by a RigidBodySystem coupled after every wall; its faults are named.
+namespace {
+std::string sceneWithFreeBox(const std::string& motion) {
+  return replaceLine(validScene(), 15,
+                     "      bare_metal: {contact_angle: 60}\n"
+                     "  - name: lid\n"
+                     "    box: {lower: [-0.5e-3, -0.5e-3, 1.3e-3], upper: [0.5e-3, 0.5e-3, 1.8e-3]}\n"
+                     "    contact_angle: 90\n"
+                     "    motion: " + motion);
+}
+}  // namespace
+
+TEST(SceneFile, FreeWallBecomesARigidBodyWithTheMassOfItsPart) {
+  const auto scene = loadScene(writeScene("free.yaml", sceneWithFreeBox("{type: free, density: 2000, velocity: [0, 0, -0.1]}")));
+  auto built = buildScene(scene);
+  ASSERT_TRUE(built.bodies);
+  ASSERT_EQ(built.bodies->bodyCount(), 1u);
+  EXPECT_NEAR(built.bodies->body(0).mass().mass / (2000 * 1e-3 * 1e-3 * 0.5e-3), 1.0, 1e-12);
+  EXPECT_NEAR(built.bodies->body(0).centreVelocity().z(), -0.1, 1e-15);
+  // Coupled after the walls it moves: the solver's wall k stays the scene's wall k.
+  ASSERT_EQ(built.solver->walls().size(), built.walls.size() + 1);
+  EXPECT_EQ(&built.bodies->wall(0), built.walls[1].get());
+  EXPECT_FALSE(built.walls[0]->motion());
+  // Its wall moves with it: one step later the lid has come down by about v Δt.
+  const Real z0 = built.walls[1]->positions()[0].z();
+  const Real dt = built.solver->step();
+  EXPECT_NEAR(built.walls[1]->positions()[0].z() - z0, -0.1 * dt, 0.02 * 0.1 * dt);
+}
+
+TEST(SceneFile, FreeWallFaultsAreNamed) {
+  const auto density = errorOf("free_density.yaml", sceneWithFreeBox("{type: free}"));
+  EXPECT_NE(density.find("free_density.yaml:19: walls[1].motion.density: is required"), std::string::npos) << density;
+  const auto joint = errorOf("free_joint.yaml", sceneWithFreeBox("{type: free, density: 500, joint: {type: ball, point: [0, 0, 0]}}"));
+  EXPECT_NE(joint.find("walls[1].motion.joint.type: unknown joint 'ball'"), std::string::npos) << joint;
+  const auto axis = errorOf("free_axis.yaml", sceneWithFreeBox("{type: free, density: 500, joint: {type: hinge, point: [0, 0, 0]}}"));
+  EXPECT_NE(axis.find("walls[1].motion.joint.axis: is required"), std::string::npos) << axis;
+  const auto mirrored = errorOf("free_mirror.yaml", sceneWithFreeBox("{type: free, density: 500}") + "symmetry:\n  - {axis: x, at: 0.0, fluid_side: \"+\"}\n");
+  EXPECT_NE(mirrored.find("walls[1].motion: a free body cannot run with symmetry planes"), std::string::npos) << mirrored;
+}
