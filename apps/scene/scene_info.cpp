@@ -36,6 +36,13 @@ std::string describeScene(const SceneDescription& s, BuiltScene& b) {
     out += fmt::format("  wall '{}': {} particles\n", w->name(), w->size());
     wallTotal += w->size();
   }
+  if (b.bodies)
+    for (std::size_t k = 0; k < b.bodies->bodyCount(); ++k) {
+      const auto& body = b.bodies->body(k);
+      const Vec3 c = body.mass().centre;
+      out += fmt::format("    free body '{}': mass {:.4g} kg, centre of mass ({:.4g}, {:.4g}, {:.4g}) m, {} contact particles\n",
+                         b.bodies->wall(k).name(), body.mass().mass, c.x(), c.y(), c.z(), b.bodies->contactParticleCount(k));
+    }
   for (std::size_t k = 0; k < b.surfaceNames.size(); ++k)
     out += fmt::format("    surface {} '{}': area {:.4g} m2\n", k, b.surfaceNames[k], b.surfaceAreas[k]);
   // Memory: per-particle fields and integrator copies (~170 B), plus the Verlet neighbour list: the
