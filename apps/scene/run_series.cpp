@@ -43,6 +43,12 @@ RunSeries::RunSeries(const std::filesystem::path& directory, const SceneDescript
     out_ << fmt::format(",{0}:force_x_N,{0}:force_y_N,{0}:force_z_N,{0}:mean_normal_stress_Pa,{0}:wetted_area_m2,"
                         "{0}:contact_radius_m,{0}:spreading_ratio",
                         s);
+  // Free bodies: where they are and how they move (the floating draft, a rebound).
+  if (built.bodies)
+    for (std::size_t b = 0; b < built.bodies->bodyCount(); ++b)
+      out_ << fmt::format(",{0}:centre_x_m,{0}:centre_y_m,{0}:centre_z_m,{0}:velocity_x_m_s,{0}:velocity_y_m_s,{0}:velocity_z_m_s,"
+                          "{0}:angular_velocity_x_rad_s,{0}:angular_velocity_y_rad_s,{0}:angular_velocity_z_rad_s",
+                          "body " + built.bodies->wall(b).name());
   out_ << "\n";
 }
 
@@ -101,6 +107,13 @@ void RunSeries::sample(Real dt, long long steps) {
                           D0 > 0 ? 2 * radius / D0 : 0.0);
     }
   }
+  if (built_.bodies)
+    for (std::size_t b = 0; b < built_.bodies->bodyCount(); ++b) {
+      const auto& body = built_.bodies->body(b);
+      const Vec3 c = body.state().centre, v = body.centreVelocity(), w = body.angularVelocity();
+      out_ << fmt::format(",{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g}", c.x(), c.y(), c.z(), v.x(), v.y(),
+                          v.z(), w.x(), w.y(), w.z());
+    }
   out_ << "\n";
   out_.flush();
   if (!out_) throw std::runtime_error("writing the time series '" + path_.string() + "' failed (disk full?)");

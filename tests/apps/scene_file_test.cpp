@@ -373,6 +373,23 @@ TEST(SceneFile, FreeWallBecomesARigidBodyWithTheMassOfItsPart) {
   const Real z0 = built.walls[1]->positions()[0].z();
   const Real dt = built.solver->step();
   EXPECT_NEAR(built.walls[1]->positions()[0].z() - z0, -0.1 * dt, 0.02 * 0.1 * dt);
+  // The time series follows the body.
+  const fs::path dir = fs::temp_directory_path() / "pfsph_scene_test" / "free_series";
+  {
+    RunSeries series(dir, scene, built, "test", "free");
+    series.sample(dt, 1);
+  }
+  std::ifstream csv(dir / "free_series.csv");
+  std::string header, row, line;
+  while (std::getline(csv, line)) {
+    if (line.rfind("time_s", 0) == 0)
+      header = line;
+    else if (!header.empty())
+      row = line;
+  }
+  EXPECT_NE(header.find("body lid:centre_z_m"), std::string::npos) << header;
+  EXPECT_NE(header.find("body lid:velocity_z_m_s"), std::string::npos) << header;
+  EXPECT_FALSE(row.empty());
 }
 
 TEST(SceneFile, FreeWallFaultsAreNamed) {
