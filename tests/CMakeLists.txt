@@ -13,7 +13,9 @@ function(pfsph_add_test)
   if(NOT T_TIMEOUT)
     set(T_TIMEOUT 300)
   endif()
-  gtest_discover_tests(${T_NAME} PROPERTIES LABELS ${T_LABEL} TIMEOUT ${T_TIMEOUT}
+  # ctest runs one test per core (-j$(nproc)): one OpenMP thread each, or the threads of two tests
+  # oversubscribe the cores and OpenMP's spin-waiting makes each 5-10x slower.
+  gtest_discover_tests(${T_NAME} PROPERTIES LABELS ${T_LABEL} TIMEOUT ${T_TIMEOUT} ENVIRONMENT OMP_NUM_THREADS=1
                        DISCOVERY_TIMEOUT 60)
 endfunction()
 
@@ -79,7 +81,7 @@ if(PFSPH_BUILD_APPS)
   function(pfsph_add_program_test name label timeout script)
     add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} -DPFSPH=$<TARGET_FILE:pfsph> ${ARGN}
                                   -P ${CMAKE_CURRENT_SOURCE_DIR}/apps/${script})
-    set_tests_properties(${name} PROPERTIES LABELS ${label} TIMEOUT ${timeout})
+    set_tests_properties(${name} PROPERTIES LABELS ${label} TIMEOUT ${timeout} ENVIRONMENT OMP_NUM_THREADS=1)
   endfunction()
   set(scenes ${PROJECT_SOURCE_DIR}/apps/scenes)
   set(check_png -DCHECK=${PROJECT_SOURCE_DIR}/scripts/check_png.py)
@@ -94,6 +96,7 @@ if(PFSPH_BUILD_APPS)
   pfsph_add_program_test(pfsph_determinism_threads physics 600 check_determinism.cmake
     -DSCENE=${scenes}/impact_on_tube.yaml -DNAME=impact_on_tube -DDIR=${CMAKE_CURRENT_BINARY_DIR}/determinism
     -DCOMPARE=${PROJECT_SOURCE_DIR}/scripts/compare_snapshots.py)
+  set_tests_properties(pfsph_determinism_threads PROPERTIES PROCESSORS 2)  # its second run uses 2 threads
   # Crafted bad inputs (tests/reliability/corpus, written by make_corpus.py), one test each.
   pfsph_add_test(NAME reliability_tests LABEL unit SOURCES
     reliability/allocation_probe.cpp
