@@ -13,6 +13,7 @@ add_library(pfsph_wall
   src/rigid_body.cpp
   src/dem_contact.cpp
   src/rigid_body_system.cpp
+  src/rigid_body_system_state.cpp
 )
 add_library(pfsph::wall ALIAS pfsph_wall)
 set_target_properties(pfsph_wall PROPERTIES EXPORT_NAME wall OUTPUT_NAME pfsph_wall)

@@ -156,11 +156,6 @@ int main(int argc, char** argv) {
       // A restart writes its snapshots and series under a new name: nothing of the first run is overwritten.
       std::string stem = description.name;
       if (!restartFile.empty()) {
-        // The checkpoint file does not carry the bodies' state and contact springs yet: continuing
-        // without them would silently put every free wall back at its start.
-        if (built.bodies)
-          throw std::runtime_error("scene " + description.file.string() +
-                                   ": a restart of a scene with free walls (motion: free) is not supported yet");
         pfsph_io::RestartCheckpoint start;
         if (restartFallback) {
           start = pfsph_io::readNewestGoodCheckpoint(restartFile);

@@ -405,6 +405,7 @@ SolverCheckpoint Solver::checkpoint() {
   c.mass = owned(fluid_.mass);
   c.phase = owned(fluid_.phase);
   c.id = owned(fluid_.id);
+  for (const auto& w : walls_) c.walls.push_back(w.wall->saveState());
   dropMirrorHalo();
   positionsAtBuild_.clear();
   return c;
@@ -419,6 +420,19 @@ void Solver::restore(const SolverCheckpoint& c) {
     if (c.phase[i] < 0 || c.phase[i] >= materials_.size())
       throw std::invalid_argument("checkpoint: particle " + std::to_string(c.id[i]) + " has phase " +
                                   std::to_string(c.phase[i]) + ", the run has " + std::to_string(materials_.size()));
+  // Walls first: a misfit there must leave the fluid untouched. A checkpoint without wall states (an
+  // older file) fits only walls that keep none.
+  if (!c.walls.empty() && c.walls.size() != walls_.size())
+    throw std::invalid_argument("checkpoint: it holds the state of " + std::to_string(c.walls.size()) + " walls, the run has " +
+                                std::to_string(walls_.size()));
+  for (std::size_t k = 0; k < walls_.size(); ++k) {
+    const WallState none;
+    try {
+      walls_[k].wall->restoreState(c.walls.empty() ? none : c.walls[k]);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument("checkpoint: wall " + std::to_string(k) + ": " + e.what());
+    }
+  }
   dropMirrorHalo();
   fluid_ = FluidParticles();
   for (std::size_t i = 0; i < n; ++i) {

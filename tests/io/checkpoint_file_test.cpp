@@ -10,7 +10,10 @@
 #include "pfsph_io/checkpoint_file.hpp"
 #include "run_loop.hpp"
 #include "sph/lattice.hpp"
+#include "wall/mass_properties.hpp"
+#include "wall/mesh_wall.hpp"
 #include "wall/primitives.hpp"
+#include "wall/rigid_body_system.hpp"
 
 using namespace sph;
 namespace fs = std::filesystem;
@@ -87,6 +90,87 @@ TEST(CheckpointFile, FailedWriteKeepsThePreviousCheckpointAndBadFilesAreNamed) {
   const fs::path junk = scratch("junk.h5");
   std::ofstream(junk) << "not hdf5";
   EXPECT_THROW(pfsph_io::readCheckpoint(junk), std::runtime_error);
+}
+
+// A free steel cube thrown onto a fixed plane it slides on, a block of water thrown at it from above: the
+// fluid, a free body and open contact springs, all of which a restart must carry.
+struct FreeCubeUnderWater {
+  static constexpr Real dx = 5e-4;
+  FreeCubeUnderWater() : cube("cube") {
+    SolverSettings settings;
+    settings.particleSpacing = dx;
+    settings.gravity = Vec3::Zero();
+    Material water;
+    water.soundSpeed = 20;
+    water.dynamicViscosity = 1e-3;
+    solver = std::make_unique<Solver>(settings, MaterialTable({water}), Domain{});
+    GlobalId id = 0;
+    for (const auto& p : latticePoints(Vec3(-2e-3, -2e-3, 0.5 * dx), Vec3(2e-3, 2e-3, 3e-3), dx, 3))
+      solver->fluid().add(p, Vec3(0.3, 0.1, -1.0), latticeParticleMass(1000, dx, 3), 0, id++);
+    const wall::WallMesh mesh(wall::boxSoup(Vec3(-2e-3, -2e-3, -2e-3), Vec3(2e-3, 2e-3, 0)), {}, "cube");
+    wall::MeshWallOptions o;
+    o.spacing = dx;
+    o.layers = 3;
+    wall::addMeshWall(cube, mesh, o);
+    Real lowest = 0;
+    for (const Vec3& x : cube.positions()) lowest = std::min(lowest, x.z());
+    wall::ContactLaw law;
+    law.normalStiffness = 60;  // a contact time of ~100 fluid steps: it is still open at the checkpoint
+    law.restitution = 0.5;
+    law.friction = 0.3;
+    law.radius = 0.5 * dx;
+    bodies = std::make_unique<wall::RigidBodySystem>(law, Vec3::Zero());
+    solver->addWall(cube);
+    bodies->addBody(wall::massPropertiesOf(mesh, 7800), cube);
+    bodies->body(0).setVelocity(Vec3(0.3, 0, -0.3), Vec3::Zero());  // into the plane and along it
+    bodies->placeWalls();
+    // The plane touches the lowest contact spheres.
+    bodies->addSurface(std::make_shared<wall::PlaneSurface>(Vec3(0, 0, lowest - 0.5 * dx), Vec3::UnitZ()));
+    solver->addWall(*bodies);
+  }
+  wall::ParticleWall cube;
+  std::unique_ptr<wall::RigidBodySystem> bodies;
+  std::unique_ptr<Solver> solver;
+};
+
+TEST(CheckpointFile, FreeBodyAndItsContactSpringsRestartBitIdentically) {
+  FreeCubeUnderWater straight;
+  for (int n = 0; n < 40; ++n) straight.solver->step();
+  ASSERT_GT(straight.bodies->openContacts(), 0u);
+  const fs::path file = scratch("free_body.h5");
+  pfsph_io::writeCheckpoint(file, straight.solver->checkpoint(), "free body");
+  for (int n = 0; n < 40; ++n) straight.solver->step();
+
+  FreeCubeUnderWater restarted;
+  const SolverCheckpoint read = pfsph_io::readCheckpoint(file);
+  ASSERT_EQ(read.walls.size(), 2u);  // the cube's wall keeps no state, the system of bodies does
+  EXPECT_TRUE(read.walls[0].empty());
+  EXPECT_EQ(read.walls[1].arrays.at("state").size(), 13u);
+  restarted.solver->restore(read);
+  for (int n = 0; n < 40; ++n) restarted.solver->step();
+  EXPECT_EQ(restarted.solver->time(), straight.solver->time());
+  EXPECT_EQ(restarted.bodies->body(0).state().centre, straight.bodies->body(0).state().centre);
+  EXPECT_EQ(restarted.bodies->body(0).state().velocity, straight.bodies->body(0).state().velocity);
+  EXPECT_EQ(restarted.bodies->body(0).state().angularMomentum, straight.bodies->body(0).state().angularMomentum);
+  EXPECT_EQ(restarted.bodies->openContacts(), straight.bodies->openContacts());
+  const auto& a = straight.solver->fluid();
+  const auto& b = restarted.solver->fluid();
+  ASSERT_EQ(a.ownedCount(), b.ownedCount());
+  for (Index i = 0; i < a.ownedCount(); ++i) {
+    ASSERT_EQ(a.position[i], b.position[i]) << "fluid particle " << i;
+    ASSERT_EQ(a.velocity[i], b.velocity[i]) << "fluid particle " << i;
+  }
+
+  // A checkpoint without the bodies' state (as files before it was saved) is refused, naming why.
+  FreeCubeUnderWater other;
+  SolverCheckpoint withoutWalls = read;
+  withoutWalls.walls.clear();
+  try {
+    other.solver->restore(withoutWalls);
+    ADD_FAILURE() << "a checkpoint without the free body's state was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("wall 1: the restart holds no state of the 1 free bodies"), std::string::npos) << e.what();
+  }
 }
 
 TEST(CheckpointFile, SignalMakesTheRunLoopCheckpointAndStop) {

@@ -282,6 +282,48 @@ TEST(RigidBodySystem, RestartResumesBitForBitWithTheContactSprings) {
   EXPECT_EQ(a.system->body(0).state().angularMomentum, b.system->body(0).state().angularMomentum);
 }
 
+TEST(RigidBodySystem, SavedStateArraysResumeBitForBitAndMisfitsAreNamed) {
+  // The checkpoint file's path: the state as named arrays (sph::WallState), not the Snapshot.
+  SlidingBlock a = blockOnSlope(20, 0.5);
+  Real t = 0;
+  for (int k = 0; k < 300; ++k, t += a.dt) a.system->advance(t, a.dt);
+  const sph::WallState saved = a.system->saveState();
+  ASSERT_GT(saved.arrays.at("spring").size(), 0u);
+  EXPECT_EQ(saved.arrays.at("state").size(), 13u);
+  SlidingBlock b = blockOnSlope(20, 0.5);
+  b.system->restoreState(saved);
+  EXPECT_EQ(b.system->openContacts(), a.system->openContacts());
+  for (int k = 0; k < 300; ++k, t += a.dt) {
+    a.system->advance(t, a.dt);
+    b.system->advance(t, b.dt);
+  }
+  EXPECT_EQ(a.system->body(0).state().centre, b.system->body(0).state().centre);
+  EXPECT_EQ(a.system->body(0).state().velocity, b.system->body(0).state().velocity);
+  EXPECT_EQ(a.system->body(0).state().angularMomentum, b.system->body(0).state().angularMomentum);
+
+  const auto refusal = [&](sph::WallState state) {
+    try {
+      blockOnSlope(20, 0.5).system->restoreState(state);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_NE(refusal({}).find("no state of the 1 free bodies"), std::string::npos);
+  sph::WallState shortened = saved;
+  shortened.arrays["state"].pop_back();
+  EXPECT_NE(refusal(shortened).find("array 'state' holds 12 numbers"), std::string::npos);
+  sph::WallState missing = saved;
+  missing.arrays.erase("fluid_torque");
+  EXPECT_NE(refusal(missing).find("no array 'fluid_torque'"), std::string::npos);
+  sph::WallState badKey = saved;
+  badKey.arrays["spring_key_low"][0] = 0.5;
+  EXPECT_NE(refusal(badKey).find("is no 32-bit index"), std::string::npos);
+  sph::WallState badTurn = saved;
+  badTurn.arrays["state"][6] = 2;
+  EXPECT_NE(refusal(badTurn).find("no unit quaternion"), std::string::npos);
+}
+
 TEST(DemContact, TwoFreeSpheresCollideWithTheSetRestitutionAndKeepTheirMomentum) {
   // Head-on, no gravity, the second sphere twice as dense: the contact forces are equal and opposite,
   // so momentum and angular momentum about the origin are kept, and the relative speed reverses by e.

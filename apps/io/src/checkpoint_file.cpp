@@ -38,6 +38,49 @@ std::string readText(hid_t object, const std::string& name) {
   return text;
 }
 
+// /walls: attribute count (walls in the run) and a group wall_K of 1-D datasets for each wall K that
+// keeps a restart state (sph::WallState); walls without state have no group.
+void writeWallStates(hid_t h5, const std::vector<sph::WallState>& walls) {
+  Handle group(H5Gcreate2(h5, "walls", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose, "create group walls");
+  writeAttribute(group, "count", static_cast<long long>(walls.size()));
+  for (std::size_t k = 0; k < walls.size(); ++k) {
+    if (walls[k].empty()) continue;
+    const std::string name = "wall_" + std::to_string(k);
+    Handle wall(H5Gcreate2(group, name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose, "create group " + name);
+    for (const auto& [array, values] : walls[k].arrays) writeDataset(wall, array, values.data(), values.size(), 1);
+  }
+}
+
+// A checkpoint without /walls (written before walls kept state) gives none; restore then accepts it
+// only for walls that keep none.
+std::vector<sph::WallState> readWallStates(hid_t h5) {
+  std::vector<sph::WallState> walls;
+  if (H5Lexists(h5, "walls", H5P_DEFAULT) <= 0) return walls;
+  Handle group(H5Gopen2(h5, "walls", H5P_DEFAULT), H5Gclose, "open group walls");
+  const auto count = readAttribute<long long>(group, "count");
+  constexpr long long kMostWalls = 1 << 20;  // a crafted count must not make the reader allocate
+  if (count < 0 || count > kMostWalls) throw std::runtime_error("group walls claims " + std::to_string(count) + " walls");
+  walls.resize(static_cast<std::size_t>(count));
+  for (std::size_t k = 0; k < walls.size(); ++k) {
+    const std::string name = "wall_" + std::to_string(k);
+    if (H5Lexists(group, name.c_str(), H5P_DEFAULT) <= 0) continue;
+    Handle wall(H5Gopen2(group, name.c_str(), H5P_DEFAULT), H5Gclose, "open group walls/" + name);
+    H5G_info_t info{};
+    check(H5Gget_info(wall, &info), "list walls/" + name);
+    for (hsize_t i = 0; i < info.nlinks; ++i) {
+      const ssize_t length = H5Lget_name_by_idx(wall, ".", H5_INDEX_NAME, H5_ITER_INC, i, nullptr, 0, H5P_DEFAULT);
+      if (length <= 0) throw std::runtime_error("cannot name entry " + std::to_string(i) + " of walls/" + name);
+      std::string array(static_cast<std::size_t>(length), '\0');
+      H5Lget_name_by_idx(wall, ".", H5_INDEX_NAME, H5_ITER_INC, i, array.data(), array.size() + 1, H5P_DEFAULT);
+      hsize_t rows = 0;
+      auto values = readDataset<double>(wall, array, rows);
+      if (values.size() != rows) throw std::runtime_error("dataset walls/" + name + "/" + array + " is not 1-D");
+      walls[k].arrays.emplace(array, std::move(values));
+    }
+  }
+  return walls;
+}
+
 [[noreturn]] void systemFault(const fs::path& file, const std::string& what) {
   throw std::runtime_error("cannot " + what + " '" + file.string() + "': " + std::strerror(errno));
 }
@@ -161,6 +204,7 @@ void writeCheckpoint(const fs::path& file, const sph::SolverCheckpoint& c, const
       writeAttribute(h5, "last_reorder_step", c.lastReorderStep);
       writeAttribute(h5, "removed", c.removed);
       writeText(h5, "provenance", provenance);
+      writeWallStates(h5, c.walls);
     }
     seal(temporary);
     keepAsPrevious(file);
@@ -196,6 +240,7 @@ sph::SolverCheckpoint readCheckpoint(const fs::path& file, std::string* provenan
     c.steps = readAttribute<long long>(h5, "steps");
     c.lastReorderStep = readAttribute<long long>(h5, "last_reorder_step");
     c.removed = readAttribute<long long>(h5, "removed");
+    c.walls = readWallStates(h5);
     if (provenance) *provenance = readText(h5, "provenance");
     return c;
   } catch (const std::exception& e) {

@@ -107,6 +107,8 @@ struct SolverCheckpoint {
   std::vector<Real> density, densityRate, mass;
   std::vector<int> phase;
   std::vector<GlobalId> id;
+  //! WallCoupling::saveState() of each wall in the order of addWall (empty entries included).
+  std::vector<WallState> walls;
 };
 
 class Solver {

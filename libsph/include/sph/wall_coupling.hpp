@@ -10,7 +10,11 @@
 //!   2. the fluid reads wallParticles() and evaluates its forces there;
 //!   3. completeStep(t, dt, forces): the wall receives the force on each wall particle at t + dt/2
 //!      and takes its state at t + dt.
+#include <map>
 #include <span>
+#include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "sph/types.hpp"
 
@@ -32,6 +36,14 @@ struct WallParticlesView {
   Vec3 accelerationOf(std::size_t k) const { return acceleration.empty() ? Vec3::Zero() : acceleration[k]; }
 };
 
+//! What a wall must carry across a restart beyond what its scene rebuilds (a free body's motion,
+//! its contact springs): named arrays of numbers, stored in the checkpoint file as they are. Integers
+//! below 2^53 (indices, counts) are exact in them.
+struct WallState {
+  std::map<std::string, std::vector<Real>> arrays;
+  bool empty() const { return arrays.empty(); }
+};
+
 class WallCoupling {
  public:
   virtual ~WallCoupling() = default;
@@ -47,6 +59,14 @@ class WallCoupling {
   virtual void completeStep(Real time, Real dt, std::span<const Vec3> force) = 0;
   //! Forces from an evaluation that is not part of a step (the start-up evaluation at t0).
   virtual void receiveForces(std::span<const Vec3> force) = 0;
+
+  //! Empty for a wall the scene rebuilds exactly: fixed, or moved as a function of time.
+  virtual WallState saveState() const { return {}; }
+  //! Takes a state saveState() returned, in a run built from the same scene; throws
+  //! std::invalid_argument naming what does not fit.
+  virtual void restoreState(const WallState& state) {
+    if (!state.empty()) throw std::invalid_argument("this wall keeps no state, but the restart holds some");
+  }
 };
 
 }  // namespace sph

@@ -81,6 +81,12 @@ class RigidBodySystem : public sph::WallCoupling {
   void advanceToHalfStep(Real time, Real dt) override;
   void completeStep(Real time, Real dt, std::span<const Vec3> force) override;
   void receiveForces(std::span<const Vec3> force) override;
+  //! The Snapshot as named arrays for the checkpoint file (rigid_body_system_state.cpp): per body
+  //! "state" (centre, velocity, quaternion w x y z, angular momentum: 13 numbers), "fluid_force",
+  //! "fluid_torque", "contact_force", "contact_torque" (3 each); per open contact "spring_key_high",
+  //! "spring_key_low" (the ContactKey's two 32-bit halves) and "spring" (3).
+  sph::WallState saveState() const override;
+  void restoreState(const sph::WallState& state) override;
 
  private:
   struct Body {

@@ -2,7 +2,9 @@
 //! Checkpoint files: a sph::SolverCheckpoint plus provenance in HDF5, framed by a header with a format
 //! version and a checksum (pfsph_io/checkpoint_frame.hpp) that is verified before HDF5 parses a byte.
 //! HDF5 layout: /fluid/{position, velocity, acceleration (N×3), density, density_rate, mass, phase,
-//! id}; attributes time, steps, last_reorder_step, removed and the text attribute provenance.
+//! id}; attributes time, steps, last_reorder_step, removed and the text attribute provenance;
+//! /walls with attribute count and a group wall_K of 1-D datasets for each wall K that keeps a
+//! restart state (sph::WallState: a system of free bodies). Files without /walls still read.
 //!
 //! Never losing work: a checkpoint is written to `F.writing`, sealed, synced and renamed over `F`, so
 //! a crash or a full disk mid-write leaves the previous one intact. Before the rename, an intact old
