@@ -14,6 +14,8 @@ add_library(pfsph_wall
   src/dem_contact.cpp
   src/rigid_body_system.cpp
   src/rigid_body_system_state.cpp
+  src/tet_mesh.cpp
+  src/elastic_body.cpp
 )
 add_library(pfsph::wall ALIAS pfsph_wall)
 set_target_properties(pfsph_wall PROPERTIES EXPORT_NAME wall OUTPUT_NAME pfsph_wall)

@@ -45,6 +45,7 @@ pfsph_add_test(NAME wall_unit_tests LABEL unit SOURCES
   wall/face_loads_test.cpp
   wall/ridge_on_tube_test.cpp
   wall/rigid_body_test.cpp
+  wall/elastic_body_test.cpp
 )
 target_compile_definitions(wall_unit_tests PRIVATE PFSPH_MESH_DIR="${PROJECT_SOURCE_DIR}/meshes")
 pfsph_add_test(NAME physics_tests LABEL physics TIMEOUT 900 SOURCES
@@ -53,6 +54,7 @@ pfsph_add_test(NAME physics_tests LABEL physics TIMEOUT 900 SOURCES
   validation/poiseuille_test.cpp
   validation/static_droplet_reduced_test.cpp
   wall/coupling_test.cpp
+  wall/cantilever_test.cpp
   wall/leak_test.cpp
   wall/wettability_reduced_test.cpp
 )

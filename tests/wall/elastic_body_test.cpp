@@ -1,0 +1,101 @@
+// Deformable walls (issue #9): the finite-element solid without fluid. Meshes of a box, the patch
+// checks (a rotation strains nothing, a stretch stores ½ ε:C:ε), free fall and the energy over 10 000
+// undamped steps. The cantilever against Euler–Bernoulli is tests/wall/cantilever_test.cpp.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <iostream>
+#include <numbers>
+
+#include <Eigen/Geometry>
+
+#include "wall/elastic_body.hpp"
+
+#include "cantilever.hpp"
+
+using namespace wall;
+using namespace pfsph_test;
+
+TEST(TetMesh, BoxSplitsIntoPositiveTetrahedraThatFillIt) {
+  const TetMesh linear = boxTetMesh(Vec3(0, 0, 0), Vec3(2, 1, 0.5), {2, 1, 1});
+  EXPECT_EQ(linear.elements.size(), 12u);
+  EXPECT_EQ(linear.nodes.size(), 12u);
+  EXPECT_NEAR(linear.volume(), 1.0, 1e-14);
+  const TetMesh quadratic = quadraticTetMesh(linear);
+  // The Kuhn split's edges are the cube edges, one diagonal per face and the body diagonal: their
+  // middles are the points of the half-spaced grid, each once.
+  EXPECT_EQ(quadratic.nodes.size(), 5u * 3u * 3u);
+  EXPECT_NEAR(quadratic.volume(), 1.0, 1e-14);
+  for (const auto& e : quadratic.elements)
+    for (std::size_t m = 0; m < kTetEdges.size(); ++m) {
+      const Vec3 middle = 0.5 * (quadratic.nodes[static_cast<std::size_t>(e[static_cast<std::size_t>(kTetEdges[m][0])])] +
+                                 quadratic.nodes[static_cast<std::size_t>(e[static_cast<std::size_t>(kTetEdges[m][1])])]);
+      EXPECT_LT((quadratic.nodes[static_cast<std::size_t>(e[4 + m])] - middle).norm(), 1e-15);
+    }
+  EXPECT_THROW(boxTetMesh(Vec3::Zero(), Vec3(1, 1, 1), {0, 1, 1}), std::invalid_argument);
+}
+
+TEST(ElasticBody, RotationStrainsNothingAndAStretchStoresTheElasticEnergy) {
+  const ElasticMaterial m = rubber();
+  const Real E = m.youngModulus, nu = m.poissonRatio;
+  const Real lambda = E * nu / ((1 + nu) * (1 - 2 * nu)), mu = E / (2 * (1 + nu));
+  for (const bool quadratic : {false, true}) {
+    TetMesh mesh = boxTetMesh(Vec3::Zero(), Vec3(0.02, 0.01, 0.01), {2, 1, 1});
+    if (quadratic) mesh = quadraticTetMesh(mesh);
+    ElasticBody body(mesh, m);
+    // A rigid turn of 60° about a skew axis, then a shift: no strain, no force.
+    const Eigen::Matrix3d R = Eigen::AngleAxisd(std::numbers::pi / 3, Vec3(1, 2, 3).normalized()).toRotationMatrix();
+    for (std::size_t i = 0; i < body.nodeCount(); ++i) body.setPosition(i, R * mesh.nodes[i] + Vec3(0.1, -0.2, 0.3));
+    EXPECT_LT(body.strainEnergy(), 1e-20);
+    for (const Vec3& f : body.internalForces()) EXPECT_LT(f.norm(), 1e-9);
+    // Uniaxial strain ε along x, then turned: energy ½ (λ + 2μ) ε² V whatever the turn.
+    const Real strain = 1e-3;
+    for (std::size_t i = 0; i < body.nodeCount(); ++i)
+      body.setPosition(i, R * Vec3(mesh.nodes[i].x() * (1 + strain), mesh.nodes[i].y(), mesh.nodes[i].z()));
+    const Real expected = 0.5 * (lambda + 2 * mu) * strain * strain * mesh.volume();
+    EXPECT_NEAR(body.strainEnergy() / expected, 1.0, 1e-9) << (quadratic ? "quadratic" : "linear");
+    // The internal forces balance (no net force or torque on a free body).
+    Vec3 net = Vec3::Zero(), torque = Vec3::Zero();
+    for (std::size_t i = 0; i < body.nodeCount(); ++i) {
+      net += body.internalForces()[i];
+      torque += body.positions()[i].cross(body.internalForces()[i]);
+    }
+    EXPECT_LT(net.norm(), 1e-9);
+    EXPECT_LT(torque.norm(), 1e-10);
+  }
+}
+
+TEST(ElasticBody, FreeBodyFallsWithoutDeforming) {
+  ElasticBody body(beamMesh(4, 1), rubber());
+  body.setGravity(Vec3(0, 0, -9.81));
+  const Real t = 0.01;
+  body.advance(t);
+  for (std::size_t i = 0; i < body.nodeCount(); ++i) EXPECT_NEAR(body.displacement(i).z(), -0.5 * 9.81 * t * t, 1e-12);
+  EXPECT_LT(body.strainEnergy(), 1e-15);
+}
+
+TEST(ElasticBody, UndampedEnergyStaysBoundedOver10000Steps) {
+  // The clamped beam struck at its tip swings with no damping; velocity Verlet at the stable step
+  // keeps the total energy within a small band and does not drift.
+  ElasticBody beam(beamMesh(10, 1), rubber());
+  beam.clamp(atTheWall);
+  for (std::size_t i = 0; i < beam.nodeCount(); ++i)
+    if (!beam.clamped(i)) beam.setVelocity(i, Vec3(0, 0, 0.2 * beam.mesh().nodes[i].x() / kLength));
+  const Real initial = beam.kineticEnergy() + beam.strainEnergy();
+  Real lowest = initial, highest = initial;
+  const Real h = beam.stableTimeStep();
+  for (int s = 0; s < 10000; ++s) {
+    beam.step(h);
+    if (s % 10 == 0) {
+      const Real e = beam.kineticEnergy() + beam.strainEnergy();
+      lowest = std::min(lowest, e);
+      highest = std::max(highest, e);
+    }
+  }
+  const Real final = beam.kineticEnergy() + beam.strainEnergy();
+  std::cout << "undamped beam: " << 10000 * h / (1 / eulerBernoulliFrequency(rubber())) << " periods, energy band "
+            << (highest - lowest) / initial << ", drift " << (final - initial) / initial << " (step " << h << " s)\n";
+  EXPECT_LT((highest - lowest) / initial, 0.01);
+  EXPECT_LT(std::abs(final - initial) / initial, 0.01);
+}
+
