@@ -16,6 +16,7 @@ add_library(pfsph_wall
   src/rigid_body_system_state.cpp
   src/tet_mesh.cpp
   src/elastic_body.cpp
+  src/deformable_body_system.cpp
 )
 add_library(pfsph::wall ALIAS pfsph_wall)
 set_target_properties(pfsph_wall PROPERTIES EXPORT_NAME wall OUTPUT_NAME pfsph_wall)

@@ -48,6 +48,7 @@ ElasticBody::ElasticBody(TetMesh mesh, const ElasticMaterial& material) : mesh_(
   const std::size_t n = mesh_.nodes.size();
   x_ = mesh_.nodes;
   v_.assign(n, Vec3::Zero());
+  a_.assign(n, Vec3::Zero());
   force_.assign(n, Vec3::Zero());
   load_.assign(n, Vec3::Zero());
   mass_.assign(n, 0);
@@ -141,6 +142,7 @@ void ElasticBody::step(Real h) {
     if (clamped_[i]) continue;
     const Vec3 a = (force_[i] + load_[i]) / mass_[i] + gravity_;
     v_[i] = (v_[i] + 0.5 * h * a) / (1 + 0.5 * h * alpha);  // the damping implicit: stable for any α
+    a_[i] = a - alpha * v_[i];
   }
 }
 

@@ -40,21 +40,40 @@ bool ParticleWall::consumeMovedFlag() {
   return moved;
 }
 
-void ParticleWall::setMotion(std::shared_ptr<const WallMotion> motion, Real now) {
-  // The placement at t = 0 that the motion moves from: the particles as added, copied once, and
+void ParticleWall::keepReference() {
+  // The placement at t = 0 that a motion moves from: the particles as added, copied once, and
   // their velocity and acceleration (96 B per particle that a fixed wall, most of a tank or a tube
   // bundle, does not pay; sph::WallParticlesView reads empty kinematics as rest).
-  if (motion && referencePosition_.size() < position_.size()) {
+  if (referencePosition_.size() < position_.size()) {
     referencePosition_ = position_;
     referenceNormal_ = normal_;
     velocity_.assign(position_.size(), Vec3::Zero());
     acceleration_.assign(position_.size(), Vec3::Zero());
   }
+}
+
+void ParticleWall::setMotion(std::shared_ptr<const WallMotion> motion, Real now) {
+  if (motion) keepReference();
   motion_ = std::move(motion);
+  deformation_.reset();
+  moveTo(now);
+}
+
+void ParticleWall::setDeformation(std::shared_ptr<const WallDeformation> deformation, Real now) {
+  if (deformation) keepReference();
+  deformation_ = std::move(deformation);
+  motion_.reset();
   moveTo(now);
 }
 
 void ParticleWall::moveTo(Real time) {
+  if (deformation_) {
+    deformation_->place(time, referenceNormal_, {position_, velocity_, acceleration_, normal_});
+    if (wrap_)
+      for (Vec3& x : position_) x = wrap_->wrap(x);
+    moved_ = true;
+    return;
+  }
   if (!motion_) return;
   const RigidKinematics k = motion_->at(time);
   const Vec3 c = motion_->centre();

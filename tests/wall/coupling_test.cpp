@@ -12,6 +12,7 @@
 #include "sph/solver.hpp"
 #include "wall/mesh_wall.hpp"
 #include "wall/primitives.hpp"
+#include "wall/deformable_body_system.hpp"
 #include "wall/rigid_body_system.hpp"
 #include "wall/mass_properties.hpp"
 
@@ -178,6 +179,61 @@ TEST(FreeBodyCoupling, FluidAndFreeBodyKeepTheirMomentumWithoutGravity) {
             << (total - initial).norm() / scale << " relative\n";
   EXPECT_LT(body.z(), -0.05 * scale);  // the cube has taken a good part of the downward momentum
   EXPECT_LT((total - initial).norm(), 1e-10 * scale);
+}
+
+TEST(DeformableBodyCoupling, FluidAndSoftCubeKeepTheirMomentumAndTheCubeDeforms) {
+  // The same block of water thrown at a free soft cube (quadratic tetrahedra, E = 20 kPa): whatever
+  // the fluid loses the cube's nodes gain, to round-off, and the cube is squashed where it was hit.
+  const Real dx = 5e-4;
+  const auto owned = thrownWaterBlock(dx);
+  Solver& solver = *owned;
+  const Vec3 lower(-2e-3, -2e-3, -4e-3), upper(2e-3, 2e-3, 0);
+  const wall::WallMesh cube(wall::boxSoup(lower, upper), {}, "cube");
+  ParticleWall shape("cube");
+  MeshWallOptions o;
+  o.spacing = dx;
+  o.layers = 3;
+  wall::addMeshWall(shape, cube, o);
+  wall::ElasticMaterial soft;
+  soft.density = 1000;
+  soft.youngModulus = 2e4;
+  soft.poissonRatio = 0.3;
+  wall::DeformableBodySystem solids;
+  solver.addWall(shape);  // the body's wall first, then the system that moves it
+  solids.addBody(wall::ElasticBody(wall::quadraticTetMesh(wall::boxTetMesh(lower, upper, {4, 4, 4})), soft), shape);
+  solver.addWall(solids);
+  const auto solidMomentum = [&] {
+    Vec3 p = Vec3::Zero();
+    const auto& body = solids.body(0);
+    for (std::size_t i = 0; i < body.nodeCount(); ++i) p += body.masses()[i] * body.velocities()[i];
+    return p;
+  };
+  // The cube is squashed, not just pushed: its top face moves down further than its bottom.
+  const auto& solid = solids.body(0);
+  const auto squash = [&] {
+    Real top = 0, bottom = 0;
+    int tops = 0, bottoms = 0;
+    for (std::size_t i = 0; i < solid.nodeCount(); ++i) {
+      const Real z = solid.mesh().nodes[i].z();
+      if (z > upper.z() - 1e-9) top += solid.displacement(i).z(), ++tops;
+      if (z < lower.z() + 1e-9) bottom += solid.displacement(i).z(), ++bottoms;
+    }
+    return bottom / bottoms - top / tops;
+  };
+  const Vec3 initial = totalMomentum(solver.fluid()) + solidMomentum();
+  Real mostSquashed = 0;
+  for (int n = 0; n < 300; ++n) {
+    solver.step();
+    mostSquashed = std::max(mostSquashed, squash());
+  }
+  const Vec3 body = solidMomentum(), total = totalMomentum(solver.fluid()) + body;
+  const Real scale = totalMass(solver.fluid()) * 1.0;
+  std::cout << "soft cube: momentum taken from the fluid " << body.transpose() << " kg m/s, fluid + cube changed by "
+            << (total - initial).norm() / scale << " relative; squashed by up to " << mostSquashed / dx << " dx; "
+            << solids.lastSubsteps() << " solid sub-steps per step\n";
+  EXPECT_LT(body.z(), -0.05 * scale);
+  EXPECT_LT((total - initial).norm(), 1e-10 * scale);
+  EXPECT_GT(mostSquashed, 0.05 * dx);
 }
 
 }  // namespace

@@ -68,9 +68,12 @@ class ElasticBody {
 
   std::span<const Vec3> positions() const { return x_; }
   std::span<const Vec3> velocities() const { return v_; }
+  //! Of the last step's end (zero before the first step) [m/s²].
+  std::span<const Vec3> accelerations() const { return a_; }
   std::span<const Real> masses() const { return mass_; }
   Vec3 displacement(std::size_t node) const { return x_[node] - mesh_.nodes[node]; }
   void setVelocity(std::size_t node, const Vec3& v) { v_[node] = v; }
+  void setAcceleration(std::size_t node, const Vec3& a) { a_[node] = a; }
   void setPosition(std::size_t node, const Vec3& x) {
     x_[node] = x;
     forcesCurrent_ = false;
@@ -95,7 +98,7 @@ class ElasticBody {
   ElasticMaterial material_;
   Real mu_ = 0, lambda_ = 0;
   std::vector<std::vector<QuadraturePoint>> points_;  // per element
-  std::vector<Vec3> x_, v_, force_, load_;
+  std::vector<Vec3> x_, v_, a_, force_, load_;
   std::vector<Real> mass_;
   std::vector<char> clamped_;
   Vec3 gravity_ = Vec3::Zero();

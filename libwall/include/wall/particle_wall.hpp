@@ -31,6 +31,9 @@ class ParticleWall : public sph::WallCoupling {
   //! Makes the wall follow a prescribed motion (fixed when none is set); its particles take their
   //! place, velocity and acceleration from it at the half and the full step. Placed at t = `now`.
   void setMotion(std::shared_ptr<const WallMotion> motion, Real now = 0);
+  //! Makes the wall deform: each particle placed by `deformation` (a deformable body's surface);
+  //! replaces a motion. Placed at t = `now`.
+  void setDeformation(std::shared_ptr<const WallDeformation> deformation, Real now = 0);
   //! Wraps the particles into the domain's periodic axes after each move (a belt or a plate that
   //! slides in its own plane through a periodic box).
   void wrapInto(const sph::Domain& domain) { wrap_ = domain; }
@@ -38,8 +41,9 @@ class ParticleWall : public sph::WallCoupling {
   void moveTo(Real time);
   //! Velocity of each particle; empty for a fixed wall (at rest).
   std::span<const Vec3> velocities() const { return velocity_; }
-  //! The prescribed motion, or nullptr for a fixed wall.
+  //! The prescribed motion, or nullptr for a fixed or deforming wall.
   const WallMotion* motion() const { return motion_.get(); }
+  bool deforms() const { return deformation_ != nullptr; }
   //! The particles' places at t = 0 (a moving wall's reference; empty for a fixed wall).
   std::span<const Vec3> referencePositions() const { return referencePosition_; }
   //! Sum of −F·n over the particles of `surface`, divided by its wetted area: the mean normal stress
@@ -64,11 +68,14 @@ class ParticleWall : public sph::WallCoupling {
   void receiveForces(std::span<const Vec3> force) override;
 
  private:
+  void keepReference();
+
   std::string name_;
   std::vector<Vec3> position_, normal_, force_;
   // At t = 0, and the kinematics: all empty until a motion is set.
   std::vector<Vec3> referencePosition_, referenceNormal_, velocity_, acceleration_;
   std::shared_ptr<const WallMotion> motion_;
+  std::shared_ptr<const WallDeformation> deformation_;
   std::optional<sph::Domain> wrap_;
   std::vector<Real> volume_;
   std::vector<int> surface_;

@@ -3,6 +3,8 @@
 //! t = 0 and c a fixed reference point. The fluid sees each wall particle's velocity and acceleration
 //! from it (u = ḋ + ω × r, a = d̈ + α × r + ω × (ω × r), r = x − c − d), which the Adami wall pressure
 //! and the no-slip condition need.
+#include <span>
+
 #include <Eigen/Geometry>
 
 #include "sph/types.hpp"
@@ -30,6 +32,17 @@ class WallMotion {
 
  private:
   Vec3 centre_;
+};
+
+//! A motion that is no rigid transform (a deformable wall, wall/deformable_body_system.hpp): it
+//! places each particle itself, from the particles' places and normals at t = 0.
+class WallDeformation {
+ public:
+  virtual ~WallDeformation() = default;
+  struct Placement {
+    std::span<Vec3> position, velocity, acceleration, normal;
+  };
+  virtual void place(Real time, std::span<const Vec3> referenceNormal, const Placement& out) const = 0;
 };
 
 //! d = v t.
