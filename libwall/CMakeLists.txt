@@ -17,6 +17,7 @@ add_library(pfsph_wall
   src/tet_mesh.cpp
   src/elastic_body.cpp
   src/deformable_body_system.cpp
+  src/tet_mesher.cpp
 )
 add_library(pfsph::wall ALIAS pfsph_wall)
 set_target_properties(pfsph_wall PROPERTIES EXPORT_NAME wall OUTPUT_NAME pfsph_wall)

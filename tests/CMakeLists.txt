@@ -64,6 +64,7 @@ pfsph_add_test(NAME validation_tests LABEL validation TIMEOUT 3600 SOURCES
   validation/flat_slab_test.cpp
   validation/sessile_drop_test.cpp
   validation/floating_box_test.cpp
+  validation/soft_plate_test.cpp
   wall/leak_scan_test.cpp
   wall/wettability_test.cpp
 )

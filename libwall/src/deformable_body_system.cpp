@@ -49,13 +49,12 @@ class DeformableBodySystem::Deformation : public WallDeformation {
     for (std::size_t p = 0; p < body_.embedding.size(); ++p) {
       const Embedding& m = body_.embedding[p];
       const auto& e = elements[static_cast<std::size_t>(m.element)];
-      Vec3 xp = Vec3::Zero(), vp = Vec3::Zero(), ap = Vec3::Zero();
+      Vec3 xp = Vec3::Zero(), vp = Vec3::Zero();
       for (int k = 0; k < m.nodes; ++k) {
         const auto n = static_cast<std::size_t>(e[static_cast<std::size_t>(k)]);
         const Real w = m.weight[static_cast<std::size_t>(k)];
         xp += w * (x[n] + tau * v[n]);
         vp += w * (v[n] + tau * a[n]);
-        ap += w * a[n];
       }
       const auto el = static_cast<std::size_t>(m.element);
       if (!known[el]) {
@@ -64,7 +63,7 @@ class DeformableBodySystem::Deformation : public WallDeformation {
       }
       out.position[p] = xp;
       out.velocity[p] = vp;
-      out.acceleration[p] = ap;
+      out.acceleration[p] = Vec3::Zero();  // not ap: see the header, "added mass"
       out.normal[p] = rotation[el] * referenceNormal[p];
     }
   }

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "cantilever.hpp"
+#include "wall/tet_mesher.hpp"
 
 using namespace wall;
 using namespace pfsph_test;
@@ -53,4 +54,16 @@ TEST(ElasticBody, CantileverSwingsAtTheEulerBernoulliFrequency) {
   const Real frequency = 2 / (passages[4] - passages[0]);
   std::cout << "cantilever: first bending frequency " << frequency << " Hz, Euler-Bernoulli " << eulerBernoulliFrequency(m) << " Hz\n";
   EXPECT_NEAR(frequency / eulerBernoulliFrequency(m), 1.0, 0.10);
+}
+
+TEST(ElasticBody, CantileverMeshedByMesh3FromItsClosedPartSagsLikeEulerBernoulli) {
+  // The path a deformable STL part takes: Mesh_3 on the closed part (unstructured quadratic
+  // tetrahedra of size t/2), clamped by the nodes on its x = 0 face.
+  const WallMesh part(boxSoup(Vec3::Zero(), Vec3(kLength, kThickness, kThickness)), {}, "beam");
+  TetMeshOptions o;
+  o.size = 0.5 * kThickness;
+  const TetMesh mesh = tetMeshOf(part, o);
+  const Real expected = eulerBernoulliSag(rubber(), 9.81), sag = sagOf(mesh);
+  std::cout << "Mesh_3 cantilever (" << mesh.elements.size() << " quadratic tetrahedra): sag / Euler-Bernoulli " << sag / expected << "\n";
+  EXPECT_NEAR(sag / expected, 1.0, 0.10);
 }

@@ -11,7 +11,10 @@
 
 #include "wall/elastic_body.hpp"
 
+#include <filesystem>
+
 #include "cantilever.hpp"
+#include "wall/tet_mesher.hpp"
 
 using namespace wall;
 using namespace pfsph_test;
@@ -99,3 +102,41 @@ TEST(ElasticBody, UndampedEnergyStaysBoundedOver10000Steps) {
   EXPECT_LT(std::abs(final - initial) / initial, 0.01);
 }
 
+
+TEST(TetMesher, BoxPartMeshesToItsVolumeWithItsCornersKept) {
+  const Vec3 lower(0, 0, 0), upper(0.04, 0.02, 0.01);
+  const WallMesh box(boxSoup(lower, upper), {}, "box");
+  TetMeshOptions o;
+  o.size = 0.005;
+  const TetMesh mesh = tetMeshOf(box, o);
+  EXPECT_TRUE(mesh.quadratic);
+  EXPECT_GT(mesh.elements.size(), 20u);
+  // Sharp edges are features: the meshed solid is the box itself, corners included.
+  EXPECT_NEAR(mesh.volume() / box.volume(), 1.0, 1e-9);
+  Eigen::AlignedBox3d bounds;
+  for (const Vec3& x : mesh.nodes) bounds.extend(x);
+  EXPECT_LT((bounds.min() - lower).norm(), 1e-12);
+  EXPECT_LT((bounds.max() - upper).norm(), 1e-12);
+  // Every node of the x = 0 face is found there (the face a cantilever is clamped by).
+  const auto clamped = nodesOnSurface(mesh, box, 0, 1e-9);
+  std::size_t onFace = 0;
+  for (const Vec3& x : mesh.nodes) onFace += x.x() < 1e-12;
+  EXPECT_GE(clamped.size(), onFace);
+  o.size = -1;
+  EXPECT_THROW(tetMeshOf(box, o), std::invalid_argument);
+}
+
+TEST(TetMesher, CurvedPartMeshesToTheVolumeItEncloses) {
+  const WallMesh ball = WallMesh::fromFile(std::filesystem::path(PFSPH_MESH_DIR) / "sphere_4mm.stl");
+  TetMeshOptions o;
+  o.size = 0.5e-3;
+  const TetMesh mesh = tetMeshOf(ball, o);
+  // Mesh_3 keeps its boundary within facet_distance d = size/10 of the part's surface, so the volume
+  // is within d × area of the part's: 3 d / R of a ball of radius R = 2 mm (7.5 %).
+  const Real bound = 3 * 0.1 * o.size / 2e-3;
+  std::cout << "meshed ball: volume " << mesh.volume() / ball.volume() << " of the STL's (bound " << 1 - bound << "), "
+            << mesh.elements.size() << " quadratic tetrahedra\n";
+  EXPECT_NEAR(mesh.volume() / ball.volume(), 1.0, bound);
+  const ElasticBody body(mesh, rubber());  // every element positive, every node massive
+  EXPECT_GT(body.stableTimeStep(), 0);
+}
