@@ -50,6 +50,16 @@ sphere_4mm.stl (binary, 1 solid)
     dropped onto a plate or into a pool. Its volume is checked against the
     sphere's within 3 % (the polygonal solid is 1.6 % smaller).
 
+soft_plate.stl (ASCII, 3 solids forming one closed box)
+    Plate 60 x 60 x 6: x, y in [0, 60], z in [-6, 0] (top face at z = 0), a
+    deformable floor clamped on its rim: `wetted` = top face, `rim` = the four
+    edge faces, `underside` = bottom face.
+
+flexible_strip.stl (ASCII, 2 solids forming one closed box)
+    Strip 30 x 10 x 2: x in [0, 30], y in [-5, 5], z in [-2, 0], a thin
+    flexible cantilever clamped at its root: `root` = the x = 0 end face,
+    `strip` = every other face.
+
 plate_two_surfaces.stl (ASCII, 2 solids)
     The 20 x 20 x 2 plate of flat_plate.stl with two wettabilities:
     `coated` = the half of the top face with x < 0 (hydrophobic coating),
@@ -354,6 +364,45 @@ def plate_two_surfaces():
     return [coated, bare], (20 * MM) * (20 * MM) * (2 * MM)
 
 
+def named_box(lo, hi, names, order):
+    """Axis-aligned box [lo, hi] whose six faces go to the solids named by
+    names[(axis, side)] (side 0 at lo, 1 at hi); the solids come out in `order`.
+    Faces share their corner points exactly, so the union is the closed box."""
+    meshes = {name: Mesh(name) for name in order}
+    for axis in range(3):
+        for side in range(2):
+            m = meshes[names[axis, side]]
+            corners = []
+            for s_, t in ((0, 0), (1, 0), (1, 1), (0, 1)):
+                key = [0, 0, 0]
+                key[axis], key[(axis + 1) % 3], key[(axis + 2) % 3] = side, s_, t
+                corners.append(m.vertex(point(*(hi[a] if key[a] else lo[a] for a in range(3)))))
+            outward = [0.0, 0.0, 0.0]
+            outward[axis] = 1.0 if side else -1.0
+            m.quad(*corners, outward=outward)
+    return [meshes[name] for name in order]
+
+
+def soft_plate():
+    """A plate to be clamped on its rim: `wetted` = top face, `rim` = the four
+    edge faces, `underside` = bottom face."""
+    lo, hi = (0.0, 0.0, -6 * MM), (60 * MM, 60 * MM, 0.0)
+    names = {(2, 1): "wetted", (2, 0): "underside"}
+    for axis in (0, 1):
+        for side in (0, 1):
+            names[axis, side] = "rim"
+    return named_box(lo, hi, names, ["wetted", "rim", "underside"]), 60 * MM * 60 * MM * 6 * MM
+
+
+def flexible_strip():
+    """A thin strip to be clamped at its root: `root` = the x = 0 end face,
+    `strip` = every other face."""
+    lo, hi = (0.0, -5 * MM, -2 * MM), (30 * MM, 5 * MM, 0.0)
+    names = {(a, s_): "strip" for a in range(3) for s_ in range(2)}
+    names[0, 0] = "root"
+    return named_box(lo, hi, names, ["root", "strip"]), 30 * MM * 10 * MM * 2 * MM
+
+
 # (file, builder, format, header text, how to check: "each" solid closed or their "union",
 #  relative volume tolerance against the analytic value)
 def sphere_4mm():
@@ -386,6 +435,8 @@ PARTS = [
     ("sg_tube_bundle.stl", sg_tube_bundle, "ascii", None, "union", 1e-6),
     ("plate_two_surfaces.stl", plate_two_surfaces, "ascii", None, "union", 0.01),
     ("sphere_4mm.stl", sphere_4mm, "binary", "pfsph sphere D4 mm at the origin, 32x16 seg, units m", "each", 0.03),
+    ("soft_plate.stl", soft_plate, "ascii", None, "union", 1e-9),
+    ("flexible_strip.stl", flexible_strip, "ascii", None, "union", 1e-9),
 ]
 
 

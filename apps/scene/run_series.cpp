@@ -49,6 +49,11 @@ RunSeries::RunSeries(const std::filesystem::path& directory, const SceneDescript
       out_ << fmt::format(",{0}:centre_x_m,{0}:centre_y_m,{0}:centre_z_m,{0}:velocity_x_m_s,{0}:velocity_y_m_s,{0}:velocity_z_m_s,"
                           "{0}:angular_velocity_x_rad_s,{0}:angular_velocity_y_rad_s,{0}:angular_velocity_z_rad_s",
                           "body " + built.bodies->wall(b).name());
+  // Deformable bodies: how far the solid has bent (its largest node displacement, and that node's).
+  if (built.solids)
+    for (std::size_t b = 0; b < built.solids->bodyCount(); ++b)
+      out_ << fmt::format(",{0}:max_displacement_m,{0}:max_displacement_x_m,{0}:max_displacement_y_m,{0}:max_displacement_z_m",
+                          "deformable " + built.solids->wall(b).name());
   out_ << "\n";
 }
 
@@ -113,6 +118,14 @@ void RunSeries::sample(Real dt, long long steps) {
       const Vec3 c = body.state().centre, v = body.centreVelocity(), w = body.angularVelocity();
       out_ << fmt::format(",{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g}", c.x(), c.y(), c.z(), v.x(), v.y(),
                           v.z(), w.x(), w.y(), w.z());
+    }
+  if (built_.solids)
+    for (std::size_t b = 0; b < built_.solids->bodyCount(); ++b) {
+      const auto& solid = built_.solids->body(b);
+      Vec3 largest = Vec3::Zero();
+      for (std::size_t i = 0; i < solid.nodeCount(); ++i)
+        if (solid.displacement(i).norm() > largest.norm()) largest = solid.displacement(i);
+      out_ << fmt::format(",{:.9g},{:.9g},{:.9g},{:.9g}", largest.norm(), largest.x(), largest.y(), largest.z());
     }
   out_ << "\n";
   out_.flush();

@@ -14,6 +14,7 @@
 #include "sph/pairwise_calibration.hpp"
 #include "sph/pairwise_force.hpp"
 #include "wall/mass_properties.hpp"
+#include "wall/tet_mesher.hpp"
 
 namespace pfsph_scene {
 
@@ -56,6 +57,44 @@ std::vector<std::array<long, 3>> bodyLattice(const BodySpec& b, Real dx, const F
         out.push_back({i, j, k});
       }
   return out;
+}
+
+// Wall k as a deformable body: its closed part meshed by Mesh_3 (quadratic tetrahedra), clamped by
+// the nodes on the surfaces its `clamp` names, and its particles made to follow the solid.
+void addDeformableBody(BuiltScene& built, const SceneDescription& s, std::size_t k, wall::ParticleWall& particles) {
+  const WallSpec& w = s.walls[k];
+  const MotionSpec& m = w.motion;
+  const std::string key = wallKey(k) + ".motion";
+  const wall::WallMesh& part = *built.meshes[k];
+  wall::TetMeshOptions o;
+  // By default the part's smallest extent, kept within [dx, 10 dx]: one quadratic element through a
+  // plate or a strip, which bends it well (tests/wall/cantilever_test.cpp) at a solid step that is
+  // not needlessly small.
+  const Real smallest = part.bounds().sizes().minCoeff();
+  o.size = m.elementSize > 0 ? m.elementSize : std::clamp(smallest, s.dx, 10 * s.dx);
+  wall::ElasticMaterial material;
+  material.density = m.density;
+  material.youngModulus = m.youngModulus;
+  material.poissonRatio = m.poissonRatio;
+  material.massDamping = m.damping;
+  try {
+    wall::ElasticBody body(wall::tetMeshOf(part, o), material);
+    const auto& names = part.surfaceNames();
+    for (const auto& surface : m.clampSurfaces) {
+      const auto found = std::find(names.begin(), names.end(), surface);
+      if (found == names.end()) {
+        std::string list;
+        for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
+        throw SceneError(sceneMessage(s.file, w.line, key + ".clamp", "the part has no surface '" + surface + "' (it has: " + list + ")"));
+      }
+      body.clampNodes(wall::nodesOnSurface(body.mesh(), part, static_cast<int>(found - names.begin()), 1e-6 * o.size));
+    }
+    built.solids->addBody(std::move(body), particles);
+  } catch (const wall::MeshError& e) {
+    throw SceneError(sceneMessage(s.file, w.line, key, e.what()));
+  } catch (const std::invalid_argument& e) {
+    throw SceneError(sceneMessage(s.file, w.line, key, e.what()));
+  }
 }
 
 }  // namespace
@@ -351,6 +390,16 @@ BuiltScene buildScene(const SceneDescription& s) {
       if (s.walls[k].motion.kind == MotionSpec::Kind::None)
         built.bodies->addSurface(std::make_shared<wall::MeshSurface>(*built.meshes[k], s.walls[k].fluidInside));
   }
+  // Deformable bodies (issue #9): finite elements on a Mesh_3 mesh of each closed part.
+  for (std::size_t k = 0; k < s.walls.size(); ++k) {
+    if (s.walls[k].motion.kind != MotionSpec::Kind::Deformable) continue;
+    if (!s.symmetry.empty())
+      fail(s.walls[k].line, wallKey(k) + ".motion",
+           "a deformable body cannot run with symmetry planes (its mirror image is not modelled); run the whole scene");
+    if (!built.meshes[k]->isClosed())
+      fail(s.walls[k].line, wallKey(k) + ".motion", "a deformable body needs a closed part (it is meshed into tetrahedra)");
+    if (!built.solids) built.solids = std::make_unique<wall::DeformableBodySystem>(s.gravity);
+  }
   int surfaceOffset = 0;
   for (std::size_t k = 0; k < s.walls.size(); ++k) {
     const WallSpec& w = s.walls[k];
@@ -360,8 +409,8 @@ BuiltScene buildScene(const SceneDescription& s) {
     o.layers = layers;
     o.fluidSide = w.fluidInside ? wall::MeshWallOptions::FluidSide::Inside : wall::MeshWallOptions::FluidSide::Outside;
     o.openThickness = w.thickness;
-    // A free body needs all of its particles wherever it goes.
-    if (w.motion.kind != MotionSpec::Kind::Free) o.regionOfInterest = Eigen::AlignedBox3d(domain.lower, domain.upper);
+    // A free or deformable body needs all of its particles wherever it goes.
+    if (w.motion.kind != MotionSpec::Kind::Free && w.motion.kind != MotionSpec::Kind::Deformable) o.regionOfInterest = Eigen::AlignedBox3d(domain.lower, domain.upper);
     o.surfaceOffset = surfaceOffset;
     wall::MeshWallCount count;
     try {
@@ -393,6 +442,7 @@ BuiltScene buildScene(const SceneDescription& s) {
         }
         break;
       }
+      case MotionSpec::Kind::Deformable: addDeformableBody(built, s, k, *particles); break;
     }
     built.solver->addWall(*particles);
     built.walls.push_back(std::move(particles));
@@ -402,6 +452,7 @@ BuiltScene buildScene(const SceneDescription& s) {
     built.bodies->placeWalls();
     built.solver->addWall(*built.bodies);
   }
+  if (built.solids) built.solver->addWall(*built.solids);
   return built;
 }
 

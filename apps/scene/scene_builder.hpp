@@ -9,6 +9,7 @@
 #include "scene_description.hpp"
 #include "sph/solver.hpp"
 #include "wall/mesh_wall.hpp"
+#include "wall/deformable_body_system.hpp"
 #include "wall/rigid_body_system.hpp"
 
 namespace pfsph_scene {
@@ -27,6 +28,8 @@ struct BuiltScene {
   //! The free walls' bodies, coupled after all walls; null without free walls. The solver's wall k
   //! is walls[k] for every k < walls.size().
   std::unique_ptr<wall::RigidBodySystem> bodies;
+  //! The deformable walls' solids, coupled after all walls; null without deformable walls.
+  std::unique_ptr<wall::DeformableBodySystem> solids;
   std::vector<std::string> surfaceNames;   //!< "wall/surface" for each global surface id
   std::vector<Real> surfaceAreas;          //!< [m²] for each global surface id
   std::vector<std::size_t> fluidParticlesPerBody;

@@ -262,8 +262,26 @@ MotionSpec readMotion(const Reader& r, const YAML::Node& n, const std::string& w
       }
       m.jointPoint = r.vector3(r.required(j, "point", at), at + ".point");
     }
+  } else if (type == "deformable") {
+    r.allowOnly(n, where, {"type", "density", "young_modulus", "poisson_ratio", "damping", "element_size", "clamp"});
+    m.kind = MotionSpec::Kind::Deformable;
+    m.density = r.positive(r.required(n, "density", where), where + ".density");
+    m.youngModulus = r.positive(r.required(n, "young_modulus", where), where + ".young_modulus");
+    if (const auto v = n["poisson_ratio"]) {
+      m.poissonRatio = r.number(v, where + ".poisson_ratio");
+      if (!(m.poissonRatio > -1 && m.poissonRatio < 0.5)) r.fail(v, where + ".poisson_ratio", "must lie in (-1, 0.5)");
+    }
+    if (const auto v = n["damping"]) {
+      m.damping = r.number(v, where + ".damping");
+      if (!(m.damping >= 0)) r.fail(v, where + ".damping", "must not be negative");
+    }
+    if (const auto v = n["element_size"]) m.elementSize = r.positive(v, where + ".element_size");
+    if (const auto v = n["clamp"]) {
+      if (!v.IsSequence()) r.fail(v, where + ".clamp", "must be a list of surface names");
+      for (std::size_t k = 0; k < v.size(); ++k) m.clampSurfaces.push_back(r.text(v[k], where + ".clamp[" + std::to_string(k) + "]"));
+    }
   } else {
-    r.fail(n["type"], where + ".type", "unknown motion '" + type + "' (expected constant_velocity, harmonic, rotation or free)");
+    r.fail(n["type"], where + ".type", "unknown motion '" + type + "' (expected constant_velocity, harmonic, rotation, free or deformable)");
   }
   return m;
 }

@@ -43,6 +43,13 @@ std::string describeScene(const SceneDescription& s, BuiltScene& b) {
       out += fmt::format("    free body '{}': mass {:.4g} kg, centre of mass ({:.4g}, {:.4g}, {:.4g}) m, {} contact particles\n",
                          b.bodies->wall(k).name(), body.mass().mass, c.x(), c.y(), c.z(), b.bodies->contactParticleCount(k));
     }
+  if (b.solids)
+    for (std::size_t k = 0; k < b.solids->bodyCount(); ++k) {
+      const auto& solid = b.solids->body(k);
+      out += fmt::format("    deformable body '{}': {} quadratic tetrahedra, {} nodes ({} clamped), solid step {:.3e} s\n",
+                         b.solids->wall(k).name(), solid.mesh().elements.size(), solid.nodeCount(), solid.clampedCount(),
+                         solid.stableTimeStep());
+    }
   for (std::size_t k = 0; k < b.surfaceNames.size(); ++k)
     out += fmt::format("    surface {} '{}': area {:.4g} m2\n", k, b.surfaceNames[k], b.surfaceAreas[k]);
   // Memory: per-particle fields and integrator copies (~170 B), plus the Verlet neighbour list: the

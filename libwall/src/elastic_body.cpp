@@ -1,5 +1,6 @@
 #include "wall/elastic_body.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -99,6 +100,18 @@ std::size_t ElasticBody::clamp(const std::function<bool(const Vec3&)>& where) {
       ++count;
     }
   return count;
+}
+
+void ElasticBody::clampNodes(std::span<const std::size_t> nodes) {
+  for (const std::size_t i : nodes) {
+    if (i >= x_.size()) throw std::out_of_range("elastic body: no node " + std::to_string(i) + " to clamp");
+    clamped_[i] = 1;
+    v_[i].setZero();
+  }
+}
+
+std::size_t ElasticBody::clampedCount() const {
+  return static_cast<std::size_t>(std::count(clamped_.begin(), clamped_.end(), char(1)));
 }
 
 void ElasticBody::clearLoads() {

@@ -61,7 +61,7 @@ TetMesh tetMeshOf(const WallMesh& part, const TetMeshOptions& options) {
   const Criteria criteria(params::edge_size = options.size, params::facet_angle = 25, params::facet_size = options.size,
                           params::facet_distance = 0.1 * options.size, params::cell_radius_edge_ratio = 3,
                           params::cell_size = options.size);
-  const Complex complex = CGAL::make_mesh_3<Complex>(domain, criteria, params::no_perturb(), params::no_exude());
+  const Complex complex = CGAL::make_mesh_3<Complex>(domain, criteria, params::no_perturb(), params::exude(params::time_limit = 0, params::sliver_bound = 0));
 
   TetMesh mesh;
   const Real flat = std::pow(options.size, 3) / (6 * std::numbers::sqrt2);  // a regular tetrahedron's volume

@@ -402,3 +402,36 @@ TEST(SceneFile, FreeWallFaultsAreNamed) {
   const auto mirrored = errorOf("free_mirror.yaml", sceneWithFreeBox("{type: free, density: 500}") + "symmetry:\n  - {axis: x, at: 0.0, fluid_side: \"+\"}\n");
   EXPECT_NE(mirrored.find("walls[1].motion: a free body cannot run with symmetry planes"), std::string::npos) << mirrored;
 }
+
+TEST(SceneFile, DeformableWallBecomesAnElasticBodyWithTheMassOfItsPart) {
+  const auto scene = loadScene(writeScene("deformable.yaml", sceneWithFreeBox("{type: deformable, density: 1200, young_modulus: 2.0e6}")));
+  auto built = buildScene(scene);
+  ASSERT_TRUE(built.solids);
+  ASSERT_EQ(built.solids->bodyCount(), 1u);
+  const auto& solid = built.solids->body(0);
+  Real mass = 0;
+  for (const Real m : solid.masses()) mass += m;
+  // Mesh_3 keeps the box's edges and corners: the lumped masses add up to ρ V.
+  EXPECT_NEAR(mass / (1200 * 1e-3 * 1e-3 * 0.5e-3), 1.0, 1e-9);
+  EXPECT_TRUE(solid.mesh().quadratic);
+  EXPECT_EQ(solid.clampedCount(), 0u);
+  EXPECT_EQ(&built.solids->wall(0), built.walls[1].get());
+  EXPECT_TRUE(built.walls[1]->deforms());
+  ASSERT_EQ(built.solver->walls().size(), built.walls.size() + 1);
+  // Unclamped, it falls with gravity: its wall particles follow the solid's nodes.
+  const Real z0 = built.walls[1]->positions()[0].z();
+  for (int n = 0; n < 5; ++n) built.solver->step();
+  EXPECT_LT(built.walls[1]->positions()[0].z(), z0);
+}
+
+TEST(SceneFile, DeformableWallFaultsAreNamed) {
+  const auto modulus = errorOf("deformable_modulus.yaml", sceneWithFreeBox("{type: deformable, density: 1000}"));
+  EXPECT_NE(modulus.find("walls[1].motion.young_modulus: is required"), std::string::npos) << modulus;
+  const auto poisson = errorOf("deformable_poisson.yaml", sceneWithFreeBox("{type: deformable, density: 1000, young_modulus: 1e6, poisson_ratio: 0.5}"));
+  EXPECT_NE(poisson.find("walls[1].motion.poisson_ratio: must lie in (-1, 0.5)"), std::string::npos) << poisson;
+  const auto clamp = errorOf("deformable_clamp.yaml", sceneWithFreeBox("{type: deformable, density: 1000, young_modulus: 1e6, clamp: [root]}"));
+  EXPECT_NE(clamp.find("walls[1].motion.clamp: the part has no surface 'root' (it has: box)"), std::string::npos) << clamp;
+  const auto mirrored = errorOf("deformable_mirror.yaml", sceneWithFreeBox("{type: deformable, density: 1000, young_modulus: 1e6}") +
+                                                              "symmetry:\n  - {axis: x, at: 0.0, fluid_side: \"+\"}\n");
+  EXPECT_NE(mirrored.find("walls[1].motion: a deformable body cannot run with symmetry planes"), std::string::npos) << mirrored;
+}

@@ -49,6 +49,9 @@ class ElasticBody {
   //! Nodes for which `where(reference position)` holds are clamped: they stay where they are.
   //! Returns how many nodes that clamps.
   std::size_t clamp(const std::function<bool(const Vec3&)>& where);
+  //! Clamps the listed nodes (throws std::out_of_range for an index beyond the mesh).
+  void clampNodes(std::span<const std::size_t> nodes);
+  std::size_t clampedCount() const;
   bool clamped(std::size_t node) const { return clamped_[node] != 0; }
 
   void setGravity(const Vec3& g) { gravity_ = g; }
