@@ -10,6 +10,7 @@
 #include "pfsph_io/checkpoint_file.hpp"
 #include "run_loop.hpp"
 #include "sph/lattice.hpp"
+#include "wall/deformable_body_system.hpp"
 #include "wall/mass_properties.hpp"
 #include "wall/mesh_wall.hpp"
 #include "wall/primitives.hpp"
@@ -171,6 +172,57 @@ TEST(CheckpointFile, FreeBodyAndItsContactSpringsRestartBitIdentically) {
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("wall 1: the restart holds no state of the 1 free bodies"), std::string::npos) << e.what();
   }
+}
+
+// A block of water thrown at a free soft cube of quadratic tetrahedra: a deformable wall's solid
+// (node positions, velocities, accelerations) is what a restart must carry.
+struct SoftCubeUnderWater {
+  static constexpr Real dx = 5e-4;
+  SoftCubeUnderWater() : cube("cube") {
+    SolverSettings settings;
+    settings.particleSpacing = dx;
+    settings.gravity = Vec3::Zero();
+    Material water;
+    water.soundSpeed = 20;
+    solver = std::make_unique<Solver>(settings, MaterialTable({water}), Domain{});
+    GlobalId id = 0;
+    for (const auto& p : latticePoints(Vec3(-2e-3, -2e-3, 0.5 * dx), Vec3(2e-3, 2e-3, 3e-3), dx, 3))
+      solver->fluid().add(p, Vec3(0.3, 0.1, -1.0), latticeParticleMass(1000, dx, 3), 0, id++);
+    const Vec3 lower(-2e-3, -2e-3, -4e-3), upper(2e-3, 2e-3, 0);
+    wall::MeshWallOptions o;
+    o.spacing = dx;
+    o.layers = 3;
+    wall::addMeshWall(cube, wall::WallMesh(wall::boxSoup(lower, upper), {}, "cube"), o);
+    wall::ElasticMaterial soft;
+    soft.density = 1000;
+    soft.youngModulus = 2e4;
+    solver->addWall(cube);
+    solids.addBody(wall::ElasticBody(wall::quadraticTetMesh(wall::boxTetMesh(lower, upper, {2, 2, 2})), soft), cube);
+    solver->addWall(solids);
+  }
+  wall::ParticleWall cube;
+  wall::DeformableBodySystem solids;
+  std::unique_ptr<Solver> solver;
+};
+
+TEST(CheckpointFile, DeformableBodyRestartsBitIdentically) {
+  SoftCubeUnderWater straight;
+  for (int n = 0; n < 30; ++n) straight.solver->step();
+  const fs::path file = scratch("soft_cube.h5");
+  pfsph_io::writeCheckpoint(file, straight.solver->checkpoint(), "soft cube");
+  for (int n = 0; n < 30; ++n) straight.solver->step();
+  SoftCubeUnderWater restarted;
+  restarted.solver->restore(pfsph_io::readCheckpoint(file));
+  for (int n = 0; n < 30; ++n) restarted.solver->step();
+  const auto& a = straight.solids.body(0);
+  const auto& b = restarted.solids.body(0);
+  for (std::size_t i = 0; i < a.nodeCount(); ++i) {
+    ASSERT_EQ(a.positions()[i], b.positions()[i]) << "node " << i;
+    ASSERT_EQ(a.velocities()[i], b.velocities()[i]) << "node " << i;
+  }
+  for (Index i = 0; i < straight.solver->fluid().ownedCount(); ++i)
+    ASSERT_EQ(straight.solver->fluid().position[i], restarted.solver->fluid().position[i]) << "fluid particle " << i;
+  EXPECT_GT(a.strainEnergy(), 0);  // the cube was squashed: there was something to carry
 }
 
 TEST(CheckpointFile, SignalMakesTheRunLoopCheckpointAndStop) {
