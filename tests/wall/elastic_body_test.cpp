@@ -14,6 +14,7 @@
 #include <filesystem>
 
 #include "cantilever.hpp"
+#include "wall/deformable_body_system.hpp"
 #include "wall/tet_mesher.hpp"
 
 using namespace wall;
@@ -139,4 +140,37 @@ TEST(TetMesher, CurvedPartMeshesToTheVolumeItEncloses) {
   EXPECT_NEAR(mesh.volume() / ball.volume(), 1.0, bound);
   const ElasticBody body(mesh, rubber());  // every element positive, every node massive
   EXPECT_GT(body.stableTimeStep(), 0);
+}
+
+TEST(DeformableBodySystem, FluidForcesReachTheNodesWithTheirTotalForceAndMoment) {
+  // Wall particles inside the solid's elements and below it (outside every element, as a thin
+  // plate's lower layers): forces on them, spread to the nodes as N_a f, keep Σ f and Σ x × f.
+  const Real dx = 1e-3;
+  ElasticBody solid(quadraticTetMesh(boxTetMesh(Vec3(0, 0, -2e-3), Vec3(6e-3, 4e-3, 0), {3, 2, 1})), rubber());
+  ParticleWall wall("plate");
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < 4; ++j)
+      for (int k = 0; k < 4; ++k) wall.add(Vec3((i + 0.5) * dx, (j + 0.5) * dx, -(k + 0.5) * dx), Vec3::UnitZ(), dx * dx * dx, 0);
+  DeformableBodySystem system;
+  system.addBody(std::move(solid), wall);
+  std::vector<Vec3> force(wall.size());
+  Vec3 total = Vec3::Zero(), moment = Vec3::Zero();
+  for (std::size_t p = 0; p < force.size(); ++p) {
+    force[p] = Vec3(std::sin(1.7 * p), std::cos(0.3 * p), std::sin(2.9 * p + 1));
+    total += force[p];
+    moment += wall.positions()[p].cross(force[p]);
+  }
+  wall.receiveForces(force);
+  const auto& body = system.body(0);
+  const std::vector<Vec3> reference(body.positions().begin(), body.positions().end());
+  system.completeStep(0, 1e-9, {});
+  Vec3 nodeTotal = Vec3::Zero(), nodeMoment = Vec3::Zero();
+  for (std::size_t i = 0; i < body.nodeCount(); ++i) {
+    nodeTotal += body.loads()[i];
+    nodeMoment += reference[i].cross(body.loads()[i]);
+  }
+  EXPECT_LT((nodeTotal - total).norm(), 1e-12 * force.size());
+  EXPECT_LT((nodeMoment - moment).norm(), 1e-14 * force.size());
+  // The particles moved with the solid's nodes: after a tiny step they are where they were.
+  EXPECT_LT((wall.positions()[0] - Vec3(0.5 * dx, 0.5 * dx, -0.5 * dx)).norm(), 1e-12);
 }

@@ -60,6 +60,7 @@ class ElasticBody {
   //! Forces held over the next step [N], one per node (a fluid's load); cleared by clearLoads.
   void addLoad(std::size_t node, const Vec3& force) { load_[node] += force; }
   void clearLoads();
+  std::span<const Vec3> loads() const { return load_; }
 
   //! One velocity-Verlet step of size h (at most stableTimeStep()).
   void step(Real h);
