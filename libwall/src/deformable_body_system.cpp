@@ -180,12 +180,7 @@ void DeformableBodySystem::restoreState(const sph::WallState& state) {
   if (state.empty() && !bodies_.empty())
     throw std::invalid_argument("the restart holds no state of the " + std::to_string(bodies_.size()) + " deformable bodies");
   const auto array = [&](const std::string& name, std::size_t size) -> const std::vector<Real>& {
-    const auto found = state.arrays.find(name);
-    if (found == state.arrays.end()) throw std::invalid_argument("deformable bodies: the restart has no array '" + name + "'");
-    if (found->second.size() != size)
-      throw std::invalid_argument("deformable bodies: array '" + name + "' holds " + std::to_string(found->second.size()) +
-                                  " numbers, the scene's body needs " + std::to_string(size));
-    return found->second;
+    return state.array(name, size, "deformable bodies");
   };
   const Real time = array("time", 1)[0];
   for (std::size_t b = 0; b < bodies_.size(); ++b) {

@@ -118,14 +118,20 @@ void ElasticBody::clearLoads() {
   for (Vec3& f : load_) f.setZero();
 }
 
+Eigen::Matrix3d ElasticBody::deformationGradient(std::size_t element, const QuadraturePoint& q) const {
+  const auto& e = mesh_.elements[element];
+  Mat3 F = Mat3::Zero();  // F = Σ_a x_a ⊗ dN_a/dX
+  for (int a = 0; a < mesh_.nodesPerElement(); ++a) F += x_[static_cast<std::size_t>(e[static_cast<std::size_t>(a)])] * q.gradient.row(a);
+  return F;
+}
+
 void ElasticBody::computeInternalForces() {
   for (Vec3& f : force_) f.setZero();
   const int nodesPer = mesh_.nodesPerElement();
   for (std::size_t e = 0; e < mesh_.elements.size(); ++e) {
     const auto& element = mesh_.elements[e];
     for (const QuadraturePoint& q : points_[e]) {
-      Mat3 F = Mat3::Zero();
-      for (int a = 0; a < nodesPer; ++a) F += x_[static_cast<std::size_t>(element[static_cast<std::size_t>(a)])] * q.gradient.row(a);
+      const Mat3 F = deformationGradient(e, q);
       const Mat3 R = rotationOf(F);
       const Mat3 P = 2 * mu_ * (F - R) + lambda_ * ((R.transpose() * F).trace() - 3) * R;
       for (int a = 0; a < nodesPer; ++a)
@@ -180,12 +186,9 @@ Real ElasticBody::gravityEnergy() const {
 
 Real ElasticBody::strainEnergy() const {
   Real w = 0;
-  const int nodesPer = mesh_.nodesPerElement();
   for (std::size_t e = 0; e < mesh_.elements.size(); ++e) {
-    const auto& element = mesh_.elements[e];
     for (const QuadraturePoint& q : points_[e]) {
-      Mat3 F = Mat3::Zero();
-      for (int a = 0; a < nodesPer; ++a) F += x_[static_cast<std::size_t>(element[static_cast<std::size_t>(a)])] * q.gradient.row(a);
+      const Mat3 F = deformationGradient(e, q);
       const Mat3 R = rotationOf(F);
       const Real stretch = (R.transpose() * F).trace() - 3;
       w += q.weight * (mu_ * (F - R).squaredNorm() + 0.5 * lambda_ * stretch * stretch);

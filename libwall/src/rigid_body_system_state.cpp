@@ -16,12 +16,7 @@ void appendVectors(std::vector<Real>& out, const std::vector<Vec3>& v) {
 }
 
 const std::vector<Real>& arrayOf(const sph::WallState& state, const std::string& name, std::size_t size) {
-  const auto found = state.arrays.find(name);
-  if (found == state.arrays.end()) throw std::invalid_argument("free bodies: the restart has no array '" + name + "'");
-  if (found->second.size() != size)
-    throw std::invalid_argument("free bodies: array '" + name + "' holds " + std::to_string(found->second.size()) +
-                                " numbers, the scene's bodies need " + std::to_string(size));
-  return found->second;
+  return state.array(name, size, "free bodies");
 }
 
 std::vector<Vec3> vectorsOf(const sph::WallState& state, const std::string& name, std::size_t count) {

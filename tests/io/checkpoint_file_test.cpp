@@ -9,6 +9,7 @@
 
 #include "pfsph_io/checkpoint_file.hpp"
 #include "run_loop.hpp"
+#include "thrown_water_block.hpp"
 #include "sph/lattice.hpp"
 #include "wall/deformable_body_system.hpp"
 #include "wall/mass_properties.hpp"
@@ -97,17 +98,7 @@ TEST(CheckpointFile, FailedWriteKeepsThePreviousCheckpointAndBadFilesAreNamed) {
 // fluid, a free body and open contact springs, all of which a restart must carry.
 struct FreeCubeUnderWater {
   static constexpr Real dx = 5e-4;
-  FreeCubeUnderWater() : cube("cube") {
-    SolverSettings settings;
-    settings.particleSpacing = dx;
-    settings.gravity = Vec3::Zero();
-    Material water;
-    water.soundSpeed = 20;
-    water.dynamicViscosity = 1e-3;
-    solver = std::make_unique<Solver>(settings, MaterialTable({water}), Domain{});
-    GlobalId id = 0;
-    for (const auto& p : latticePoints(Vec3(-2e-3, -2e-3, 0.5 * dx), Vec3(2e-3, 2e-3, 3e-3), dx, 3))
-      solver->fluid().add(p, Vec3(0.3, 0.1, -1.0), latticeParticleMass(1000, dx, 3), 0, id++);
+  FreeCubeUnderWater() : cube("cube"), solver(pfsph_test::thrownWaterBlock(dx)) {
     const wall::WallMesh mesh(wall::boxSoup(Vec3(-2e-3, -2e-3, -2e-3), Vec3(2e-3, 2e-3, 0)), {}, "cube");
     wall::MeshWallOptions o;
     o.spacing = dx;
@@ -178,16 +169,7 @@ TEST(CheckpointFile, FreeBodyAndItsContactSpringsRestartBitIdentically) {
 // (node positions, velocities, accelerations) is what a restart must carry.
 struct SoftCubeUnderWater {
   static constexpr Real dx = 5e-4;
-  SoftCubeUnderWater() : cube("cube") {
-    SolverSettings settings;
-    settings.particleSpacing = dx;
-    settings.gravity = Vec3::Zero();
-    Material water;
-    water.soundSpeed = 20;
-    solver = std::make_unique<Solver>(settings, MaterialTable({water}), Domain{});
-    GlobalId id = 0;
-    for (const auto& p : latticePoints(Vec3(-2e-3, -2e-3, 0.5 * dx), Vec3(2e-3, 2e-3, 3e-3), dx, 3))
-      solver->fluid().add(p, Vec3(0.3, 0.1, -1.0), latticeParticleMass(1000, dx, 3), 0, id++);
+  SoftCubeUnderWater() : cube("cube"), solver(pfsph_test::thrownWaterBlock(dx)) {
     const Vec3 lower(-2e-3, -2e-3, -4e-3), upper(2e-3, 2e-3, 0);
     wall::MeshWallOptions o;
     o.spacing = dx;

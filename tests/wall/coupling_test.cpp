@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "sph/diagnostics.hpp"
+#include "thrown_water_block.hpp"
 #include "sph/lattice.hpp"
 #include "sph/solver.hpp"
 #include "wall/mesh_wall.hpp"
@@ -62,22 +63,7 @@ TEST(MeshWallCoupling, VesselFromAMeshCarriesTheWatersWeight) {
   EXPECT_NEAR(floorPressure / (water.referenceDensity * g * H), 1.0, 0.03);
 }
 
-// A block of water 4 × 4 × 2.75 mm thrown down and sideways at 1 m/s, no gravity: the momentum tests'
-// set-up (the fluid's loss against what a wall or a free body takes).
-std::unique_ptr<Solver> thrownWaterBlock(Real dx) {
-  SolverSettings settings;
-  settings.particleSpacing = dx;
-  settings.gravity = Vec3::Zero();
-  Material water;
-  water.soundSpeed = 20;
-  water.dynamicViscosity = 1e-3;
-  auto solver = std::make_unique<Solver>(settings, MaterialTable({water}), Domain{});
-  const Real mass = latticeParticleMass(water.referenceDensity, dx, 3);
-  GlobalId id = 0;
-  for (const auto& p : latticePoints(Vec3(-2e-3, -2e-3, 0.5 * dx), Vec3(2e-3, 2e-3, 3e-3), dx, 3))
-    solver->fluid().add(p, Vec3(0.3, 0.1, -1.0), mass, 0, id++);
-  return solver;
-}
+using pfsph_test::thrownWaterBlock;
 
 TEST(MeshWallCoupling, FluidAndWallMomentumBalanceWithoutGravity) {
   // A block of water thrown at the flat plate of meshes/ (top face at z = 0): the momentum the

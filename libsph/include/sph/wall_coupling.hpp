@@ -42,6 +42,16 @@ struct WallParticlesView {
 struct WallState {
   std::map<std::string, std::vector<Real>> arrays;
   bool empty() const { return arrays.empty(); }
+  //! The array `name`, which must hold `size` numbers; else std::invalid_argument naming `owner`
+  //! ("free bodies") and what is missing or how long it is.
+  const std::vector<Real>& array(const std::string& name, std::size_t size, const std::string& owner) const {
+    const auto found = arrays.find(name);
+    if (found == arrays.end()) throw std::invalid_argument(owner + ": the restart has no array '" + name + "'");
+    if (found->second.size() != size)
+      throw std::invalid_argument(owner + ": array '" + name + "' holds " + std::to_string(found->second.size()) +
+                                  " numbers, the scene's need " + std::to_string(size));
+    return found->second;
+  }
 };
 
 class WallCoupling {

@@ -95,6 +95,7 @@ class ElasticBody {
     Eigen::Matrix<Real, 10, 3> gradient;  //!< dN_a/dX of each node at the point (rows past 4 unused if linear)
     Real weight = 0;                       //!< its share of the reference volume [m³]
   };
+  Eigen::Matrix3d deformationGradient(std::size_t element, const QuadraturePoint& q) const;
   void computeInternalForces();   // into force_
   Real maxFrequency() const;      // ω_max at rest, by power iteration
 
