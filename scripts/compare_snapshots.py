@@ -2,7 +2,8 @@
 """Exit 0 if two runs' HDF5 snapshot files hold bit-identical data: the same step groups with the same
 attributes, and every dataset equal byte for byte. HDF5's own object timestamps are not compared.
 
-Usage: scripts/compare_snapshots.py A.h5 B.h5
+Usage: scripts/compare_snapshots.py A.h5 B.h5 [--skip-attribute NAME ...]
+(checkpoint files also compare: skip their `provenance`, which names the command line)
 """
 import sys
 
@@ -17,8 +18,18 @@ def items(h5):
 
 
 def main():
-    a_path, b_path = sys.argv[1], sys.argv[2]
+    args = sys.argv[1:]
+    skipped = set()
+    while "--skip-attribute" in args:
+        k = args.index("--skip-attribute")
+        skipped.add(args[k + 1])
+        del args[k:k + 2]
+    a_path, b_path = args[0], args[1]
     with h5py.File(a_path, "r") as a, h5py.File(b_path, "r") as b:
+        for key, value in a.attrs.items():  # the file's own (a checkpoint's time, steps)
+            if key not in skipped and not np.array_equal(np.asarray(value), np.asarray(b.attrs.get(key))):
+                print(f"file attribute {key} differs: {value} vs {b.attrs.get(key)}")
+                return 1
         ia, ib = items(a), items(b)
         if set(ia) != set(ib):
             print(f"different contents: only in {a_path}: {sorted(set(ia) - set(ib))[:5]}, "
@@ -28,6 +39,8 @@ def main():
         for name, obj in sorted(ia.items()):
             other = ib[name]
             for key, value in obj.attrs.items():
+                if key in skipped:
+                    continue
                 if not np.array_equal(np.asarray(value), np.asarray(other.attrs.get(key))):
                     print(f"{name}: attribute {key} differs: {value} vs {other.attrs.get(key)}")
                     return 1

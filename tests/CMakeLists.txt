@@ -100,6 +100,11 @@ if(PFSPH_BUILD_APPS)
     -DSCENE=${scenes}/impact_on_tube.yaml -DNAME=impact_on_tube -DDIR=${CMAKE_CURRENT_BINARY_DIR}/determinism
     -DCOMPARE=${PROJECT_SOURCE_DIR}/scripts/compare_snapshots.py)
   set_tests_properties(pfsph_determinism_threads PROPERTIES PROCESSORS 2)  # its second run uses 2 threads
+  # Water with surface tension falling on a free block that rests on the tank floor: fluid, body and
+  # open contact springs, every kind of restart state.
+  pfsph_add_program_test(pfsph_restart_bit_identical unit 300 check_restart.cmake
+    -DSCENE=${CMAKE_CURRENT_SOURCE_DIR}/apps/data/block_in_tank.yaml -DDIR=${CMAKE_CURRENT_BINARY_DIR}/restart -DEND=2.0e-3 -DHALF=1.0e-3
+    -DCOMPARE=${PROJECT_SOURCE_DIR}/scripts/compare_snapshots.py)
   # Crafted bad inputs (tests/reliability/corpus, written by make_corpus.py), one test each.
   pfsph_add_test(NAME reliability_tests LABEL unit SOURCES
     reliability/allocation_probe.cpp

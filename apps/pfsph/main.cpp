@@ -172,6 +172,7 @@ int main(int argc, char** argv) {
           }
         }
         built.solver->restore(start.state);
+        options.snapshotAtStart = false;
         stem += fmt::format("_from_step_{}", built.solver->stepCount());
         fmt::print("pfsph: restarting from {} at t = {} s, step {} ({})\n", start.file.string(), built.solver->time(),
                    built.solver->stepCount(), start.provenance);

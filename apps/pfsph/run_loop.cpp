@@ -49,7 +49,11 @@ RunSummary runToEnd(sph::Solver& solver, pfsph_io::SnapshotWriter& writer, const
     lastCheckpoint = clock::now();
     nextCheckpoint += options.checkpointInterval;
   };
-  snapshot();
+  if (options.snapshotAtStart) {
+    snapshot();
+  } else {
+    nextSnapshot += options.snapshotInterval;
+  }
   while (solver.time() < options.endTime - 1e-12) {
     if (stopRequested) {
       stopRequested = 0;  // consumed: the caller decides what comes next

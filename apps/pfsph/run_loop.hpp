@@ -22,6 +22,11 @@ struct RunOptions {
   double checkpointInterval = 0;
   double checkpointWallSeconds = 0;
   std::string provenance;
+  //! A snapshot of the state the run starts from. A restart leaves it out: its start is the state
+  //! of a checkpoint the first run wrote (after its snapshot, if one fell there), and sampling it
+  //! again (the series' surface energy builds neighbour lists) would make the continuation differ
+  //! from the uninterrupted run in the last bits.
+  bool snapshotAtStart = true;
 };
 
 struct RunSummary {
