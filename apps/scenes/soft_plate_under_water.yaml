@@ -1,8 +1,10 @@
 # A soft rubber plate (meshes/soft_plate.stl, 60 x 60 x 6 mm, E = 0.5 MPa), clamped on its rim, is
-# the floor of a water column 60 mm deep: it sags under the water's weight to about 1.0 mm at its
-# centre, where Kirchhoff plate theory puts it (w = 0.00126 q a^4 / D; issue #9, the figure is
-# tests/validation/soft_plate_test.cpp). The damping (2 x the dry plate's first angular frequency)
-# lets it settle.
+# the floor of a water column 60 mm deep. It sags and settles at 1.19 mm at its centre (measured
+# running this scene, t = 0.3 s, 18 min on one core). Kirchhoff's thin-plate w = 0.00126 q a^4 / D
+# gives 0.99 mm here, but this plate is thick (a/t = 10) and its shear deformation, which thin-plate
+# theory leaves out, adds to that; the thin-plate check is tests/validation/soft_plate_test.cpp
+# (a/t = 20: 0.934 of Kirchhoff; issue #9). The damping (about 2 x the dry plate's first angular
+# frequency) lets it settle.
 name: soft_plate_under_water
 fluids:
   - name: water
