@@ -19,6 +19,54 @@ struct DeformableBodySystem::Body {
   ParticleWall* wall = nullptr;
   std::vector<Embedding> embedding;  // per wall particle
   std::vector<Mat3> cornerInverse;   // per element: [X1 − X0, X2 − X0, X3 − X0]⁻¹
+  std::vector<Eigen::AlignedBox3d> boxes;  // per element, at t = 0
+
+  // The element that holds X (the least negative barycentric coordinate wins, so a point outside
+  // the solid takes its nearest element) and the weights there. The whole mesh is searched: a
+  // particle is embedded once, and a bounding-box pre-check finds the element of an inside point
+  // without computing the others.
+  Embedding embed(const Vec3& X) const {
+    const TetMesh& mesh = solid.mesh();
+    Real best = -std::numeric_limits<Real>::infinity();
+    std::array<Real, 4> bestL{};
+    int bestElement = -1;
+    for (int pass = 0; pass < 2 && !(best >= -1e-9); ++pass)  // first the elements whose box holds X
+      for (std::size_t e = 0; e < mesh.elements.size(); ++e) {
+        if (pass == 0 && boxes[e].exteriorDistance(X) > 0) continue;
+        const Vec3 l = cornerInverse[e] * (X - mesh.nodes[static_cast<std::size_t>(mesh.elements[e][0])]);
+        const std::array<Real, 4> L{1 - l.sum(), l.x(), l.y(), l.z()};
+        const Real worst = *std::min_element(L.begin(), L.end());
+        if (worst > best) {
+          best = worst;
+          bestL = L;
+          bestElement = static_cast<int>(e);
+        }
+        if (pass == 0 && worst >= -1e-9) break;
+      }
+    Embedding m;
+    m.element = bestElement;
+    if (mesh.quadratic && best >= -1e-9) {
+      m.nodes = 10;
+      for (std::size_t a = 0; a < 4; ++a) m.weight[a] = bestL[a] * (2 * bestL[a] - 1);
+      for (std::size_t k = 0; k < kTetEdges.size(); ++k)
+        m.weight[4 + k] = 4 * bestL[static_cast<std::size_t>(kTetEdges[k][0])] * bestL[static_cast<std::size_t>(kTetEdges[k][1])];
+    } else {
+      m.nodes = 4;
+      for (std::size_t a = 0; a < 4; ++a) m.weight[a] = bestL[a];
+    }
+    return m;
+  }
+  // Σ N_a (x_a + τ u_a) at an embedding.
+  Vec3 placeOf(const Embedding& m, Real tau) const {
+    const auto x = solid.positions(), v = solid.velocities();
+    const auto& e = solid.mesh().elements[static_cast<std::size_t>(m.element)];
+    Vec3 out = Vec3::Zero();
+    for (int k = 0; k < m.nodes; ++k) {
+      const auto n = static_cast<std::size_t>(e[static_cast<std::size_t>(k)]);
+      out += m.weight[static_cast<std::size_t>(k)] * (x[n] + tau * v[n]);
+    }
+    return out;
+  }
 };
 
 namespace {
@@ -41,7 +89,7 @@ class DeformableBodySystem::Deformation : public WallDeformation {
   Deformation(const DeformableBodySystem& system, const Body& body) : system_(system), body_(body) {}
   void place(Real time, std::span<const Vec3> referenceNormal, const Placement& out) const override {
     const ElasticBody& s = body_.solid;
-    const auto x = s.positions(), v = s.velocities(), a = s.accelerations();
+    const auto x = s.positions(), v = s.velocities(), a = s.accelerations();  // x: for the rotations
     const auto& elements = s.mesh().elements;
     const Real tau = time - system_.now_;  // the fluid's predictor x + τ u from the solid's state
     std::vector<Mat3> rotation(elements.size());
@@ -49,13 +97,12 @@ class DeformableBodySystem::Deformation : public WallDeformation {
     for (std::size_t p = 0; p < body_.embedding.size(); ++p) {
       const Embedding& m = body_.embedding[p];
       const auto& e = elements[static_cast<std::size_t>(m.element)];
-      Vec3 xp = Vec3::Zero(), vp = Vec3::Zero();
+      Vec3 vp = Vec3::Zero();
       for (int k = 0; k < m.nodes; ++k) {
         const auto n = static_cast<std::size_t>(e[static_cast<std::size_t>(k)]);
-        const Real w = m.weight[static_cast<std::size_t>(k)];
-        xp += w * (x[n] + tau * v[n]);
-        vp += w * (v[n] + tau * a[n]);
+        vp += m.weight[static_cast<std::size_t>(k)] * (v[n] + tau * a[n]);
       }
+      const Vec3 xp = body_.placeOf(m, tau);
       const auto el = static_cast<std::size_t>(m.element);
       if (!known[el]) {
         rotation[el] = cornerRotation(e, x, body_.cornerInverse[el]);
@@ -66,6 +113,13 @@ class DeformableBodySystem::Deformation : public WallDeformation {
       out.acceleration[p] = Vec3::Zero();  // not ap: see the header, "added mass"
       out.normal[p] = rotation[el] * referenceNormal[p];
     }
+  }
+
+  std::vector<Vec3> deformedPoints(std::span<const Vec3> reference) const override {
+    std::vector<Vec3> out;
+    out.reserve(reference.size());
+    for (const Vec3& X : reference) out.push_back(body_.placeOf(body_.embed(X), 0));
+    return out;
   }
 
  private:
@@ -93,44 +147,12 @@ std::size_t DeformableBodySystem::addBody(ElasticBody solid, ParticleWall& wall)
                  mesh.nodes[static_cast<std::size_t>(mesh.elements[e][0])];
     body->cornerInverse[e] = D.inverse();
   }
-  // Each particle in the element that holds it (the least negative barycentric coordinate wins, so a
-  // particle outside the solid takes its nearest element). The whole mesh is searched: this runs
-  // once per body, and a bounding-box pre-check skips most elements.
   const auto positions = wall.referencePositions().empty() ? wall.positions() : wall.referencePositions();
-  std::vector<Eigen::AlignedBox3d> boxes(mesh.elements.size());
+  body->boxes.resize(mesh.elements.size());
   for (std::size_t e = 0; e < mesh.elements.size(); ++e)
-    for (int c = 0; c < 4; ++c) boxes[e].extend(mesh.nodes[static_cast<std::size_t>(mesh.elements[e][static_cast<std::size_t>(c)])]);
-  body->embedding.resize(positions.size());
-  for (std::size_t p = 0; p < positions.size(); ++p) {
-    const Vec3& X = positions[p];
-    Real best = -std::numeric_limits<Real>::infinity();
-    std::array<Real, 4> bestL{};
-    int bestElement = -1;
-    for (int pass = 0; pass < 2 && bestElement < 0; ++pass)  // first the elements whose box holds X
-      for (std::size_t e = 0; e < mesh.elements.size(); ++e) {
-        if (pass == 0 && boxes[e].exteriorDistance(X) > 0) continue;
-        const Vec3 l = body->cornerInverse[e] * (X - mesh.nodes[static_cast<std::size_t>(mesh.elements[e][0])]);
-        const std::array<Real, 4> L{1 - l.sum(), l.x(), l.y(), l.z()};
-        const Real worst = *std::min_element(L.begin(), L.end());
-        if (worst > best) {
-          best = worst;
-          bestL = L;
-          bestElement = static_cast<int>(e);
-        }
-        if (pass == 0 && worst >= -1e-9) break;
-      }
-    Embedding& m = body->embedding[p];
-    m.element = bestElement;
-    if (mesh.quadratic && best >= -1e-9) {
-      m.nodes = 10;
-      for (int a = 0; a < 4; ++a) m.weight[static_cast<std::size_t>(a)] = bestL[static_cast<std::size_t>(a)] * (2 * bestL[static_cast<std::size_t>(a)] - 1);
-      for (std::size_t k = 0; k < kTetEdges.size(); ++k)
-        m.weight[4 + k] = 4 * bestL[static_cast<std::size_t>(kTetEdges[k][0])] * bestL[static_cast<std::size_t>(kTetEdges[k][1])];
-    } else {
-      m.nodes = 4;
-      for (int a = 0; a < 4; ++a) m.weight[static_cast<std::size_t>(a)] = bestL[static_cast<std::size_t>(a)];
-    }
-  }
+    for (int c = 0; c < 4; ++c) body->boxes[e].extend(mesh.nodes[static_cast<std::size_t>(mesh.elements[e][static_cast<std::size_t>(c)])]);
+  body->embedding.reserve(positions.size());
+  for (const Vec3& X : positions) body->embedding.push_back(body->embed(X));
   bodies_.push_back(std::move(body));
   Body& added = *bodies_.back();
   wall.setDeformation(std::make_shared<Deformation>(*this, added), now_);

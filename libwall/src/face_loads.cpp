@@ -25,6 +25,7 @@ FaceLoads::FaceLoads(const WallMesh& mesh, const ParticleWall& wall, Real spacin
 }
 
 std::vector<Vec3> FaceLoads::verticesAt(const ParticleWall& wall, Real time) const {
+  if (wall.deformation()) return wall.deformation()->deformedPoints(faces_.vertices);  // at the solid's current state
   if (!wall.motion()) return faces_.vertices;
   const RigidKinematics k = wall.motion()->at(time);
   const Vec3 c = wall.motion()->centre();

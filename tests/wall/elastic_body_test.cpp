@@ -173,4 +173,12 @@ TEST(DeformableBodySystem, FluidForcesReachTheNodesWithTheirTotalForceAndMoment)
   EXPECT_LT((nodeMoment - moment).norm(), 1e-14 * force.size());
   // The particles moved with the solid's nodes: after a tiny step they are where they were.
   EXPECT_LT((wall.positions()[0] - Vec3(0.5 * dx, 0.5 * dx, -0.5 * dx)).norm(), 1e-12);
+  // Output points (the part's vertices) follow the solid too: shifted and sheared with it, inside
+  // and outside the elements alike (a linear field is reproduced exactly by both weightings).
+  auto& moved = system.body(0);
+  const auto place = [](const Vec3& X) { return Vec3(X.x() + 0.1 * X.z() + 1e-3, X.y(), X.z()); };
+  for (std::size_t i = 0; i < moved.nodeCount(); ++i) moved.setPosition(i, place(moved.mesh().nodes[i]));
+  const std::vector<Vec3> corners{Vec3(0, 0, 0), Vec3(6e-3, 4e-3, -2e-3), Vec3(3e-3, 1e-3, -3.5e-3)};
+  const auto now = wall.deformation()->deformedPoints(corners);
+  for (std::size_t k = 0; k < corners.size(); ++k) EXPECT_LT((now[k] - place(corners[k])).norm(), 1e-15) << "point " << k;
 }

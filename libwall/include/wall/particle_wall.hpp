@@ -44,6 +44,7 @@ class ParticleWall : public sph::WallCoupling {
   //! The prescribed motion, or nullptr for a fixed or deforming wall.
   const WallMotion* motion() const { return motion_.get(); }
   bool deforms() const { return deformation_ != nullptr; }
+  const WallDeformation* deformation() const { return deformation_.get(); }
   //! The particles' places at t = 0 (a moving wall's reference; empty for a fixed wall).
   std::span<const Vec3> referencePositions() const { return referencePosition_; }
   //! Sum of −F·n over the particles of `surface`, divided by its wetted area: the mean normal stress

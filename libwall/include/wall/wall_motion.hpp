@@ -4,6 +4,7 @@
 //! from it (u = ḋ + ω × r, a = d̈ + α × r + ω × (ω × r), r = x − c − d), which the Adami wall pressure
 //! and the no-slip condition need.
 #include <span>
+#include <vector>
 
 #include <Eigen/Geometry>
 
@@ -43,6 +44,8 @@ class WallDeformation {
     std::span<Vec3> position, velocity, acceleration, normal;
   };
   virtual void place(Real time, std::span<const Vec3> referenceNormal, const Placement& out) const = 0;
+  //! Where points of the solid at t = 0 (a part's mesh vertices, for output) are now.
+  virtual std::vector<Vec3> deformedPoints(std::span<const Vec3> reference) const = 0;
 };
 
 //! d = v t.
