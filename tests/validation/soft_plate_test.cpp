@@ -2,7 +2,7 @@
 // column. Settled, its centre deflects as Kirchhoff plate theory says under the column's weight and
 // its own, w = 0.00126 q a⁴ / D (clamped square plate, ν = 0.3; Timoshenko & Woinowsky-Krieger 1959,
 // table 35), within the 15 %. And the solid sub-cycled inside the fluid step moves as it does
-// when the fluid steps at the solid's own step, within 1 %. Label validation: about 4 + 1 min.
+// when the fluid steps at the solid's own step, within 1 %. Label validation: about 4 + 3 min.
 //
 // Set-up: water 60 × 60 × 60 mm (dx = 5 mm) on a plate 60 × 60 × 3 mm (a/t = 20) of E = 6 MPa,
 // ρ = 1000 kg/m³: w ≈ 0.6 mm = t/5, small enough for linear plate theory. Rigid side walls. The
@@ -15,6 +15,7 @@
 #include <cmath>
 #include <iostream>
 #include <numbers>
+#include <vector>
 
 #include "sph/diagnostics.hpp"
 #include "sph/lattice.hpp"
@@ -40,7 +41,8 @@ Real flexuralRigidity(const wall::ElasticMaterial& m) {
 }
 
 struct WaterOnPlate {
-  WaterOnPlate(bool settle, bool dampPlate, bool stepAtTheSolidsStep) : sides("sides"), floor("plate") {
+  //! solidStepsPerFluidStep > 0 caps the fluid's step at that many solid steps (1: lock-step).
+  WaterOnPlate(bool settle, bool dampPlate, int solidStepsPerFluidStep = 0) : sides("sides"), floor("plate") {
     wall::ElasticMaterial m = plateMaterial();
     // Dry first mode of a clamped square plate: ω1 = 35.99 / a² √(D / (ρ t)).
     const Real omega1 = 35.99 / (kSide * kSide) * std::sqrt(flexuralRigidity(m) / (m.density * kThickness));
@@ -54,7 +56,7 @@ struct WaterOnPlate {
     settings.gravity = Vec3(0, 0, -kG);
     settings.densityUpdate = DensityUpdate::Continuity;
     if (settle) settings.damping = {0.3, 0.6, 0.05};
-    if (stepAtTheSolidsStep) settings.maxTimeStep = plate.stableTimeStep();
+    if (solidStepsPerFluidStep > 0) settings.maxTimeStep = solidStepsPerFluidStep * plate.stableTimeStep();
     Material water;
     water.soundSpeed = 10 * std::sqrt(2 * kG * kDepth);
     water.artificialViscosity = 0.05;
@@ -90,7 +92,7 @@ struct WaterOnPlate {
 }  // namespace
 
 TEST(SoftPlate, WaterColumnBendsItAsPlateTheorySays) {
-  WaterOnPlate run(/*settle=*/true, /*dampPlate=*/true, /*stepAtTheSolidsStep=*/false);
+  WaterOnPlate run(/*settle=*/true, /*dampPlate=*/true);
   while (run.solver->time() < 0.8) run.solver->step();
   Real sum = 0;
   int samples = 0;
@@ -111,24 +113,39 @@ TEST(SoftPlate, WaterColumnBendsItAsPlateTheorySays) {
   EXPECT_NEAR(w / theory, 1.0, 0.15);
 }
 
-TEST(SoftPlate, SubCyclingTheSolidDoesNotChangeTheAnswer) {
-  // Water let go on the plate (damped at 2 ω1 as above) for 30 ms while it sags: the same run with
-  // the fluid stepping at the solid's stable step (one sub-step each). Undamped, the plate swings and
-  // the two runs drift apart in phase (0.3 %, 1.5 %, 5 % at 10, 20, 30 ms, as measured when this test
-  // was written): the fluid's step then differs 18-fold, and that, not the sub-cycling, sets the phase.
-  WaterOnPlate subCycled(false, true, false), lockStep(false, true, true);
-  const Real end = 0.03;
+namespace {
+
+// The plate's centre deflection at 10, 20 and 30 ms after the water is let go, with the fluid's step
+// capped at `cap` solid steps (0: the fluid's own step), against lock-step (cap 1): their ratios.
+std::vector<Real> againstLockStep(bool damp, int cap) {
+  WaterOnPlate subCycled(false, damp, cap), lockStep(false, damp, 1);
   std::vector<Real> a, b;
   for (const Real t : {0.01, 0.02, 0.03}) {
-    while (subCycled.solver->time() < t - 1e-12) subCycled.solver->step(std::min(subCycled.solver->chooseTimeStep().dt, t - subCycled.solver->time()));
-    while (lockStep.solver->time() < t - 1e-12) lockStep.solver->step(std::min(lockStep.solver->chooseTimeStep().dt, t - lockStep.solver->time()));
+    for (WaterOnPlate* run : {&subCycled, &lockStep})
+      while (run->solver->time() < t - 1e-12) run->solver->step(std::min(run->solver->chooseTimeStep().dt, t - run->solver->time()));
     a.push_back(subCycled.centreDeflection());
     b.push_back(lockStep.centreDeflection());
   }
-  std::cout << "sub-cycled (" << subCycled.solids->lastSubsteps() << " solid steps per fluid step, " << subCycled.solver->stepCount()
-            << " fluid steps) against lock-step (" << lockStep.solids->lastSubsteps() << ", " << lockStep.solver->stepCount()
-            << "): centre deflection";
-  for (std::size_t k = 0; k < a.size(); ++k) std::cout << " " << a[k] * 1e3 << "/" << b[k] * 1e3 << " mm";
-  std::cout << " at 10, 20, " << end * 1e3 << " ms\n";
-  for (std::size_t k = 0; k < a.size(); ++k) EXPECT_NEAR(a[k] / b[k], 1.0, 0.01) << "at " << 10 * (k + 1) << " ms";
+  std::cout << (damp ? "damped" : "undamped") << " plate, sub-cycled (" << subCycled.solids->lastSubsteps() << " solid steps per fluid step, "
+            << subCycled.solver->stepCount() << " fluid steps) against lock-step (" << lockStep.solver->stepCount()
+            << " steps): centre deflection";
+  std::vector<Real> ratio;
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    std::cout << " " << a[k] * 1e3 << "/" << b[k] * 1e3 << " mm";
+    ratio.push_back(a[k] / b[k]);
+  }
+  std::cout << " at 10, 20, 30 ms\n";
+  return ratio;
+}
+
+}  // namespace
+
+TEST(SoftPlate, SubCyclingTheSolidDoesNotChangeTheAnswer) {
+  // Water let go on the plate for 30 ms while it sags and swings. (1) Undamped, the fluid stepping at
+  // 4 solid steps (3-4 sub-steps each) against 1: sub-cycling alone. (2) Damped at 2 ω1 as above, the
+  // fluid at its own step (18 solid steps). Undamped at the fluid's own step the two drift apart in
+  // phase (0.3 %, 1.5 %, 5 % at 10, 20, 30 ms, as measured when this test was written): the fluid's
+  // step, 18 times the lock-step's, then sets the phase, not the sub-cycling.
+  for (const Real r : againstLockStep(/*damp=*/false, 4)) EXPECT_NEAR(r, 1.0, 0.01) << "undamped, 4 solid steps per fluid step";
+  for (const Real r : againstLockStep(/*damp=*/true, 0)) EXPECT_NEAR(r, 1.0, 0.01) << "damped, the fluid's own step";
 }
