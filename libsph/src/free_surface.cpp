@@ -40,9 +40,12 @@ CompletenessPass computeKernelCompleteness(FluidState& s, std::vector<Real>& com
   // keeps the bound as its completeness; only the layer near the surface is summed, and every
   // comparison with the threshold comes out as with the full sum.
   Real largestDensityRatio = 0;  // max_j ρ_j/ρref_j, halo copies included
-  if (densityJustSummed && s.densitySummation == DensitySummation::PerPhaseReference)
-    for (Index j = 0; j < f.size(); ++j)
+  if (densityJustSummed && s.densitySummation == DensitySummation::PerPhaseReference) {
+    const Index all = f.size();
+#pragma omp parallel for schedule(static) reduction(max : largestDensityRatio)
+    for (Index j = 0; j < all; ++j)
       largestDensityRatio = std::max(largestDensityRatio, f.density[j] / s.materials[f.phase[j]].referenceDensity);
+  }
 
   auto interiorBound = [&](Index i) -> Real {  // the bound above, or 0 where it proves nothing
     if (!(largestDensityRatio > 0)) return 0;
@@ -51,15 +54,19 @@ CompletenessPass computeKernelCompleteness(FluidState& s, std::vector<Real>& com
                        std::min(1 / largestDensityRatio, m.referenceDensity / s.restDensity[f.phase[i]]);
     return bound >= kFreeSurfaceCompleteness + 1e-9 ? bound : 0;
   };
-  auto summed = [&](Index i) { return extrapolatesSurfacePressure(s, f.phase[i]) && interiorBound(i) == 0; };
   // Shepard sum with the summed volumes m_j/ρ_j (walls: the volume each phase sees): 1 in the bulk
-  // whatever the compression, below 1 where part of the kernel lies in vacuum.
-  forEachRowBalanced(s.fluidNeighbours, n, [&](Index i) {
-    if (!extrapolatesSurfacePressure(s, f.phase[i])) return;
+  // whatever the compression, below 1 where part of the kernel lies in vacuum. Only the surface layer
+  // is summed and it is not spread evenly over the rows, so the rows are handed out in small chunks
+  // (each row is written by one thread alone, so the result does not depend on the schedule).
+  long long pairVisits = 0;
+#pragma omp parallel for schedule(dynamic, 256) reduction(+ : pairVisits)
+  for (Index i = 0; i < n; ++i) {
+    if (!extrapolatesSurfacePressure(s, f.phase[i])) continue;
     if (const Real bound = interiorBound(i); bound > 0) {
       completeness[i] = bound;
-      return;
+      continue;
     }
+    pairVisits += static_cast<long long>(s.fluidNeighbours.near(i).size());
     const Vec3 xi = f.position[i];
     Real sum = kernel.value(0) * f.mass[i] / f.density[i];
     for (const Index j : s.fluidNeighbours.near(i))
@@ -70,11 +77,8 @@ CompletenessPass computeKernelCompleteness(FluidState& s, std::vector<Real>& com
         sum += kernel.value(s.domain.displacement(xi, w.view.position[k]).norm()) * w.view.volume[k] * restVolumeRatio;
     }
     completeness[i] = sum;
-  });
-  CompletenessPass pass{true, 0};
-  for (Index i = 0; i < n; ++i)
-    if (summed(i)) pass.pairVisits += static_cast<long long>(s.fluidNeighbours.near(i).size());
-  return pass;
+  }
+  return {true, pairVisits};
 }
 
 long long extrapolateFreeSurfacePressure(FluidState& s, const std::vector<Real>& completeness, std::vector<Real>& scratch) {
@@ -83,7 +87,7 @@ long long extrapolateFreeSurfacePressure(FluidState& s, const std::vector<Real>&
   const Kernel kernel = s.kernel;
   scratch.assign(f.pressure.begin(), f.pressure.end());
   long long visited = 0;
-#pragma omp parallel for schedule(static) reduction(+ : visited)
+#pragma omp parallel for schedule(dynamic, 256) reduction(+ : visited)
   for (Index i = 0; i < n; ++i) {
     if (completeness[i] >= kFreeSurfaceCompleteness) continue;
     visited += static_cast<long long>(s.fluidNeighbours.near(i).size());

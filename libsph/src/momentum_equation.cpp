@@ -183,6 +183,7 @@ void computeAccelerations(FluidState& s) {
   std::vector<Real> ownVolume;
   std::vector<Real>& volume = s.workspace ? *s.workspace : ownVolume;
   volume.resize(static_cast<std::size_t>(f.size()));
+#pragma omp parallel for schedule(static)
   for (Index j = 0; j < f.size(); ++j) volume[j] = f.mass[j] / f.density[j];
   const FluidPairTables tables{phases, harmonicViscosity.data(), alphaSoundH.data(), viscosityOf.data(), strength.data(),
                                volume.data()};
@@ -204,7 +205,7 @@ void computeAccelerations(FluidState& s) {
   // expression, so fluid and wall momentum balance to round-off and no thread writes shared data.
   for (auto& w : s.walls) {
     const Index nw = static_cast<Index>(w.view.size());
-    w.force.assign(static_cast<std::size_t>(nw), Vec3::Zero());
+    w.force.resize(static_cast<std::size_t>(nw));  // every row writes its own entry
     forEachRowBalanced(w.wallToFluid, nw, [&](Index k) {
       Vec3 F = Vec3::Zero();
       for (const Index i : w.wallToFluid.of(k)) {

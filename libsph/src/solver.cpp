@@ -232,7 +232,7 @@ void Solver::keepOnFluidSide() {
 }
 
 FluidState Solver::prepareFields(Real t) {
-  for (auto& x : fluid_.position) x = domain_.wrap(x);
+  wrapPositions();
   refreshMirrorKinematics();
   updateNeighbourhoods();
   FluidState s = makeState(t);
@@ -337,15 +337,22 @@ void Solver::reorder() {
   fluid_.permute(owned);
 }
 
+void Solver::wrapPositions() {
+  const Index count = fluid_.size();
+#pragma omp parallel for schedule(static)
+  for (Index i = 0; i < count; ++i) fluid_.position[i] = domain_.wrap(fluid_.position[i]);
+}
+
 void Solver::removeEscapedParticles() {
   if (!domain_.removeOutside) return;
   const Index n = fluid_.ownedCount();
   // Flags only once a particle has left: most steps lose none and then allocate nothing.
-  Index first = 0;
-  while (first < n && domain_.inside(fluid_.position[first], settings_.dimension)) ++first;
-  if (first == n) return;
+  int anyOutside = 0;
+#pragma omp parallel for schedule(static) reduction(| : anyOutside)
+  for (Index i = 0; i < n; ++i) anyOutside |= !domain_.inside(fluid_.position[i], settings_.dimension);
+  if (!anyOutside) return;
   std::vector<char> keep(static_cast<std::size_t>(n), 1);
-  for (Index i = first; i < n; ++i) keep[static_cast<std::size_t>(i)] = domain_.inside(fluid_.position[i], settings_.dimension);
+  for (Index i = 0; i < n; ++i) keep[static_cast<std::size_t>(i)] = domain_.inside(fluid_.position[i], settings_.dimension);
   dropMirrorHalo();
   removed_ += fluid_.removeOwned(keep);
   positionsAtBuild_.clear();
@@ -361,6 +368,18 @@ void Solver::checkStability() const {
                   steps_, time_, static_cast<long long>(fluid_.id[i]), x[0], x[1], x[2]);
     throw UnstableRunError(where + cause, steps_, fluid_.id[i]);
   };
+  // A healthy step (nearly every one) is proved so in parallel; only a failing one is searched, in
+  // particle order, for the particle and cause to name.
+  int unhealthy = 0;
+#pragma omp parallel for schedule(static) reduction(| : unhealthy)
+  for (Index i = 0; i < n; ++i) {
+    const Real c0 = materials_[fluid_.phase[i]].soundSpeed;
+    const bool finite = fluid_.position[i].allFinite() && fluid_.velocity[i].allFinite() &&
+                        fluid_.acceleration[i].allFinite() && std::isfinite(fluid_.density[i]) && fluid_.density[i] > 0 &&
+                        std::isfinite(fluid_.pressure[i]);
+    unhealthy |= !finite || fluid_.velocity[i].squaredNorm() > c0 * c0;
+  }
+  if (!unhealthy) return;
   Index fastest = -1;
   Real worstMach2 = 1;
   for (Index i = 0; i < n; ++i) {
@@ -453,12 +472,17 @@ void Solver::restore(const SolverCheckpoint& c) {
 // ρ¹ = ρ⁰ + Δt ρ̇½. Pressure is recomputed from it at the next evaluation.
 void Solver::predictDensity(Real dt) {
   const Index n = fluid_.ownedCount();
-  density0_.assign(fluid_.density.begin(), fluid_.density.begin() + n);
-  for (Index i = 0; i < n; ++i) fluid_.density[i] = density0_[i] + 0.5 * dt * fluid_.densityRate[i];
+  density0_.resize(static_cast<std::size_t>(n));
+#pragma omp parallel for schedule(static)
+  for (Index i = 0; i < n; ++i) {
+    density0_[i] = fluid_.density[i];
+    fluid_.density[i] = density0_[i] + 0.5 * dt * fluid_.densityRate[i];
+  }
 }
 
 void Solver::correctDensity(Real dt) {
   const Index n = fluid_.ownedCount();
+#pragma omp parallel for schedule(static)
   for (Index i = 0; i < n; ++i) fluid_.density[i] = density0_[i] + dt * fluid_.densityRate[i];
 }
 
@@ -484,7 +508,7 @@ Real Solver::step(Real dt) {
   evaluateAt(t + 0.5 * dt);
   integrator_.correct(owned(fluid_.position), owned(fluid_.velocity), owned(std::as_const(fluid_.acceleration)), dt);
   if (continuity) correctDensity(dt);
-  for (auto& p : fluid_.position) p = domain_.wrap(p);
+  wrapPositions();
   keepOnFluidSide();
   for (auto& w : walls_) w.wall->completeStep(t, dt, w.force);
   time_ = t + dt;

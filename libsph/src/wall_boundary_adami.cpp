@@ -18,9 +18,13 @@ void extrapolateWallValues(FluidState& s) {
   for (int ph = 0; ph < s.materials.size(); ++ph) clip = clip && s.materials[ph].bordersVacuum;
 
   const int phases = s.materials.size();
+  // Most wall particles of a tank have no fluid neighbour and read p_w = 0: their volumes are these,
+  // computed once rather than by one pow per wall particle and phase (the pass's largest cost).
+  std::vector<Real> wallDensityAtZeroPressure(static_cast<std::size_t>(phases));
+  for (int ph = 0; ph < phases; ++ph) wallDensityAtZeroPressure[ph] = taitDensity(s.materials[ph], 0, s.restDensity[ph]);
   for (auto& w : s.walls) {
     const Index nw = static_cast<Index>(w.view.size());
-    w.pressure.assign(static_cast<std::size_t>(nw), 0);
+    w.pressure.resize(static_cast<std::size_t>(nw));  // every row writes its own entry
     w.velocity.resize(static_cast<std::size_t>(nw));
     w.volumeForPhase.resize(static_cast<std::size_t>(nw) * phases);
     forEachRowBalanced(w.wallToFluid, nw, [&](Index k) {
@@ -53,7 +57,8 @@ void extrapolateWallValues(FluidState& s) {
       }
       for (int ph = 0; ph < phases; ++ph) {
         const Material& m = s.materials[ph];
-        const Real wallDensity = taitDensity(m, w.pressure[k], s.restDensity[ph]);
+        const Real wallDensity =
+            w.pressure[k] == 0 ? wallDensityAtZeroPressure[ph] : taitDensity(m, w.pressure[k], s.restDensity[ph]);
         w.volumeForPhase[static_cast<std::size_t>(k) * phases + ph] = m.referenceDensity * w.view.volume[k] / wallDensity;
       }
     });

@@ -38,11 +38,13 @@ class PredictorCorrector {
 
 inline void PredictorCorrector::predict(std::span<Vec3> x, std::span<Vec3> u, std::span<const Vec3> a, Real dt) {
   const std::size_t n = x.size();
-  x0_.assign(x.begin(), x.end());
-  u0_.assign(u.begin(), u.end());
+  x0_.resize(n);  // copied inside the parallel loop: a serial copy would not scale with the threads
+  u0_.resize(n);
   const Real half = Real(0.5) * dt;
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
+    x0_[i] = x[i];
+    u0_[i] = u[i];
     x[i] = x0_[i] + half * u0_[i];
     u[i] = u0_[i] + half * a[i];
   }

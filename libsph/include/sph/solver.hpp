@@ -210,6 +210,8 @@ class Solver {
   void predictDensity(Real dt);
   void correctDensity(Real dt);
   void removeEscapedParticles();
+  //! Periodic axes: every position (halo copies included) back into the box.
+  void wrapPositions();
 
   SolverSettings settings_;
   MaterialTable materials_;
