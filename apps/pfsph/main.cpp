@@ -85,6 +85,9 @@ int main(int argc, char** argv) {
   run->add_option("--snapshot-interval", options.snapshotInterval, "simulated time between snapshots [s]")
       ->capture_default_str()
       ->check(positive);
+  run->add_option("--series-interval", options.seriesInterval,
+                  "simulated time between time-series rows [s] (default: output.series_interval, else the snapshot interval)")
+      ->check(positive);
   run->add_option("--artificial-viscosity", scene.artificialViscosity, "Monaghan alpha")
       ->capture_default_str()
       ->check(nonNegative);
@@ -148,6 +151,7 @@ int main(int argc, char** argv) {
       for (const auto& w : built.warnings) fmt::print("pfsph: warning: {}\n", w);
       if (run->count("--end-time") == 0) options.endTime = description.endTime;
       if (run->count("--snapshot-interval") == 0) options.snapshotInterval = description.outputInterval;
+      if (run->count("--series-interval") == 0) options.seriesInterval = description.seriesInterval;
       const std::string directory = run->count("--output") ? output : description.outputDirectory.string();
       options.checkpointWallSeconds *= 60;
       if (run->count("--checkpoint-interval") == 0) options.checkpointInterval = options.endTime / 10;
@@ -185,7 +189,7 @@ int main(int argc, char** argv) {
       options.provenance = fmt::format("pfsph scene {} (FNV-1a {}); command {}", description.file.string(),
                                        pfsph_scene::fileHash(description.file), commandLine);
       pfsph_app::stopOnSignals();
-      options.afterSnapshot = [&](double dt, long long steps) { series.sample(dt, steps); };
+      options.sampleSeries = [&](double dt, long long steps) { series.sample(dt, steps); };
       auto& solver = *built.solver;
       std::size_t wallParticles = 0;
       for (const auto& w : built.walls) wallParticles += w->size();

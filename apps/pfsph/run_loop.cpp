@@ -3,6 +3,7 @@
 #include <fmt/core.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <csignal>
@@ -33,12 +34,18 @@ RunSummary runToEnd(sph::Solver& solver, pfsph_io::SnapshotWriter& writer, const
   double nextSnapshot = solver.time();
   const long long fluidCount = solver.fluid().ownedCount();
 
+  // The series runs on its own clock when it has one, else on the snapshots'.
+  const double seriesInterval = options.seriesInterval > 0 ? options.seriesInterval : options.snapshotInterval;
+  double nextSeries = solver.time();
   double lastDt = 0;
   auto snapshot = [&] {
     solver.updateOutputFields();
     writer.write(solver);
-    if (options.afterSnapshot) options.afterSnapshot(lastDt, summary.steps);
     nextSnapshot += options.snapshotInterval;
+  };
+  auto sample = [&] {
+    if (options.sampleSeries) options.sampleSeries(lastDt, summary.steps);
+    nextSeries += seriesInterval;
   };
   const bool checkpointing = !options.checkpointFile.empty();
   double nextCheckpoint = solver.time() + options.checkpointInterval;
@@ -51,8 +58,10 @@ RunSummary runToEnd(sph::Solver& solver, pfsph_io::SnapshotWriter& writer, const
   };
   if (options.snapshotAtStart) {
     snapshot();
+    sample();
   } else {
     nextSnapshot += options.snapshotInterval;
+    nextSeries += seriesInterval;
   }
   while (solver.time() < options.endTime - 1e-12) {
     if (stopRequested) {
@@ -61,8 +70,8 @@ RunSummary runToEnd(sph::Solver& solver, pfsph_io::SnapshotWriter& writer, const
       summary.interrupted = true;
       break;
     }
-    // Land exactly on snapshot times and on the end time.
-    const double target = std::min(nextSnapshot, options.endTime);
+    // Land exactly on snapshot and series times and on the end time.
+    const double target = std::min({nextSnapshot, nextSeries, options.endTime});
     double dt = solver.chooseTimeStep().dt;
     if (solver.time() + dt > target) dt = target - solver.time();
     // The solver's stability guard throws sph::UnstableRunError (step, particle, cause); the
@@ -71,6 +80,7 @@ RunSummary runToEnd(sph::Solver& solver, pfsph_io::SnapshotWriter& writer, const
     lastDt = dt;
     ++summary.steps;
     if (solver.time() >= nextSnapshot - 1e-12) snapshot();
+    if (solver.time() >= nextSeries - 1e-12) sample();
     if (checkpointing && ((options.checkpointInterval > 0 && solver.time() >= nextCheckpoint - 1e-12) ||
                           (options.checkpointWallSeconds > 0 &&
                            std::chrono::duration<double>(clock::now() - lastCheckpoint).count() > options.checkpointWallSeconds)))

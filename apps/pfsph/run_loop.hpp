@@ -12,9 +12,12 @@ namespace pfsph_app {
 struct RunOptions {
   double endTime = 0.4;
   double snapshotInterval = 0.05;
+  //! Simulated time between calls of `sampleSeries`; 0: at the snapshots. A fine series (a contact
+  //! radius against time) then costs no snapshot files.
+  double seriesInterval = 0;
   bool quiet = false;
-  //! Called after each snapshot with the last Δt and the steps so far (e.g. a CSV time series row).
-  std::function<void(double lastTimeStep, long long steps)> afterSnapshot;
+  //! Called at each series time with the last Δt and the steps so far (a CSV time series row).
+  std::function<void(double lastTimeStep, long long steps)> sampleSeries;
   //! Checkpoints (empty path: none): every `checkpointInterval` of simulated time and every
   //! `checkpointWallSeconds` of wall-clock time (0: not by that clock), and on SIGINT or SIGTERM,
   //! after which the run stops. The file is replaced atomically (pfsph_io/checkpoint_file.hpp).

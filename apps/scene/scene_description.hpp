@@ -102,8 +102,9 @@ struct SceneDescription {
   Real endTime = 0;
   std::filesystem::path outputDirectory;
   Real outputInterval = 0;
+  Real seriesInterval = 0;  //!< simulated time between time-series rows (0: at the snapshots)
   std::optional<Vec3> domainLower, domainUpper;
-  int resolutionLine = 0, domainLine = 0, outputLine = 0;  //!< for messages
+  int resolutionLine = 0, domainLine = 0, outputLine = 0, seriesLine = 0;  //!< for messages
 };
 
 }  // namespace pfsph_scene

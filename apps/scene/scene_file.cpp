@@ -420,10 +420,14 @@ SceneDescription readScene(const YAML::Node& root, const std::filesystem::path& 
   if (const auto v = root["gravity"]) s.gravity = r.vector3(v, "gravity");
   s.endTime = r.positive(r.required(root, "end_time", ""), "end_time");
   const auto out = r.required(root, "output", "");
-  r.allowOnly(out, "output", {"directory", "interval"});
+  r.allowOnly(out, "output", {"directory", "interval", "series_interval"});
   s.outputLine = out["interval"] ? out["interval"].Mark().line + 1 : out.Mark().line + 1;
   s.outputDirectory = r.text(r.required(out, "directory", "output"), "output.directory");
   s.outputInterval = r.positive(r.required(out, "interval", "output"), "output.interval");
+  if (const auto v = out["series_interval"]) {
+    s.seriesInterval = r.positive(v, "output.series_interval");
+    s.seriesLine = v.Mark().line + 1;
+  }
   if (const auto d = root["domain"]) {
     r.allowOnly(d, "domain", {"lower", "upper"});
     s.domainLine = d.Mark().line + 1;

@@ -49,6 +49,10 @@ void checkSceneLimits(const SceneDescription& s) {
   if (s.endTime / s.outputInterval > kMaxSnapshots)
     fail(s.outputLine, "output.interval", fmt::format("end_time / interval = {:.3g} snapshots, more than {:.0e} (interval in the wrong units?)",
                                            s.endTime / s.outputInterval, kMaxSnapshots));
+  if (s.seriesInterval > 0 && s.endTime / s.seriesInterval > kMaxSeriesRows)
+    fail(s.seriesLine, "output.series_interval",
+         fmt::format("end_time / series_interval = {:.3g} rows, more than {:.0e} (interval in the wrong units?)",
+                     s.endTime / s.seriesInterval, kMaxSeriesRows));
 }
 
 }  // namespace pfsph_scene

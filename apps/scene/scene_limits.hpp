@@ -9,6 +9,7 @@ namespace pfsph_scene {
 inline constexpr double kMaxParticles = 2147483647.0;  // sph::Index is 32-bit
 inline constexpr double kMaxLatticeIndex = 1e12;       // |x| / dx, far inside a 64-bit index
 inline constexpr double kMaxSnapshots = 1e5;
+inline constexpr double kMaxSeriesRows = 1e6;
 
 //! Throws SceneError naming the file, the line and the key of the value that is out of bounds.
 void checkSceneLimits(const SceneDescription& scene);

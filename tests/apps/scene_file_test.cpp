@@ -94,6 +94,18 @@ TEST(SceneFile, ValidSceneBuildsWithAContactAnglePerSurface) {
   EXPECT_NEAR(built.solver->materials()[0].referenceDensity, 998.2, 1e-12);
 }
 
+TEST(SceneFile, SeriesIntervalIsOptionalPositiveAndBounded) {
+  EXPECT_EQ(loadScene(writeScene("no_series.yaml", validScene())).seriesInterval, 0);  // at the snapshots
+  const auto scene = loadScene(writeScene("series.yaml", replaceLine(validScene(), 22, "  interval: 1.0e-4\n  series_interval: 1.0e-5")));
+  EXPECT_EQ(scene.seriesInterval, 1.0e-5);
+  const std::string negative = errorOf("series_negative.yaml", replaceLine(validScene(), 22, "  interval: 1.0e-4\n  series_interval: -1"));
+  EXPECT_NE(negative.find(":23:"), std::string::npos) << negative;
+  EXPECT_NE(negative.find("output.series_interval"), std::string::npos) << negative;
+  const std::string tiny = errorOf("series_tiny.yaml", replaceLine(validScene(), 22, "  interval: 1.0e-4\n  series_interval: 1.0e-12"));
+  EXPECT_NE(tiny.find("output.series_interval"), std::string::npos) << tiny;
+  EXPECT_NE(tiny.find("rows"), std::string::npos) << tiny;
+}
+
 // A scene with `gas`: air fills the domain outside the droplet and the plate, with its own phase, the
 // liquid's Tait stiffness, no pairwise force, mirror planes on the domain's faces, summation density.
 TEST(SceneFile, GasFillsTheDomainOutsideLiquidAndWalls) {

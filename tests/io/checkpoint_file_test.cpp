@@ -218,7 +218,7 @@ TEST(CheckpointFile, SignalMakesTheRunLoopCheckpointAndStop) {
   fs::remove(options.checkpointFile);
   pfsph_app::stopOnSignals();
   // SIGINT arrives during the run (here: right after the second snapshot).
-  options.afterSnapshot = [](double, long long) {
+  options.sampleSeries = [](double, long long) {
     static int calls = 0;
     if (++calls == 2) std::raise(SIGINT);
   };
@@ -232,6 +232,22 @@ TEST(CheckpointFile, SignalMakesTheRunLoopCheckpointAndStop) {
   // The checkpoint holds the state the run stopped in.
   for (Index i = 0; i < run.solver->fluid().ownedCount(); ++i) ASSERT_EQ(saved.position[static_cast<std::size_t>(i)], run.solver->fluid().position[i]);
   std::signal(SIGINT, SIG_DFL);
+}
+
+TEST(RunLoop, SeriesOnItsOwnClockLandsOnEachSampleTimeWithoutExtraSnapshots) {
+  SmallTank run;
+  pfsph_io::SnapshotWriter writer(scratch("series_out"), "tank");
+  pfsph_app::RunOptions options;
+  options.endTime = 0.02;
+  options.snapshotInterval = 0.01;
+  options.seriesInterval = 0.0025;
+  options.quiet = true;
+  std::vector<double> times;
+  options.sampleSeries = [&](double, long long) { times.push_back(run.solver->time()); };
+  const auto summary = pfsph_app::runToEnd(*run.solver, writer, options);
+  EXPECT_EQ(summary.snapshots, 3);  // t = 0, 0.01, 0.02
+  ASSERT_EQ(times.size(), 9u);      // t = 0, 0.0025, ..., 0.02
+  for (std::size_t k = 0; k < times.size(); ++k) EXPECT_NEAR(times[k], 0.0025 * k, 1e-12) << "series row " << k;
 }
 
 }  // namespace
