@@ -21,7 +21,8 @@ class RunSeries {
   //! naming the file if it cannot be written.
   RunSeries(const std::filesystem::path& directory, const SceneDescription& scene, const BuiltScene& built,
             const std::string& commandLine, const std::string& stem = "");
-  //! One row at the solver's current state (fields must be current: call after updateOutputFields).
+  //! One row at the solver's current state. It reads positions, velocities and the wall forces of the
+  //! last half step, so it needs no updateOutputFields; its surface energy evaluates the pairs itself.
   void sample(Real lastTimeStep, long long steps);
   const std::filesystem::path& path() const { return path_; }
 

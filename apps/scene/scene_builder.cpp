@@ -196,9 +196,16 @@ BuiltScene buildScene(const SceneDescription& s) {
 
   // Dimensionless numbers of the first droplet.
   SceneNumbers& num = built.numbers;
-  for (const auto& b : s.bodies) {
+  sph::GlobalId bodyFirstId = 0;
+  for (std::size_t k = 0; k < s.bodies.size(); bodyFirstId += static_cast<sph::GlobalId>(built.fluidParticlesPerBody[k]), ++k) {
+    const auto& b = s.bodies[k];
     if (b.shape != BodySpec::Shape::Sphere) continue;
     num.haveDroplet = true;
+    num.firstId = bodyFirstId;  // the seeds are numbered body by body (below)
+    num.particles = built.fluidParticlesPerBody[k];
+    num.centre = b.centre;
+    if (b.velocity.norm() > 0) num.axis = b.velocity.normalized();
+    else if (s.gravity.norm() > 0) num.axis = s.gravity.normalized();
     num.diameter = b.diameter;
     num.speed = b.velocity.norm();
     num.particlesPerRadius = 0.5 * b.diameter / dx;

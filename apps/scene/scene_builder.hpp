@@ -19,6 +19,12 @@ struct SceneNumbers {
   bool haveDroplet = false;
   Real diameter = 0, speed = 0, particlesPerRadius = 0;
   Real weber = 0, reynolds = 0, ohnesorge = 0, bond = 0, capillary = 0;
+  //! The droplet's particles are ids [firstId, firstId + particles); its axis runs through its initial
+  //! centre along its initial velocity (or gravity when at rest, else z): the time series measures its
+  //! lateral spread about that axis.
+  sph::GlobalId firstId = 0;
+  std::size_t particles = 0;
+  Vec3 centre = Vec3::Zero(), axis = Vec3::UnitZ();
 };
 
 struct BuiltScene {

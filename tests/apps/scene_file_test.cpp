@@ -357,6 +357,32 @@ TEST(RunSeries, QuarterRunReportsTheWholeMirroredScene) {
   EXPECT_EQ(quarter.at("plate/flat_plate:force_y_N"), 0);
 }
 
+// The droplet's extent (issue #7's lateral diameter): a 1 mm drop at rest reads D across and D high
+// (2 max r⊥ + dx and the axial span + dx, both within a lattice step of D), the same whole or as a
+// quarter, and a film beside it does not count.
+TEST(RunSeries, DropletLateralDiameterAndHeightAreTheWholeDropsAndLeaveFilmsOut) {
+  auto drop = [](const std::string& symmetry) {
+    return "name: drop\n"
+           "fluids:\n  - name: water\n    density: 1000\n    viscosity: 1.0e-3\n"
+           "bodies:\n  - {shape: sphere, fluid: water, diameter: 1.0e-3, centre: [0, 0, 1.0e-3]}\n"
+           "  - {shape: box, fluid: water, lower: [-1.5e-3, -1.5e-3, 0], upper: [1.5e-3, 1.5e-3, 0.2e-3]}\n"
+           "walls:\n  - name: plate\n    stl: " + kMeshes + "/flat_plate.stl\n" + symmetry +
+           "resolution:\n  dx: 0.5e-4\n"
+           "end_time: 1.0e-4\n"
+           "output:\n  directory: out\n  interval: 1.0e-4\n"
+           "domain:\n  lower: [-2.0e-3, -2.0e-3, -1.0e-3]\n  upper: [2.0e-3, 2.0e-3, 2.0e-3]\n";
+  };
+  const auto whole = firstSeriesRow("drop_whole", drop(""));
+  const auto quarter = firstSeriesRow("drop_quarter", drop("symmetry:\n  - {axis: x, at: 0.0, fluid_side: \"+\"}\n"
+                                                          "  - {axis: y, at: 0.0, fluid_side: \"+\"}\n"));
+  for (const auto* row : {&whole, &quarter}) {
+    EXPECT_NEAR(row->at("droplet:lateral_diameter_m"), 1.0e-3, 0.5e-4);
+    EXPECT_NEAR(row->at("droplet:height_m"), 1.0e-3, 0.5e-4);
+  }
+  EXPECT_EQ(whole.at("droplet:lateral_diameter_m"), quarter.at("droplet:lateral_diameter_m"));
+  EXPECT_EQ(whole.at("droplet:height_m"), quarter.at("droplet:height_m"));
+}
+
 // Free walls (issue #8): `motion: {type: free, density}` makes the wall a rigid body with the mass of
 // its closed part, moved by a RigidBodySystem coupled after every wall; its faults are named.
 namespace {

@@ -1,0 +1,110 @@
+"""Shared plumbing of the validation campaign (issue #7, docs/validation.md): write a scene variant,
+run pfsph on it, read its time series, run many variants side by side on the machine's cores."""
+import concurrent.futures
+import csv
+import json
+import math
+import os
+import subprocess
+import sys
+import time
+
+import yaml
+
+ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
+sys.path.insert(0, os.path.join(ROOT, "scripts"))
+
+import csv_figure  # noqa: E402  (sets the Agg backend before pyplot is imported)
+
+WATER = {"density": 998.2, "surface_tension": 0.07274, "viscosity": 1.002e-3}  # preset water_20C (physics.md §9)
+
+
+def pfsph_program():
+    return os.environ.get("PFSPH", os.path.join(ROOT, "build", "release", "apps", "pfsph"))
+
+
+def capillary_time(radius, liquid=WATER):
+    """tau = sqrt(rho R^3 / sigma), the inertial-capillary time (physics.md §4)."""
+    return math.sqrt(liquid["density"] * radius**3 / liquid["surface_tension"])
+
+
+def run_scene(scene, directory, threads=1, extra_args=()):
+    """Writes `scene` (a dict) to DIRECTORY/scene.yaml and runs pfsph on it with `threads` OpenMP
+    threads. Returns a record with the wall time, the series path and the outcome. A run that is already
+    complete (its record exists for the same scene text) is not repeated: a campaign can be resumed."""
+    os.makedirs(directory, exist_ok=True)
+    scene = dict(scene)
+    scene["output"] = dict(scene["output"], directory=directory)
+    text = yaml.safe_dump(scene, sort_keys=False)
+    scene_path = os.path.join(directory, "scene.yaml")
+    record_path = os.path.join(directory, "run.json")
+    if os.path.exists(record_path) and os.path.exists(scene_path):
+        with open(scene_path) as f, open(record_path) as r:
+            if f.read() == text:
+                record = json.load(r)
+                if record.get("returncode") == 0 and os.path.exists(record["series"]):
+                    return record
+    with open(scene_path, "w") as f:
+        f.write(text)
+    env = dict(os.environ, OMP_NUM_THREADS=str(threads))
+    start = time.monotonic()
+    proc = subprocess.run([pfsph_program(), "run", "-q", scene_path, *extra_args], env=env, capture_output=True, text=True)
+    seconds = time.monotonic() - start
+    with open(os.path.join(directory, "pfsph.log"), "w") as log:
+        log.write(proc.stdout + proc.stderr)
+    record = {
+        "scene": scene_path,
+        "series": os.path.join(directory, scene["name"] + "_series.csv"),
+        "wall_seconds": seconds,
+        "threads": threads,
+        "returncode": proc.returncode,
+        "message": (proc.stderr.strip().splitlines() or [""])[-1],
+    }
+    with open(record_path, "w") as r:
+        json.dump(record, r, indent=1)
+    return record
+
+
+def run_all(jobs, workers=2):
+    """Runs (scene, directory) pairs `workers` at a time, one thread each (on this 2-core machine two
+    single-thread runs get more done than one two-thread run). Returns the records in input order."""
+    with concurrent.futures.ThreadPoolExecutor(max_workers=workers) as pool:
+        futures = [pool.submit(run_scene, scene, directory) for scene, directory in jobs]
+        records = []
+        for (scene, directory), fut in zip(jobs, futures):
+            record = fut.result()
+            status = "ok" if record["returncode"] == 0 else f"FAILED ({record['message']})"
+            print(f"  {directory}: {record['wall_seconds']:.0f} s, {status}", flush=True)
+            records.append(record)
+        return records
+
+
+def read_series(path):
+    """The run's NAME_series.csv as columns of floats (the '#' provenance lines skipped)."""
+    with open(path, newline="") as f:
+        rows = list(csv.DictReader(line for line in f if not line.startswith("#")))
+    return {key: [float(row[key]) for row in rows] for key in rows[0]}
+
+
+def write_rows(path, rows):
+    """A list of dicts as CSV (columns in the first row's order)."""
+    with open(path, "w", newline="") as f:
+        writer = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
+        writer.writeheader()
+        writer.writerows(rows)
+    print(f"wrote {path}")
+
+
+def power_law_fit(t, r, lo, hi):
+    """Least-squares line through (log t, log r) for lo <= t <= hi: returns (alpha, C, points) of
+    r = C t^alpha, or (nan, nan, n) with fewer than three points."""
+    pts = [(math.log(a), math.log(b)) for a, b in zip(t, r) if lo <= a <= hi and a > 0 and b > 0]
+    n = len(pts)
+    if n < 3:
+        return math.nan, math.nan, n
+    mx = sum(p[0] for p in pts) / n
+    my = sum(p[1] for p in pts) / n
+    sxx = sum((p[0] - mx) ** 2 for p in pts)
+    sxy = sum((p[0] - mx) * (p[1] - my) for p in pts)
+    alpha = sxy / sxx
+    return alpha, math.exp(my - alpha * mx), n

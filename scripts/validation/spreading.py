@@ -1,0 +1,136 @@
+#!/usr/bin/python3
+"""Issue #7, case 1: spreading of a water drop placed on partially wetting walls (seed §4.2, after
+Bird, Mandre & Stone, PRL 100 (2008) 234501; physics.md §4).
+
+A drop of radius R = 0.82 mm (Bird's) is placed on a flat plate with no impact velocity, gravity on,
+as a quarter by symmetry. Its contact radius r(t) (the footprint of the fluid particles within dx of
+the wall, the series' contact_radius_m) is fitted with r/R = C ((t - t0)/tau)^alpha over
+(t - t0)/tau in [0.1, 1], tau = sqrt(rho R^3 / sigma) = 2.75 ms, t0 the first time the footprint is
+non-empty. The criterion (issue #7): alpha falls with the contact angle, and is 0.5 +- 0.1 for the
+most wetting wall.
+
+Usage: scripts/validation/spreading.py [--resolutions 20] [--angles 30 60 90 120 150] [--out DIR]
+Writes DIR/spreading_fits.csv, DIR/r_t_R<n>.csv and DIR/spreading.png, DIR/spreading_alpha.png.
+"""
+import argparse
+import math
+import os
+
+import matplotlib.pyplot as plt
+
+from common import ROOT, capillary_time, power_law_fit, read_series, run_all, write_rows
+from csv_figure import save
+
+RADIUS = 0.82e-3
+FIT_WINDOW = (0.1, 1.0)
+CONTACT = "plate/box:contact_radius_m"
+
+
+def scene(theta, per_radius, end_over_tau):
+    R = RADIUS
+    dx = R / per_radius
+    tau = capillary_time(R)
+    span = 3.2 * R  # the 30 deg cap's base is 2.13 R (physics.md §3)
+    depth = max(0.6e-3, 6 * dx)
+    return {
+        "name": "spreading",
+        "fluids": [{"name": "water", "preset": "water_20C"}],
+        # The lowest lattice layer of the drop sits dx/2 or 3dx/2 above the wall: it touches at once.
+        "bodies": [{"shape": "sphere", "fluid": "water", "diameter": 2 * R, "centre": [0.0, 0.0, R + 0.5 * dx]}],
+        "walls": [{"name": "plate", "box": {"lower": [-0.6 * R, -0.6 * R, -depth], "upper": [span, span, 0.0]},
+                   "contact_angle": theta}],
+        "symmetry": [{"axis": "x", "at": 0.0, "fluid_side": "+"}, {"axis": "y", "at": 0.0, "fluid_side": "+"}],
+        "resolution": {"particles_per_radius": per_radius},
+        "gravity": [0.0, 0.0, -9.81],
+        "end_time": end_over_tau * tau,
+        "output": {"directory": "", "interval": end_over_tau * tau / 4, "series_interval": tau / 200},
+        "domain": {"lower": [0.0, 0.0, -depth], "upper": [span, span, 2.6 * R]},
+    }
+
+
+def analyse(record, theta, per_radius):
+    tau = capillary_time(RADIUS)
+    series = read_series(record["series"])
+    t, r = series["time_s"], series[CONTACT]
+    first = next((k for k, v in enumerate(r) if v > 0), None)
+    t0 = t[first] if first is not None else math.nan
+    rel_t = [(a - t0) / tau for a in t]
+    rel_r = [b / RADIUS for b in r]
+    alpha, C, n = power_law_fit(rel_t, rel_r, *FIT_WINDOW)
+    fit = {"theta_deg": theta, "particles_per_radius": per_radius, "alpha": round(alpha, 4), "C": round(C, 4),
+           "fit_points": n, "t0_over_tau": round(t0 / tau, 5), "r_end_over_R": round(rel_r[-1], 4),
+           "fluid_particles": int(series["fluid_particles"][0]), "wall_particles": int(series["wall_particles"][0]),
+           "wall_seconds": round(record["wall_seconds"], 1), "threads": record["threads"]}
+    history = [{"theta_deg": theta, "t_over_tau": round(a, 6), "r_over_R": round(b, 6)} for a, b in zip(rel_t, rel_r)]
+    return fit, history
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--resolutions", type=float, nargs="+", default=[20])
+    parser.add_argument("--angles", type=float, nargs="+", default=[30, 60, 90, 120, 150])
+    parser.add_argument("--end", type=float, default=1.2, help="end time over tau")
+    parser.add_argument("--jobs", type=int, default=2)
+    parser.add_argument("--out", default=os.path.join(ROOT, "out", "validation", "spreading"))
+    args = parser.parse_args()
+
+    jobs, keys = [], []
+    for n in args.resolutions:
+        for theta in args.angles:
+            jobs.append((scene(theta, n, args.end), os.path.join(args.out, f"R{n:g}_theta{theta:g}")))
+            keys.append((theta, n))
+    print(f"spreading: {len(jobs)} runs, {args.jobs} at a time", flush=True)
+    records = run_all(jobs, args.jobs)
+
+    fits, histories = [], {}
+    for (theta, n), record in zip(keys, records):
+        if record["returncode"] != 0:
+            fits.append({"theta_deg": theta, "particles_per_radius": n, "alpha": math.nan, "C": math.nan,
+                         "fit_points": 0, "t0_over_tau": math.nan, "r_end_over_R": math.nan, "fluid_particles": 0,
+                         "wall_particles": 0, "wall_seconds": round(record["wall_seconds"], 1),
+                         "threads": record["threads"]})
+            continue
+        fit, history = analyse(record, theta, n)
+        fits.append(fit)
+        histories.setdefault(n, []).extend(history)
+    write_rows(os.path.join(args.out, "spreading_fits.csv"), fits)
+    for n, rows in histories.items():
+        write_rows(os.path.join(args.out, f"r_t_R{n:g}.csv"), rows)
+    for f in fits:
+        print(f"  R/dx {f['particles_per_radius']:g}, theta {f['theta_deg']:g}: alpha = {f['alpha']}, C = {f['C']}, "
+              f"{f['wall_seconds']} s")
+
+    # r/R against t/tau at the finest resolution, each angle with its fit, and t^1/2 for reference.
+    finest = max(histories) if histories else None
+    if finest is not None:
+        fig, ax = plt.subplots(figsize=(6, 4.5))
+        rows = histories[finest]
+        for theta in args.angles:
+            pts = [(h["t_over_tau"], h["r_over_R"]) for h in rows if h["theta_deg"] == theta and h["t_over_tau"] > 0]
+            if not pts:
+                continue
+            fit = next(f for f in fits if f["theta_deg"] == theta and f["particles_per_radius"] == finest)
+            line, = ax.loglog([p[0] for p in pts], [p[1] for p in pts], ".", ms=3, label=f"{theta:g}°: α = {fit['alpha']:.2f}")
+            if math.isfinite(fit["alpha"]):
+                ts = [FIT_WINDOW[0] * (FIT_WINDOW[1] / FIT_WINDOW[0]) ** (k / 20) for k in range(21)]
+                ax.loglog(ts, [fit["C"] * s ** fit["alpha"] for s in ts], "-", color=line.get_color(), lw=1)
+        ts = [0.01 * 100 ** (k / 20) for k in range(21)]
+        ax.loglog(ts, [s**0.5 for s in ts], "k--", lw=0.8, label="(t/τ)^½ (Biance et al. 2004)")
+        for edge in FIT_WINDOW:
+            ax.axvline(edge, color="0.7", lw=0.6)
+        ax.set(xlabel="(t − t0) / τ", ylabel="r / R", title=f"Spreading, R = 0.82 mm, R/dx = {finest:g} (grey: fit window)")
+        ax.legend(fontsize=8)
+        save(fig, os.path.join(args.out, "spreading.png"))
+
+        fig, ax = plt.subplots(figsize=(5, 4))
+        for n in sorted(histories):
+            pts = [(f["theta_deg"], f["alpha"]) for f in fits if f["particles_per_radius"] == n and math.isfinite(f["alpha"])]
+            ax.plot([p[0] for p in pts], [p[1] for p in pts], "o-", label=f"R/dx = {n:g}")
+        ax.axhspan(0.4, 0.6, color="0.9", label="α = 0.5 ± 0.1 (most wetting)")
+        ax.set(xlabel="equilibrium contact angle θ0 [°]", ylabel="α of r ∝ t^α, t/τ ∈ [0.1, 1]")
+        ax.legend(fontsize=8)
+        save(fig, os.path.join(args.out, "spreading_alpha.png"))
+
+
+if __name__ == "__main__":
+    main()
