@@ -78,7 +78,7 @@ pfsph_project_options(sessile_scan)
 if(PFSPH_BUILD_APPS)
   pfsph_add_test(NAME io_tests LABEL unit SOURCES io/snapshot_test.cpp io/checkpoint_file_test.cpp io/checkpoint_integrity_test.cpp
                  LIBS pfsph_io pfsph_run)
-  pfsph_add_test(NAME scene_tests LABEL unit SOURCES apps/scene_file_test.cpp LIBS pfsph_scene)
+  pfsph_add_test(NAME scene_tests LABEL unit SOURCES apps/scene_file_test.cpp apps/particle_clusters_test.cpp LIBS pfsph_scene)
   target_compile_definitions(scene_tests PRIVATE PFSPH_MESH_DIR="${PROJECT_SOURCE_DIR}/meshes")
   # End-to-end checks of the pfsph program, each a CMake script in tests/apps/ given -D definitions.
   function(pfsph_add_program_test name label timeout script)

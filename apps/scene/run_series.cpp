@@ -2,6 +2,8 @@
 
 #include <limits>
 
+#include "particle_clusters.hpp"
+
 #include <fmt/core.h>
 
 #include <array>
@@ -41,7 +43,7 @@ RunSeries::RunSeries(const std::filesystem::path& directory, const SceneDescript
        << "# command " << commandLine << "\n";
   out_ << "time_s,dt_s,steps,kinetic_energy_J,surface_energy_change_J,max_speed_m_s,fluid_particles,removed_particles,wall_particles,"
           "wall_seconds_per_step,resident_memory_MB,neighbour_lists_MB";
-  if (built.numbers.haveDroplet) out_ << ",droplet:lateral_diameter_m,droplet:height_m";
+  if (built.numbers.haveDroplet) out_ << ",droplet:lateral_diameter_m,droplet:height_m,droplet:detached_particles";
   for (const auto& s : built.surfaceNames)
     out_ << fmt::format(",{0}:force_x_N,{0}:force_y_N,{0}:force_z_N,{0}:mean_normal_stress_Pa,{0}:wetted_area_m2,"
                         "{0}:contact_radius_m,{0}:spreading_ratio",
@@ -80,25 +82,6 @@ void RunSeries::sample(Real dt, long long steps) {
                       sph::kineticEnergy(f), pairEnergy - *firstPairEnergy_, sph::maxSpeed(f), f.ownedCount(),
                       solver.removedParticles(), wallParticles, secondsPerStep, residentMemoryMegabytes(),
                       double(solver.neighbourListBytes()) / (1024.0 * 1024.0));
-  // The droplet's extent about its axis (its initial centre, along its initial velocity): the lateral
-  // diameter 2 max r⊥ + dx and the height max − min along the axis + dx, particle centres lying dx/2
-  // inside the liquid's surface. Its particles only (a film's do not count), wherever they went,
-  // satellites included. The axis of a half or quarter run lies in its planes, so the mirror images
-  // reach as far as the particles themselves.
-  if (built_.numbers.haveDroplet) {
-    const auto& num = built_.numbers;
-    Real lateral = 0, lowest = std::numeric_limits<Real>::infinity(), highest = -lowest;
-    for (sph::Index i = 0; i < f.ownedCount(); ++i) {
-      if (f.id[i] < num.firstId || f.id[i] >= num.firstId + static_cast<sph::GlobalId>(num.particles)) continue;
-      const Vec3 r = f.position[i] - num.centre;
-      const Real along = r.dot(num.axis);
-      lateral = std::max(lateral, (r - along * num.axis).norm());
-      lowest = std::min(lowest, along);
-      highest = std::max(highest, along);
-    }
-    const bool any = highest >= lowest;
-    out_ << fmt::format(",{:.9g},{:.9g}", any ? 2 * lateral + dx : 0.0, any ? highest - lowest + dx : 0.0);
-  }
   // Wetted area: fluid particles within one dx of the surface (the first fluid layer sits dx/2 off
   // it), dx² each; contact radius from that area as a disc, r_c = √(A/π).
   const Real D0 = built_.numbers.haveDroplet ? built_.numbers.diameter : 0;
@@ -116,6 +99,31 @@ void RunSeries::sample(Real dt, long long steps) {
       forceImages *= 2;
       forceImages[a] = 0;
     }
+  // The droplet's extent about its axis (its initial centre, along its initial velocity): the lateral
+  // diameter 2 max r⊥ + dx and the height max − min along the axis + dx, particle centres lying dx/2
+  // inside the liquid's surface. Its particles only (a film's do not count), and of those the main
+  // drop: the largest cluster linked at 1.5 dx (the lattice's face and edge neighbours), so that
+  // satellites and particles thrown off the rim do not widen it; they are counted as detached. The
+  // axis of a half or quarter run lies in its planes, so the mirror images reach as far as the
+  // particles themselves.
+  if (built_.numbers.haveDroplet) {
+    const auto& num = built_.numbers;
+    std::vector<Vec3> drop;
+    for (sph::Index i = 0; i < f.ownedCount(); ++i)
+      if (f.id[i] >= num.firstId && f.id[i] < num.firstId + static_cast<sph::GlobalId>(num.particles)) drop.push_back(f.position[i]);
+    const auto main = largestCluster(drop, 1.5 * dx);
+    Real lateral = 0, lowest = std::numeric_limits<Real>::infinity(), highest = -lowest;
+    for (const std::size_t k : main) {
+      const Vec3 r = drop[k] - num.centre;
+      const Real along = r.dot(num.axis);
+      lateral = std::max(lateral, (r - along * num.axis).norm());
+      lowest = std::min(lowest, along);
+      highest = std::max(highest, along);
+    }
+    const bool any = !main.empty();
+    out_ << fmt::format(",{:.9g},{:.9g},{}", any ? 2 * lateral + dx : 0.0, any ? highest - lowest + dx : 0.0,
+                        images * static_cast<Real>(drop.size() - main.size()));
+  }
   int surface = 0;
   for (std::size_t k = 0; k < built_.walls.size(); ++k) {
     const auto& mesh = *built_.meshes[k];

@@ -378,6 +378,7 @@ TEST(RunSeries, DropletLateralDiameterAndHeightAreTheWholeDropsAndLeaveFilmsOut)
   for (const auto* row : {&whole, &quarter}) {
     EXPECT_NEAR(row->at("droplet:lateral_diameter_m"), 1.0e-3, 0.5e-4);
     EXPECT_NEAR(row->at("droplet:height_m"), 1.0e-3, 0.5e-4);
+    EXPECT_EQ(row->at("droplet:detached_particles"), 0);
   }
   EXPECT_EQ(whole.at("droplet:lateral_diameter_m"), quarter.at("droplet:lateral_diameter_m"));
   EXPECT_EQ(whole.at("droplet:height_m"), quarter.at("droplet:height_m"));

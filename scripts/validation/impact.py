@@ -1,0 +1,165 @@
+#!/usr/bin/python3
+"""Issue #7, case 2: low-We impact of a water drop on a hydrophobic dry wall (seed §4.3, after Kim et
+al., Langmuir 28 (2012) 11250; correlations of physics.md §7).
+
+A D0 = 2 mm water drop falls at U onto a flat plate of contact angle theta0 (120 and 160 deg), as a
+quarter by symmetry, gravity on, no air unless --air. U is set from We = rho U^2 D0 / sigma.
+Measured (from the run's time series):
+- beta(t) = D(t)/D0 with D the wetted diameter (fluid particles within dx of the wall, as a disc:
+  the series' spreading_ratio), and beta_lat(t) from the drop's maximum lateral diameter
+  (droplet:lateral_diameter_m);
+- beta_max of each, and the band of the Pasandideh-Fard et al. (1996) and Laan et al. (2014)
+  correlations with theta_a = theta0, widened by 15 % (issue #7's criterion); at 160 deg also
+  Clanet et al.'s (2004) 0.9 We^(1/4);
+- rebound: the first time after the maximum spread at which the wetted area is back to zero.
+
+Usage: scripts/validation/impact.py [--resolutions 10] [--weber 10 20 40] [--angles 120 160] [--air]
+Writes DIR/impact_fits.csv, DIR/beta_t_R<n>.csv, DIR/impact_beta_max.png and DIR/impact_beta_t.png.
+"""
+import argparse
+import math
+import os
+
+import matplotlib.pyplot as plt
+
+from common import ROOT, WATER, capillary_time, read_series, run_all, write_rows
+from csv_figure import save
+
+DIAMETER = 2.0e-3
+WETTED = "plate/box:spreading_ratio"
+LATERAL = "droplet:lateral_diameter_m"
+
+
+def impact_speed(weber, liquid=WATER):
+    return math.sqrt(weber * liquid["surface_tension"] / (liquid["density"] * DIAMETER))
+
+
+def correlations(weber, theta_deg, liquid=WATER):
+    """beta_max of Pasandideh-Fard et al. (1996), Laan et al. (2014) and Clanet et al. (2004)."""
+    U = impact_speed(weber, liquid)
+    re = liquid["density"] * U * DIAMETER / liquid["viscosity"]
+    pasandideh = math.sqrt((weber + 12) / (3 * (1 - math.cos(math.radians(theta_deg))) + 4 * weber / math.sqrt(re)))
+    p = weber * re ** (-0.4)
+    laan = re**0.2 * math.sqrt(p) / (1.24 + math.sqrt(p))
+    clanet = 0.9 * weber**0.25
+    return pasandideh, laan, clanet, re
+
+
+def scene(weber, theta, per_radius, end_time, air):
+    R = 0.5 * DIAMETER
+    dx = R / per_radius
+    U = impact_speed(weber)
+    span = 2.6 * R  # beta_max stays below 2.6 at these We (the correlations give 1.6-2.6)
+    depth = max(0.6e-3, 6 * dx)
+    s = {
+        "name": "impact",
+        "fluids": [{"name": "water", "preset": "water_20C"}],
+        # One lattice step of air between the drop and the wall at t = 0.
+        "bodies": [{"shape": "sphere", "fluid": "water", "diameter": DIAMETER, "centre": [0.0, 0.0, R + 1.5 * dx],
+                    "velocity": [0.0, 0.0, -U]}],
+        "walls": [{"name": "plate", "box": {"lower": [-0.6 * R, -0.6 * R, -depth], "upper": [span, span, 0.0]},
+                   "contact_angle": theta}],
+        "symmetry": [{"axis": "x", "at": 0.0, "fluid_side": "+"}, {"axis": "y", "at": 0.0, "fluid_side": "+"}],
+        "resolution": {"particles_per_radius": per_radius},
+        "gravity": [0.0, 0.0, -9.81],
+        "end_time": end_time,
+        "output": {"directory": "", "interval": end_time / 8, "series_interval": end_time / 400},
+        "domain": {"lower": [0.0, 0.0, -depth], "upper": [span, span, 4.0 * R]},
+    }
+    if air:
+        s["gas"] = {"preset": "air_20C"}
+    return s
+
+
+def analyse(record, weber, theta, per_radius, air):
+    series = read_series(record["series"])
+    t, beta = series["time_s"], series[WETTED]
+    lateral = [d / DIAMETER for d in series[LATERAL]]
+    k_max = max(range(len(beta)), key=lambda k: beta[k])
+    touched = next((k for k, b in enumerate(beta) if b > 0), None)
+    rebound = next((t[k] for k in range(k_max, len(beta)) if beta[k] == 0), math.nan)
+    pasandideh, laan, clanet, re = correlations(weber, theta)
+    lo, hi = 0.85 * min(pasandideh, laan), 1.15 * max(pasandideh, laan)
+    t_touch = t[touched] if touched is not None else math.nan
+    fit = {"weber": weber, "theta_deg": theta, "particles_per_radius": per_radius, "air": int(air),
+           "reynolds": round(re, 1), "beta_max_wetted": round(beta[k_max], 4), "t_beta_max_ms": round(1e3 * (t[k_max] - t_touch), 4),
+           "beta_max_lateral": round(max(lateral), 4), "pasandideh_fard": round(pasandideh, 4), "laan": round(laan, 4),
+           "clanet": round(clanet, 4), "band_low": round(lo, 4), "band_high": round(hi, 4),
+           "in_band": int(lo <= beta[k_max] <= hi),
+           "rebound_ms": round(1e3 * (rebound - t_touch), 4) if math.isfinite(rebound) else "none",
+           "fluid_particles": int(series["fluid_particles"][0]), "wall_particles": int(series["wall_particles"][0]),
+           "wall_seconds": round(record["wall_seconds"], 1), "threads": record["threads"]}
+    history = [{"weber": weber, "theta_deg": theta, "t_ms": round(1e3 * (a - t_touch), 5), "beta_wetted": round(b, 5),
+                "beta_lateral": round(c, 5)} for a, b, c in zip(t, beta, lateral)]
+    return fit, history
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--resolutions", type=float, nargs="+", default=[10])
+    parser.add_argument("--weber", type=float, nargs="+", default=[10, 20, 40])
+    parser.add_argument("--angles", type=float, nargs="+", default=[120, 160])
+    parser.add_argument("--air", action="store_true", help="with air (water/air at density ratio 830)")
+    parser.add_argument("--end", type=float, default=3.5, help="end time in units of tau = sqrt(rho R^3/sigma)")
+    parser.add_argument("--jobs", type=int, default=2)
+    parser.add_argument("--out", default=os.path.join(ROOT, "out", "validation", "impact"))
+    args = parser.parse_args()
+    end_time = args.end * capillary_time(0.5 * DIAMETER)  # a rebounding drop leaves after about 2.6 tau
+
+    jobs, keys = [], []
+    tag = "_air" if args.air else ""
+    for n in args.resolutions:
+        for theta in args.angles:
+            for we in args.weber:
+                jobs.append((scene(we, theta, n, end_time, args.air), os.path.join(args.out, f"R{n:g}_theta{theta:g}_We{we:g}{tag}")))
+                keys.append((we, theta, n))
+    print(f"impact: {len(jobs)} runs, {args.jobs} at a time", flush=True)
+    records = run_all(jobs, args.jobs)
+    fits, histories = [], {}
+    for (we, theta, n), record in zip(keys, records):
+        if record["returncode"] != 0:
+            print(f"  We {we:g}, theta {theta:g}, R/dx {n:g}: failed: {record['message']}")
+            continue
+        fit, history = analyse(record, we, theta, n, args.air)
+        fits.append(fit)
+        histories.setdefault(n, []).extend(history)
+        print(f"  We {we:g}, theta {theta:g}, R/dx {n:g}: beta_max {fit['beta_max_wetted']} (lateral {fit['beta_max_lateral']}), "
+              f"band [{fit['band_low']}, {fit['band_high']}], rebound {fit['rebound_ms']} ms, {fit['wall_seconds']} s")
+    if not fits:
+        return
+    write_rows(os.path.join(args.out, f"impact_fits{tag}.csv"), fits)
+    for n, rows in histories.items():
+        write_rows(os.path.join(args.out, f"beta_t_R{n:g}{tag}.csv"), rows)
+
+    fig, axes = plt.subplots(1, len(args.angles), figsize=(5 * len(args.angles), 4), squeeze=False)
+    for ax, theta in zip(axes[0], args.angles):
+        wes = [10 * 4 ** (k / 40) for k in range(41)]
+        cor = [correlations(we, theta) for we in wes]
+        ax.fill_between(wes, [0.85 * min(c[0], c[1]) for c in cor], [1.15 * max(c[0], c[1]) for c in cor], color="0.9",
+                        label="Pasandideh-Fard–Laan band ± 15 %")
+        ax.plot(wes, [c[0] for c in cor], "k-", lw=0.8, label="Pasandideh-Fard et al. 1996")
+        ax.plot(wes, [c[1] for c in cor], "k--", lw=0.8, label="Laan et al. 2014")
+        if theta >= 150:
+            ax.plot(wes, [c[2] for c in cor], "k:", lw=0.8, label="Clanet et al. 2004, 0.9 We^¼")
+        for n in sorted(histories):
+            pts = [f for f in fits if f["theta_deg"] == theta and f["particles_per_radius"] == n]
+            ax.plot([f["weber"] for f in pts], [f["beta_max_wetted"] for f in pts], "o", label=f"wetted, R/dx = {n:g}")
+            ax.plot([f["weber"] for f in pts], [f["beta_max_lateral"] for f in pts], "s", mfc="none", label=f"lateral, R/dx = {n:g}")
+        ax.set(xscale="log", xlabel="We", ylabel="β_max", title=f"θ0 = {theta:g}°" + (" (with air)" if args.air else ""))
+        ax.legend(fontsize=7)
+    save(fig, os.path.join(args.out, f"impact_beta_max{tag}.png"))
+
+    finest = max(histories)
+    fig, axes = plt.subplots(1, len(args.angles), figsize=(5 * len(args.angles), 4), squeeze=False)
+    for ax, theta in zip(axes[0], args.angles):
+        for we in args.weber:
+            rows = [h for h in histories[finest] if h["theta_deg"] == theta and h["weber"] == we]
+            line, = ax.plot([h["t_ms"] for h in rows], [h["beta_wetted"] for h in rows], "-", label=f"We = {we:g}, wetted")
+            ax.plot([h["t_ms"] for h in rows], [h["beta_lateral"] for h in rows], ":", color=line.get_color(), label="lateral")
+        ax.set(xlabel="t − t_contact [ms]", ylabel="β = D / D0", title=f"θ0 = {theta:g}°, R/dx = {finest:g}")
+        ax.legend(fontsize=7)
+    save(fig, os.path.join(args.out, f"impact_beta_t{tag}.png"))
+
+
+if __name__ == "__main__":
+    main()
