@@ -105,6 +105,13 @@ if(PFSPH_BUILD_APPS)
   pfsph_add_program_test(pfsph_restart_bit_identical unit 300 check_restart.cmake
     -DSCENE=${CMAKE_CURRENT_SOURCE_DIR}/apps/data/block_in_tank.yaml -DDIR=${CMAKE_CURRENT_BINARY_DIR}/restart -DEND=2.0e-3 -DHALF=1.0e-3
     -DCOMPARE=${PROJECT_SOURCE_DIR}/scripts/compare_snapshots.py)
+  # Issue #7's spreading case (scripts/validation/spreading.py) reduced to R/dx = 8 and two walls:
+  # alpha falls from 30 to 150 deg and is 0.5 +- 0.15 at 30 deg (full case: R/dx >= 20, five walls, 0.1).
+  add_test(NAME validation_spreading_reduced
+           COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/validation/spreading.py --resolutions 8 --angles 30 150
+                   --check 0.15 --no-plots --out ${CMAKE_CURRENT_BINARY_DIR}/validation_spreading)
+  set_tests_properties(validation_spreading_reduced PROPERTIES LABELS physics TIMEOUT 300
+                       ENVIRONMENT "PFSPH=$<TARGET_FILE:pfsph>;OMP_NUM_THREADS=1" PROCESSORS 2)
   # Crafted bad inputs (tests/reliability/corpus, written by make_corpus.py), one test each.
   pfsph_add_test(NAME reliability_tests LABEL unit SOURCES
     reliability/allocation_probe.cpp

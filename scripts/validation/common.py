@@ -9,8 +9,6 @@ import subprocess
 import sys
 import time
 
-import yaml
-
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 sys.path.insert(0, os.path.join(ROOT, "scripts"))
 
@@ -31,24 +29,28 @@ def capillary_time(radius, liquid=WATER):
 def run_scene(scene, directory, threads=1, extra_args=()):
     """Writes `scene` (a dict) to DIRECTORY/scene.yaml and runs pfsph on it with `threads` OpenMP
     threads. Returns a record with the wall time, the series path and the outcome. A run that is already
-    complete (its record exists for the same scene text) is not repeated: a campaign can be resumed."""
+    complete (its record exists for the same scene text and the same pfsph program) is not repeated:
+    a campaign can be resumed."""
     os.makedirs(directory, exist_ok=True)
     scene = dict(scene)
     scene["output"] = dict(scene["output"], directory=directory)
-    text = yaml.safe_dump(scene, sort_keys=False)
+    text = json.dumps(scene, indent=1) + "\n"  # JSON is YAML (1.2): no YAML writer needed
     scene_path = os.path.join(directory, "scene.yaml")
     record_path = os.path.join(directory, "run.json")
+    program = pfsph_program()
+    program_stamp = f"{program} {os.path.getmtime(program):.0f}"
     if os.path.exists(record_path) and os.path.exists(scene_path):
         with open(scene_path) as f, open(record_path) as r:
             if f.read() == text:
                 record = json.load(r)
-                if record.get("returncode") == 0 and os.path.exists(record["series"]):
+                if (record.get("returncode") == 0 and record.get("program") == program_stamp and
+                        os.path.exists(record["series"])):
                     return record
     with open(scene_path, "w") as f:
         f.write(text)
     env = dict(os.environ, OMP_NUM_THREADS=str(threads))
     start = time.monotonic()
-    proc = subprocess.run([pfsph_program(), "run", "-q", scene_path, *extra_args], env=env, capture_output=True, text=True)
+    proc = subprocess.run([program, "run", "-q", scene_path, *extra_args], env=env, capture_output=True, text=True)
     seconds = time.monotonic() - start
     with open(os.path.join(directory, "pfsph.log"), "w") as log:
         log.write(proc.stdout + proc.stderr)
@@ -57,6 +59,7 @@ def run_scene(scene, directory, threads=1, extra_args=()):
         "series": os.path.join(directory, scene["name"] + "_series.csv"),
         "wall_seconds": seconds,
         "threads": threads,
+        "program": program_stamp,
         "returncode": proc.returncode,
         "message": (proc.stderr.strip().splitlines() or [""])[-1],
     }

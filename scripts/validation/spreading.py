@@ -72,6 +72,10 @@ def main():
     parser.add_argument("--end", type=float, default=1.2, help="end time over tau")
     parser.add_argument("--jobs", type=int, default=2)
     parser.add_argument("--out", default=os.path.join(ROOT, "out", "validation", "spreading"))
+    parser.add_argument("--check", type=float, metavar="TOL",
+                        help="exit 1 unless, at every resolution, alpha falls with the angle and the most wetting "
+                             "wall's alpha is 0.5 +- TOL (issue #7: 0.1; the reduced test: 0.15)")
+    parser.add_argument("--no-plots", action="store_true")
     args = parser.parse_args()
 
     jobs, keys = [], []
@@ -100,9 +104,10 @@ def main():
         print(f"  R/dx {f['particles_per_radius']:g}, theta {f['theta_deg']:g}: alpha = {f['alpha']}, C = {f['C']}, "
               f"{f['wall_seconds']} s")
 
+    failures = check(fits, args.check) if args.check is not None else []
     # r/R against t/tau at the finest resolution, each angle with its fit, and t^1/2 for reference.
     finest = max(histories) if histories else None
-    if finest is not None:
+    if finest is not None and not args.no_plots:
         fig, ax = plt.subplots(figsize=(6, 4.5))
         rows = histories[finest]
         for theta in args.angles:
@@ -130,6 +135,29 @@ def main():
         ax.set(xlabel="equilibrium contact angle θ0 [°]", ylabel="α of r ∝ t^α, t/τ ∈ [0.1, 1]")
         ax.legend(fontsize=8)
         save(fig, os.path.join(args.out, "spreading_alpha.png"))
+    for failure in failures:
+        print(f"spreading: FAILED: {failure}")
+    if failures:
+        raise SystemExit(1)
+
+
+def check(fits, tolerance):
+    """Issue #7's criterion at each resolution: alpha falls with the contact angle, and the most
+    wetting wall's alpha is 0.5 +- tolerance. Returns what failed (empty: passed)."""
+    failures = []
+    for n in sorted({f["particles_per_radius"] for f in fits}):
+        rows = sorted((f for f in fits if f["particles_per_radius"] == n), key=lambda f: f["theta_deg"])
+        alphas = [f["alpha"] for f in rows]
+        if not all(math.isfinite(a) for a in alphas):
+            failures.append(f"R/dx {n:g}: a run failed or gave no fit")
+            continue
+        if abs(alphas[0] - 0.5) > tolerance:
+            failures.append(f"R/dx {n:g}: alpha = {alphas[0]:.3f} at {rows[0]['theta_deg']:g} deg, not 0.5 +- {tolerance:g}")
+        for a, b in zip(rows, rows[1:]):
+            if not b["alpha"] < a["alpha"]:
+                failures.append(f"R/dx {n:g}: alpha does not fall from {a['theta_deg']:g} deg ({a['alpha']:.3f}) "
+                                f"to {b['theta_deg']:g} deg ({b['alpha']:.3f})")
+    return failures
 
 
 if __name__ == "__main__":
