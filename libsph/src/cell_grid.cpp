@@ -39,7 +39,8 @@ void CellGrid::build(std::span<const Vec3> points, Real radius, const Domain& do
     extent[k] = hi[k] - lo[k];
   }
   // Widen the cells if the bounding box is sparse (see kMaxCellsPerPoint).
-  Real cell = radius;
+  halfCells_ = !(domain.periodic[0] || domain.periodic[1] || domain.periodic[2]);
+  Real cell = halfCells_ ? radius / 2 : radius;
   const double budget = std::max(kMinCells, kMaxCellsPerPoint * static_cast<double>(points.size()));
   auto cellsFor = [&](Real width) {
     double total = 1;
@@ -53,6 +54,7 @@ void CellGrid::build(std::span<const Vec3> points, Real radius, const Domain& do
       n_[k] = 1;
       origin_[k] = lo[k];
       invCell_[k] = 0;
+      cellWidth_[k] = 0;
       continue;
     }
     n_[k] = std::max(1, static_cast<int>(std::floor(extent[k] / cell)));
@@ -65,6 +67,7 @@ void CellGrid::build(std::span<const Vec3> points, Real radius, const Domain& do
     }
     origin_[k] = lo[k];
     invCell_[k] = extent[k] > 0 ? n_[k] / extent[k] : 0;
+    cellWidth_[k] = extent[k] > 0 ? extent[k] / n_[k] : 0;
   }
 
   const std::size_t cells = static_cast<std::size_t>(n_[0]) * n_[1] * n_[2];

@@ -1,6 +1,9 @@
 #pragma once
-//! Cell-linked list: points binned into cubic cells at least as wide as the interaction radius, so
-//! every neighbour of a point lies in its own or an adjacent cell (27 cells in 3D, 9 in 2D).
+//! Cell-linked list. With a periodic axis the cells are at least as wide as the interaction radius,
+//! so every neighbour of a point lies in its own or an adjacent cell (27 cells in 3D, 9 in 2D).
+//! Without one they are half as wide, and a query visits only the cells its sphere reaches (per
+//! column of cells, the z-run the sphere spans): about 40 % of the candidates of the 27-cell
+//! stencil, whose cube holds 6.4 times the sphere's volume.
 #include <algorithm>
 #include <array>
 #include <span>
@@ -31,6 +34,11 @@ class CellGrid {
  private:
   int cellCoordinate(Real x, int axis) const;
   std::array<int, 3> cellOf(const Vec3& x) const;
+  //! Distance along `axis` from coordinate v to the slab of cells g (0 inside it), widened by a
+  //! rounding margin so that a point binned by rounding into a neighbouring cell is never pruned.
+  Real slabGap(Real v, int g, int axis) const;
+  template <class F>
+  void forEachNeighbourInReach(const Vec3& x, std::span<const Vec3> points, F&& f) const;
   int flatten(int cx, int cy, int cz) const { return (cx * n_[1] + cy) * n_[2] + cz; }
 
   Domain domain_;
@@ -38,12 +46,51 @@ class CellGrid {
   Vec3 origin_ = Vec3::Zero();
   Vec3 invCell_ = Vec3::Ones();
   std::array<int, 3> n_{1, 1, 1};
+  Vec3 cellWidth_ = Vec3::Zero();
+  bool halfCells_ = false;  //!< no periodic axis: cells of half the radius, pruned by reach
   std::vector<Index> cellStart_;  //!< size cells+1; points of cell c are sorted_[cellStart_[c] .. cellStart_[c+1])
   std::vector<Index> sorted_;
 };
 
+inline Real CellGrid::slabGap(Real v, int g, int axis) const {
+  if (invCell_[axis] == 0) return 0;  // a flat axis: one cell holds everything
+  const Real margin = 1e-9 * cellWidth_[axis];
+  const Real lower = origin_[axis] + g * cellWidth_[axis] - margin, upper = lower + cellWidth_[axis] + 2 * margin;
+  return v < lower ? lower - v : (v > upper ? v - upper : 0);
+}
+
+template <class F>
+void CellGrid::forEachNeighbourInReach(const Vec3& x, std::span<const Vec3> points, F&& f) const {
+  // Cells outside the box are clamped to its edge cells, which hold only points inside the box; the
+  // gaps are measured to the cells' own slabs, so a query outside the box finds what is in reach.
+  const int x0 = cellCoordinate(x[0] - radius_, 0), x1 = cellCoordinate(x[0] + radius_, 0);
+  const int y0 = cellCoordinate(x[1] - radius_, 1), y1 = cellCoordinate(x[1] + radius_, 1);
+  for (int gx = x0; gx <= x1; ++gx) {
+    const Real ax = slabGap(x[0], gx, 0);
+    if (ax >= radius_) continue;
+    for (int gy = y0; gy <= y1; ++gy) {
+      const Real ay = slabGap(x[1], gy, 1);
+      const Real left = radius2_ - ax * ax - ay * ay;
+      if (left <= 0) continue;
+      // The sphere's z-span over this column; cells (gx, gy, z0 .. z1) are one run in binning order.
+      const Real reach = std::sqrt(left) + 1e-9 * cellWidth_[2];
+      const int z0 = cellCoordinate(x[2] - reach, 2), z1 = cellCoordinate(x[2] + reach, 2);
+      const Index end = cellStart_[flatten(gx, gy, z1) + 1];
+      for (Index k = cellStart_[flatten(gx, gy, z0)]; k < end; ++k) {
+        const Index j = sorted_[k];
+        const Vec3 d = x - points[j];  // no periodic axis: the plain difference
+        if (d.squaredNorm() < radius2_) f(j, d);
+      }
+    }
+  }
+}
+
 template <class F>
 void CellGrid::forEachNeighbour(const Vec3& x, std::span<const Vec3> points, F&& f) const {
+  if (halfCells_) {
+    forEachNeighbourInReach(x, points, f);
+    return;
+  }
   const auto c = cellOf(x);
   for (int ox = -1; ox <= 1; ++ox) {
     int gx = c[0] + ox;
