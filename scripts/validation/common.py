@@ -2,6 +2,7 @@
 run pfsph on it, read its time series, run many variants side by side on the machine's cores."""
 import concurrent.futures
 import csv
+import hashlib
 import json
 import math
 import os
@@ -21,6 +22,21 @@ def pfsph_program():
     return os.environ.get("PFSPH", os.path.join(ROOT, "build", "release", "apps", "pfsph"))
 
 
+_hashes = {}
+
+
+def program_hash(path):
+    """SHA-256 of the pfsph program's bytes (first 16 hex digits): a stored run is reused only for the
+    same program, so a rebuild with different code reruns the campaign."""
+    if path not in _hashes:
+        digest = hashlib.sha256()
+        with open(path, "rb") as f:
+            for block in iter(lambda: f.read(1 << 20), b""):
+                digest.update(block)
+        _hashes[path] = digest.hexdigest()[:16]
+    return _hashes[path]
+
+
 def capillary_time(radius, liquid=WATER):
     """tau = sqrt(rho R^3 / sigma), the inertial-capillary time (physics.md §4)."""
     return math.sqrt(liquid["density"] * radius**3 / liquid["surface_tension"])
@@ -38,7 +54,7 @@ def run_scene(scene, directory, threads=1, extra_args=()):
     scene_path = os.path.join(directory, "scene.yaml")
     record_path = os.path.join(directory, "run.json")
     program = pfsph_program()
-    program_stamp = f"{program} {os.path.getmtime(program):.0f}"
+    program_stamp = program_hash(program)
     if os.path.exists(record_path) and os.path.exists(scene_path):
         with open(scene_path) as f, open(record_path) as r:
             if f.read() == text:
@@ -68,11 +84,11 @@ def run_scene(scene, directory, threads=1, extra_args=()):
     return record
 
 
-def run_all(jobs, workers=2):
-    """Runs (scene, directory) pairs `workers` at a time, one thread each (on this 2-core machine two
+def run_all(jobs, workers=2, threads=1):
+    """Runs (scene, directory) pairs `workers` at a time, `threads` each (on this 2-core machine two
     single-thread runs get more done than one two-thread run). Returns the records in input order."""
     with concurrent.futures.ThreadPoolExecutor(max_workers=workers) as pool:
-        futures = [pool.submit(run_scene, scene, directory) for scene, directory in jobs]
+        futures = [pool.submit(run_scene, scene, directory, threads) for scene, directory in jobs]
         records = []
         for (scene, directory), fut in zip(jobs, futures):
             record = fut.result()
@@ -111,3 +127,22 @@ def power_law_fit(t, r, lo, hi):
     sxy = sum((p[0] - mx) * (p[1] - my) for p in pts)
     alpha = sxy / sxx
     return alpha, math.exp(my - alpha * mx), n
+
+
+def speed_accuracy_chart(points, path_png, title, error_label):
+    """The chart issue #7 asks for: error (log) against wall time (log), each point labelled. `points`:
+    dicts with label, wall_seconds, error and an optional series (points of one series are joined)."""
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(5.5, 4))
+    for series in sorted({p.get("series", "") for p in points}):
+        pts = sorted((p for p in points if p.get("series", "") == series and p["error"] > 0), key=lambda p: p["wall_seconds"])
+        if not pts:
+            continue
+        ax.loglog([p["wall_seconds"] for p in pts], [p["error"] for p in pts], "o-", label=series or None)
+        for p in pts:
+            ax.annotate(p["label"], (p["wall_seconds"], p["error"]), textcoords="offset points", xytext=(4, 4), fontsize=7)
+    ax.set(xlabel="wall time of the run(s) [s] (one core each)", ylabel=error_label, title=title)
+    if any(p.get("series") for p in points):
+        ax.legend(fontsize=7)
+    csv_figure.save(fig, path_png)

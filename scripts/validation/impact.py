@@ -22,7 +22,7 @@ import os
 
 import matplotlib.pyplot as plt
 
-from common import ROOT, WATER, capillary_time, read_series, run_all, write_rows
+from common import ROOT, WATER, capillary_time, read_series, run_all, speed_accuracy_chart, write_rows
 from csv_figure import save
 
 DIAMETER = 2.0e-3
@@ -148,6 +148,24 @@ def main():
         ax.set(xscale="log", xlabel="We", ylabel="β_max", title=f"θ0 = {theta:g}°" + (" (with air)" if args.air else ""))
         ax.legend(fontsize=7)
     save(fig, os.path.join(args.out, f"impact_beta_max{tag}.png"))
+
+    if len(histories) > 1:
+        # Error of each resolution: the mean over its runs of |beta_max - b| / b, b the mean of the two
+        # correlations (the band's centre), against the summed wall time of its runs.
+        points, rows = [], []
+        for n in sorted(histories):
+            mine = [f for f in fits if f["particles_per_radius"] == n]
+            centre = [(f["pasandideh_fard"] + f["laan"]) / 2 for f in mine]
+            error = sum(abs(f["beta_max_wetted"] - c) / c for f, c in zip(mine, centre)) / len(mine)
+            seconds = sum(f["wall_seconds"] for f in mine)
+            rows.append({"particles_per_radius": n, "runs": len(mine), "wall_seconds_all_runs": round(seconds, 1),
+                         "mean_relative_error_vs_band_centre": round(error, 4),
+                         "in_band": sum(f["in_band"] for f in mine)})
+            points.append({"label": f"R/dx {n:g}", "wall_seconds": seconds, "error": error,
+                           "series": "with air" if args.air else "free surface"})
+        write_rows(os.path.join(args.out, f"impact_speed_accuracy{tag}.csv"), rows)
+        speed_accuracy_chart(points, os.path.join(args.out, f"impact_speed_accuracy{tag}.png"),
+                             "Low-We impact: β_max error against cost", "mean |β_max − band centre| / band centre")
 
     finest = max(histories)
     fig, axes = plt.subplots(1, len(args.angles), figsize=(5 * len(args.angles), 4), squeeze=False)

@@ -18,7 +18,7 @@ import os
 
 import matplotlib.pyplot as plt
 
-from common import ROOT, capillary_time, power_law_fit, read_series, run_all, write_rows
+from common import ROOT, capillary_time, power_law_fit, read_series, run_all, speed_accuracy_chart, write_rows
 from csv_figure import save
 
 RADIUS = 0.82e-3
@@ -105,6 +105,8 @@ def main():
               f"{f['wall_seconds']} s")
 
     failures = check(fits, args.check) if args.check is not None else []
+    if len(histories) > 1 and not args.no_plots:
+        speed_accuracy(args.out, fits, histories, min(args.angles))
     # r/R against t/tau at the finest resolution, each angle with its fit, and t^1/2 for reference.
     finest = max(histories) if histories else None
     if finest is not None and not args.no_plots:
@@ -135,10 +137,85 @@ def main():
         ax.set(xlabel="equilibrium contact angle θ0 [°]", ylabel="α of r ∝ t^α, t/τ ∈ [0.1, 1]")
         ax.legend(fontsize=8)
         save(fig, os.path.join(args.out, "spreading_alpha.png"))
+        shapes(args.out, finest, min(args.angles), max(args.angles))
     for failure in failures:
         print(f"spreading: FAILED: {failure}")
     if failures:
         raise SystemExit(1)
+
+
+def speed_accuracy(out, fits, histories, wetting):
+    """Two errors per resolution against its wall time: the most wetting wall's |alpha - 0.5| (the
+    reference, Biance et al.'s inertial t^(1/2)), and the RMS relative difference of r(t) from the
+    finest run's over the fit window, all angles (self-convergence; the finest run has none)."""
+    finest = max(histories)
+    reference = {}
+    for h in histories[finest]:
+        reference.setdefault(h["theta_deg"], []).append((h["t_over_tau"], h["r_over_R"]))
+
+    def interpolate(curve, t):
+        for (t0, r0), (t1, r1) in zip(curve, curve[1:]):
+            if t0 <= t <= t1:
+                return r0 + (r1 - r0) * (t - t0) / (t1 - t0) if t1 > t0 else r0
+        return math.nan
+
+    points, rows = [], []
+    for n in sorted(histories):
+        mine = [f for f in fits if f["particles_per_radius"] == n]
+        seconds = sum(f["wall_seconds"] for f in mine)
+        wet = next((f for f in mine if f["theta_deg"] == wetting), None)
+        alpha_error = abs(wet["alpha"] - 0.5) if wet else math.nan
+        squares = []
+        if n != finest:
+            for h in histories[n]:
+                if FIT_WINDOW[0] <= h["t_over_tau"] <= FIT_WINDOW[1]:
+                    r_ref = interpolate(reference.get(h["theta_deg"], []), h["t_over_tau"])
+                    if math.isfinite(r_ref) and r_ref > 0:
+                        squares.append(((h["r_over_R"] - r_ref) / r_ref) ** 2)
+        r_error = math.sqrt(sum(squares) / len(squares)) if squares else math.nan
+        rows.append({"particles_per_radius": n, "wall_seconds_all_angles": round(seconds, 1),
+                     "alpha_error_wetting": round(alpha_error, 4), "r_t_rms_vs_finest": round(r_error, 4)})
+        points.append({"label": f"R/dx {n:g}", "wall_seconds": seconds, "error": alpha_error, "series": f"|α({wetting:g}°) − 0.5|"})
+        if math.isfinite(r_error):
+            points.append({"label": f"R/dx {n:g}", "wall_seconds": seconds, "error": r_error,
+                           "series": f"r(t) vs R/dx {finest:g}, RMS relative"})
+    write_rows(os.path.join(out, "spreading_speed_accuracy.csv"), rows)
+    speed_accuracy_chart(points, os.path.join(out, "spreading_speed_accuracy.png"), "Spreading: error against cost (five walls)",
+                         "error")
+
+
+def shapes(out, per_radius, wetting, repelling):
+    """The paper's Fig. 4a: the most and the least wetting drop side by side at equal times, as the
+    slice of particles next to the plane y = 0 (x mirrored to show the whole drop)."""
+    try:
+        import h5py
+    except ImportError:
+        print("spreading: no h5py, no picture of the drop shapes")
+        return
+    tau = capillary_time(RADIUS)
+    runs = [(theta, os.path.join(out, f"R{per_radius:g}_theta{theta:g}", "spreading.h5")) for theta in (wetting, repelling)]
+    if not all(os.path.exists(path) for _, path in runs):
+        return
+    with h5py.File(runs[0][1], "r") as f:
+        steps = sorted(f.keys())
+    fig, axes = plt.subplots(2, len(steps), figsize=(2.6 * len(steps), 3.4), squeeze=False, sharex=True, sharey=True)
+    dx = RADIUS / per_radius
+    for row, (theta, path) in enumerate(runs):
+        with h5py.File(path, "r") as f:
+            for col, step in enumerate(sorted(f.keys())[: len(steps)]):
+                x = f[step]["fluid"]["position"][:]
+                t = f[step].attrs.get("time", math.nan)
+                cut = x[(x[:, 1] > 0) & (x[:, 1] < dx) & (x[:, 0] > 0)]
+                ax = axes[row][col]
+                for sign in (1, -1):
+                    ax.plot(sign * cut[:, 0] / RADIUS, cut[:, 2] / RADIUS, ".", ms=1.5, color="tab:blue")
+                ax.axhline(0, color="k", lw=0.8)
+                ax.set_aspect("equal")
+                ax.set_title(f"{theta:g}°, t/τ = {float(t) / tau:.2f}", fontsize=8)
+                ax.tick_params(labelsize=7)
+    for ax in axes[-1]:
+        ax.set_xlabel("x / R", fontsize=8)
+    save(fig, os.path.join(out, "spreading_shapes.png"))
 
 
 def check(fits, tolerance):

@@ -1,0 +1,223 @@
+#!/usr/bin/python3
+"""Issue #7, case 3: high-We impact of a water drop on a liquid film (seed §4.3b, after Weiss & Yarin
+1999; Yarin & Weiss 1995; physics.md §6).
+
+A D = 2 mm water drop falls at U onto a water film of thickness H on a flat 60 deg plate, no air,
+gravity on, as a quarter by symmetry (R/dx >= 20 for the fit). We = rho U^2 D / sigma.
+Crown base radius r_c (the crown wall's foot, where it meets the film): from each snapshot the
+liquid column thickness h(r) = (particles in the annulus r..r+dx) dx^3 / (annulus area) is formed
+over the quarter; the undisturbed film reads h = H, the crown wall far more. r_c is the outermost
+radius from which two consecutive bins inward both hold h >= 1.5 H.
+Fit: r_c/D = C (tU/D - t0)^n over tU/D in [1, 4] (t from the first contact with the film), t0 free
+(a grid over t0, least squares in log-log for C and n at each). Criteria (issue #7): n = 0.5 +- 0.05;
+C(H1)/C(H2) = (H1/H2)^(-1/4) within 10 %; C against Yarin-Weiss (2/(3 H/D))^(1/4) reported.
+
+Status: written, not yet run at full resolution (each R/dx = 20 run is estimated at 40-60 min on
+2 cores; docs/validation.md says what has been measured).
+
+Usage: scripts/validation/crown.py [--resolutions 20] [--films 0.2 0.4] [--weber 500]
+Writes DIR/crown_fits.csv, DIR/crown_radius.csv, DIR/crown_radius.png, DIR/crown_shapes.png.
+"""
+import argparse
+import math
+import os
+
+import matplotlib.pyplot as plt
+
+from common import ROOT, WATER, run_all, write_rows
+from csv_figure import save
+
+DIAMETER = 2.0e-3
+FIT_WINDOW = (1.0, 4.0)
+
+
+def impact_speed(weber, liquid=WATER):
+    return math.sqrt(weber * liquid["surface_tension"] / (liquid["density"] * DIAMETER))
+
+
+def yarin_weiss(film):
+    """The prefactor of r_c/D = C (tU/D)^(1/2): (2/(3 H/D))^(1/4) (physics.md §6)."""
+    return (2 / (3 * film)) ** 0.25
+
+
+def scene(weber, film, per_radius, end_over, snapshots):
+    R = 0.5 * DIAMETER
+    dx = R / per_radius
+    U = impact_speed(weber)
+    H = film * DIAMETER
+    # The crown reaches about C sqrt(end) D by the end; a margin of 0.4 D for the film beyond it.
+    span = (yarin_weiss(film) * math.sqrt(end_over) + 0.4) * DIAMETER
+    depth = 5 * dx  # the wall layers cover the pairwise cutoff H_pf = 4 dx and the kernel support
+    end_time = end_over * DIAMETER / U
+    return {
+        "name": "crown",
+        "fluids": [{"name": "water", "preset": "water_20C"}],
+        "bodies": [{"shape": "sphere", "fluid": "water", "diameter": DIAMETER, "centre": [0.0, 0.0, H + R + 1.5 * dx],
+                    "velocity": [0.0, 0.0, -U]},
+                   {"shape": "film", "fluid": "water", "wall": "plate", "thickness": H, "lower": [0.0, 0.0, 0.0],
+                    "upper": [span, span, H + dx]}],
+        "walls": [{"name": "plate", "box": {"lower": [-0.5 * R, -0.5 * R, -depth], "upper": [span + 0.5 * R, span + 0.5 * R, 0.0]},
+                   "contact_angle": 60}],
+        "symmetry": [{"axis": "x", "at": 0.0, "fluid_side": "+"}, {"axis": "y", "at": 0.0, "fluid_side": "+"}],
+        "resolution": {"particles_per_radius": per_radius},
+        "gravity": [0.0, 0.0, -9.81],
+        "end_time": end_time,
+        "output": {"directory": "", "interval": end_time / snapshots, "series_interval": end_time / 200},
+        # Open above and at the far sides: splashed liquid leaves the run.
+        "domain": {"lower": [0.0, 0.0, -depth], "upper": [span, span, H + 2.5 * DIAMETER]},
+    }
+
+
+def crown_radius(points, film_height, dx, span):
+    """r_c of one snapshot (see the module doc); nan if no crown stands."""
+    import numpy as np
+
+    x = points[(points[:, 0] > 0) & (points[:, 1] > 0)]
+    r = np.hypot(x[:, 0], x[:, 1])
+    edges = np.arange(0, span + dx, dx)
+    counts = np.histogram(r, bins=edges)[0]
+    area = 0.25 * math.pi * (edges[1:] ** 2 - edges[:-1] ** 2)
+    h = counts * dx**3 / area
+    thick = h >= 1.5 * film_height
+    for k in range(len(thick) - 1, 0, -1):
+        if thick[k] and thick[k - 1]:
+            return edges[k + 1]
+    return math.nan
+
+
+def fit_crown(t, r):
+    """(C, n, t0) of r = C (t - t0)^n over the fit window, t0 on a grid in [-1, 0.9] (least squares in
+    log-log at each t0; the best residual wins)."""
+    best = None
+    for k in range(191):
+        t0 = -1.0 + 0.01 * k
+        pts = [(math.log(a - t0), math.log(b)) for a, b in zip(t, r)
+               if FIT_WINDOW[0] <= a <= FIT_WINDOW[1] and a > t0 and b > 0 and math.isfinite(b)]
+        if len(pts) < 4:
+            continue
+        m = len(pts)
+        mx = sum(p[0] for p in pts) / m
+        my = sum(p[1] for p in pts) / m
+        sxx = sum((p[0] - mx) ** 2 for p in pts)
+        n = sum((p[0] - mx) * (p[1] - my) for p in pts) / sxx
+        c = my - n * mx
+        residual = sum((p[1] - c - n * p[0]) ** 2 for p in pts)
+        if best is None or residual < best[0]:
+            best = (residual, math.exp(c), n, t0)
+    return (math.nan, math.nan, math.nan) if best is None else best[1:]
+
+
+def analyse(record, directory, weber, film, per_radius):
+    import h5py
+
+    R = 0.5 * DIAMETER
+    dx = R / per_radius
+    U = impact_speed(weber)
+    H = film * DIAMETER
+    path = os.path.join(directory, "crown.h5")
+    rows = []
+    with h5py.File(path, "r") as f:
+        steps = sorted(f.keys())
+        span = float(f[steps[0]]["fluid"]["position"][:, 0].max())
+        # First contact: the drop's bottom (centre R + 1.5 dx above the film) arrives after 1.5 dx / U.
+        t_contact = 1.5 * dx / U
+        for step in steps:
+            t = float(f[step].attrs["time"])
+            rc = crown_radius(f[step]["fluid"]["position"][:], H, dx, span)
+            rows.append({"film": film, "weber": weber, "particles_per_radius": per_radius,
+                         "tU_over_D": round((t - t_contact) * U / DIAMETER, 5), "rc_over_D": round(rc / DIAMETER, 5)})
+    C, n, t0 = fit_crown([r["tU_over_D"] for r in rows], [r["rc_over_D"] for r in rows])
+    fit = {"film": film, "weber": weber, "particles_per_radius": per_radius, "C": round(C, 4), "n": round(n, 4),
+           "t0": round(t0, 3), "yarin_weiss_C": round(yarin_weiss(film), 4), "C_over_yarin_weiss": round(C / yarin_weiss(film), 4),
+           "wall_seconds": round(record["wall_seconds"], 1), "threads": record["threads"]}
+    return fit, rows
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--resolutions", type=float, nargs="+", default=[20])
+    parser.add_argument("--films", type=float, nargs="+", default=[0.2, 0.4], help="H/D")
+    parser.add_argument("--weber", type=float, default=500)
+    parser.add_argument("--end", type=float, default=4.2, help="end time in D/U")
+    parser.add_argument("--snapshots", type=int, default=28)
+    parser.add_argument("--jobs", type=int, default=1, help="runs at a time (each gets --threads)")
+    parser.add_argument("--threads", type=int, default=2)
+    parser.add_argument("--out", default=os.path.join(ROOT, "out", "validation", "crown"))
+    args = parser.parse_args()
+
+    jobs, keys = [], []
+    for n in args.resolutions:
+        for film in args.films:
+            directory = os.path.join(args.out, f"R{n:g}_H{film:g}_We{args.weber:g}")
+            jobs.append((scene(args.weber, film, n, args.end, args.snapshots), directory))
+            keys.append((film, n, directory))
+    print(f"crown: {len(jobs)} runs, {args.jobs} at a time, {args.threads} threads each", flush=True)
+    records = run_all(jobs, args.jobs, args.threads)
+    fits, histories = [], []
+    for (film, n, directory), record in zip(keys, records):
+        if record["returncode"] != 0:
+            print(f"  H/D {film:g}, R/dx {n:g}: failed: {record['message']}")
+            continue
+        fit, rows = analyse(record, directory, args.weber, film, n)
+        fits.append(fit)
+        histories.extend(rows)
+        print(f"  H/D {film:g}, R/dx {n:g}: C = {fit['C']} (Yarin-Weiss {fit['yarin_weiss_C']}), n = {fit['n']}, "
+              f"t0 = {fit['t0']}, {fit['wall_seconds']} s")
+    if not fits:
+        return
+    # The film-thickness scaling: C(H1)/C(H2) against (H1/H2)^(-1/4), per resolution.
+    for n in sorted({f["particles_per_radius"] for f in fits}):
+        mine = sorted((f for f in fits if f["particles_per_radius"] == n), key=lambda f: f["film"])
+        for a, b in zip(mine, mine[1:]):
+            measured, expected = a["C"] / b["C"], (a["film"] / b["film"]) ** -0.25
+            print(f"  R/dx {n:g}: C({a['film']:g})/C({b['film']:g}) = {measured:.4f}, (H ratio)^(-1/4) = {expected:.4f}, "
+                  f"off by {100 * (measured / expected - 1):+.1f} %")
+            for f in (a, b):
+                f[f"C_ratio_{a['film']:g}_{b['film']:g}"] = round(measured, 4)
+                f[f"expected_ratio_{a['film']:g}_{b['film']:g}"] = round(expected, 4)
+    write_rows(os.path.join(args.out, "crown_fits.csv"), fits)
+    write_rows(os.path.join(args.out, "crown_radius.csv"), histories)
+
+    fig, ax = plt.subplots(figsize=(5.5, 4))
+    for f in fits:
+        pts = [(h["tU_over_D"], h["rc_over_D"]) for h in histories
+               if h["film"] == f["film"] and h["particles_per_radius"] == f["particles_per_radius"] and math.isfinite(h["rc_over_D"])]
+        line, = ax.plot([p[0] for p in pts], [p[1] for p in pts], "o", ms=3,
+                        label=f"H/D = {f['film']:g}, R/dx = {f['particles_per_radius']:g}: C = {f['C']:.2f}, n = {f['n']:.2f}")
+        ts = [f["t0"] + 0.01 + k * (FIT_WINDOW[1] - f["t0"]) / 50 for k in range(51)]
+        if math.isfinite(f["C"]):
+            ax.plot(ts, [f["C"] * (s - f["t0"]) ** f["n"] for s in ts], "-", color=line.get_color(), lw=1)
+            ax.plot(ts, [f["yarin_weiss_C"] * max(s, 0) ** 0.5 for s in ts], ":", color=line.get_color(), lw=1)
+    for edge in FIT_WINDOW:
+        ax.axvline(edge, color="0.7", lw=0.6)
+    ax.set(xlabel="t U / D", ylabel="r_c / D", title=f"Crown base radius, We = {args.weber:g} (dotted: Yarin–Weiss)")
+    ax.legend(fontsize=7)
+    save(fig, os.path.join(args.out, "crown_radius.png"))
+    shapes(args.out, keys[0][2], fits[0], args.weber)
+
+
+def shapes(out, directory, fit, weber):
+    """The paper's Fig. 6a: the crown at several times, as the slice of particles next to y = 0."""
+    import h5py
+
+    dx = 0.5 * DIAMETER / fit["particles_per_radius"]
+    U = impact_speed(weber)
+    with h5py.File(os.path.join(directory, "crown.h5"), "r") as f:
+        steps = sorted(f.keys())
+        picks = [steps[k] for k in sorted({0, len(steps) // 4, len(steps) // 2, 3 * len(steps) // 4, len(steps) - 1})]
+        fig, axes = plt.subplots(len(picks), 1, figsize=(7, 1.6 * len(picks)), sharex=True)
+        for ax, step in zip(axes, picks):
+            x = f[step]["fluid"]["position"][:]
+            t = float(f[step].attrs["time"])
+            cut = x[(x[:, 1] > 0) & (x[:, 1] < dx) & (x[:, 0] > 0)]
+            for sign in (1, -1):
+                ax.plot(sign * cut[:, 0] / DIAMETER, cut[:, 2] / DIAMETER, ".", ms=1, color="tab:blue")
+            ax.set_aspect("equal")
+            ax.set_title(f"tU/D = {t * U / DIAMETER:.2f}", fontsize=8)
+            ax.tick_params(labelsize=7)
+        axes[-1].set_xlabel("x / D")
+    save(fig, os.path.join(out, "crown_shapes.png"))
+
+
+if __name__ == "__main__":
+    main()
