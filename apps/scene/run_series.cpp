@@ -46,7 +46,7 @@ RunSeries::RunSeries(const std::filesystem::path& directory, const SceneDescript
   if (built.numbers.haveDroplet) out_ << ",droplet:lateral_diameter_m,droplet:height_m,droplet:detached_particles";
   for (const auto& s : built.surfaceNames)
     out_ << fmt::format(",{0}:force_x_N,{0}:force_y_N,{0}:force_z_N,{0}:mean_normal_stress_Pa,{0}:wetted_area_m2,"
-                        "{0}:contact_radius_m,{0}:spreading_ratio",
+                        "{0}:contact_radius_m,{0}:spreading_ratio,{0}:particles_in_wall",
                         s);
   // Free bodies: where they are and how they move (the floating draft, a rebound).
   if (built.bodies)
@@ -128,18 +128,27 @@ void RunSeries::sample(Real dt, long long steps) {
   for (std::size_t k = 0; k < built_.walls.size(); ++k) {
     const auto& mesh = *built_.meshes[k];
     const auto& wall = *built_.walls[k];
-    std::vector<std::size_t> wetted(mesh.surfaceNames().size(), 0);
+    std::vector<std::size_t> wetted(mesh.surfaceNames().size(), 0), leaked(wetted.size(), 0);
+    // Leakage: fluid particles (any phase) on the solid side of their nearest face, inside the part
+    // (closed) or within its thickness (an open sheet); the solid side is the one the wall
+    // particles were placed on. A sound run keeps this at zero.
+    const auto& spec = scene_.walls[k];
+    const bool closed = mesh.isClosed();
     for (sph::Index i = 0; i < f.ownedCount(); ++i) {
-      if (f.phase[i] != 0) continue;  // the liquid wets; a modelled gas does not count
       const auto near = mesh.nearest(f.position[i]);
+      // An open sheet's solid lies behind its face normals (wall::MeshWallOptions::openThickness).
+      const bool behind = (f.position[i] - near.point).dot(near.normal) < 0;
+      if (near.distance > 0 && (closed ? behind != spec.fluidInside : behind && near.distance < spec.thickness))
+        ++leaked[static_cast<std::size_t>(near.surface)];
+      if (f.phase[i] != 0) continue;  // the liquid wets; a modelled gas does not count
       if (near.distance < dx) ++wetted[static_cast<std::size_t>(near.surface)];
     }
     for (std::size_t m = 0; m < wetted.size(); ++m, ++surface) {
       const Vec3 F = wall.totalFluidForce(surface).cwiseProduct(forceImages);
       const Real area = images * wetted[m] * dx * dx, radius = std::sqrt(area / std::numbers::pi);
-      out_ << fmt::format(",{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g}", F.x(), F.y(), F.z(),
+      out_ << fmt::format(",{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{}", F.x(), F.y(), F.z(),
                           wall.meanNormalStress(surface, built_.surfaceAreas[static_cast<std::size_t>(surface)]), area, radius,
-                          D0 > 0 ? 2 * radius / D0 : 0.0);
+                          D0 > 0 ? 2 * radius / D0 : 0.0, images * static_cast<Real>(leaked[m]));
     }
   }
   if (built_.bodies)

@@ -293,6 +293,7 @@ TEST(RunSeries, WettedAreaForceAndProvenance) {
     return std::stod(values[static_cast<std::size_t>(it - names.begin())]);
   };
   EXPECT_EQ(column("fluid_particles"), 300);
+  EXPECT_EQ(column("plate/flat_plate:particles_in_wall"), 0);
   EXPECT_EQ(column("surface_energy_change_J"), 0);  // the first row is the reference
   EXPECT_NEAR(column("plate/flat_plate:wetted_area_m2"), 1e-6, 1e-12);
   EXPECT_NEAR(column("plate/flat_plate:contact_radius_m"), std::sqrt(1e-6 / std::numbers::pi), 1e-12);
@@ -355,6 +356,30 @@ TEST(RunSeries, QuarterRunReportsTheWholeMirroredScene) {
   EXPECT_NEAR(quarter.at("plate/flat_plate:force_z_N"), Fz, 1e-6 * std::abs(Fz));
   EXPECT_EQ(quarter.at("plate/flat_plate:force_x_N"), 0);
   EXPECT_EQ(quarter.at("plate/flat_plate:force_y_N"), 0);
+}
+
+// Leakage is counted: a film particle moved into the plate's solid (0.3 dx and 3 dx below its top
+// face) counts as in the wall, once per mirror image of a quarter run; one above it does not.
+TEST(RunSeries, ParticlesInsideAWallAreCountedAsLeaked) {
+  const std::string text = filmScene("[0, 0, 0]", "symmetry:\n  - {axis: x, at: 0.0, fluid_side: \"+\"}\n"
+                                                   "  - {axis: y, at: 0.0, fluid_side: \"+\"}\n");
+  const auto scene = loadScene(writeScene("leak.yaml", text));
+  auto built = buildScene(scene);
+  auto& x = built.solver->fluid().position;
+  x[0] = Vec3(0.45e-3, 0.45e-3, -0.3e-4);
+  x[1] = Vec3(0.55e-3, 0.45e-3, -3.0e-4);
+  x[2] = Vec3(0.65e-3, 0.45e-3, +0.3e-4);
+  RunSeries series(fs::temp_directory_path() / "pfsph_series_leak", scene, built, "pfsph run leak");
+  series.sample(0, 0);
+  std::ifstream in(series.path());
+  std::string line, header, row;
+  for (int k = 0; k < 3; ++k) std::getline(in, line);
+  std::getline(in, header);
+  std::getline(in, row);
+  std::stringstream h(header), r(row);
+  std::map<std::string, double> values;
+  for (std::string n, v; std::getline(h, n, ',') && std::getline(r, v, ',');) values[n] = std::stod(v);
+  EXPECT_EQ(values.at("plate/flat_plate:particles_in_wall"), 4 * 2);
 }
 
 // The droplet's extent (issue #7's lateral diameter): a 1 mm drop at rest reads D across and D high

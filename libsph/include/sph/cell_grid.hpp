@@ -2,7 +2,7 @@
 //! Cell-linked list. With a periodic axis the cells are at least as wide as the interaction radius,
 //! so every neighbour of a point lies in its own or an adjacent cell (27 cells in 3D, 9 in 2D).
 //! Without one they are half as wide, and a query visits only the cells its sphere reaches (per
-//! column of cells, the z-run the sphere spans): about 40 % of the candidates of the 27-cell
+//! column of cells, the z-run the sphere spans): by volume about 40 % of the candidates of the 27-cell
 //! stencil, whose cube holds 6.4 times the sphere's volume.
 #include <algorithm>
 #include <array>
