@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # pfsph's benchmark side by side with the peer SPH programs (PySPH, LAMMPS) and the pair-loop yardstick,
 # alternating in one go so that machine drift hits all of them: each round runs pfsph bench (dam break
-# with summation and with continuity density, then the PF-SPH droplets) at 1 and 2 threads,
+# with summation and with continuity density, then the PF-SPH droplets), each scene at 1 and then 2 threads,
 # ../shared/peers/run-peers.sh (PySPH and LAMMPS at 1 and 2 threads/ranks) and the yardstick at 1 and 2
 # threads. Then scripts/bench_table.py prints the medians and the ratios of issue #6's targets.
 #
@@ -38,22 +38,23 @@ fi
 for ((r = 1; r <= rounds; ++r)); do
   echo "== round $r of $rounds" | tee -a "$raw"
   for dx in $DX; do
-    for t in 1 2; do
-      OMP_NUM_THREADS=$t "$PFSPH" bench --threads "$t" --scene "dambreak_summation_dx$dx" --scene "dambreak_continuity_dx$dx" \
-        | tee -a "$raw" | grep '^bench'
+    # Each scene at 1 and then at 2 threads, back to back: the speed-up compares runs seconds apart,
+    # not a minute apart (the machine's speed drifts by tens of per cent over minutes).
+    for s in "dambreak_summation_dx$dx" "dambreak_continuity_dx$dx"; do
+      for t in 1 2; do
+        OMP_NUM_THREADS=$t "$PFSPH" bench --threads "$t" --scene "$s" | tee -a "$raw" | grep '^bench'
+      done
     done
     "$PEERS_DIR/run-peers.sh" "$dx" | tee -a "$raw"
   done
   for t in 1 2; do
     OMP_NUM_THREADS=$t "$yard" 50 2.6 | sed "s/^/yardstick threads=$t /" | tee -a "$raw"
   done
-  if [[ -n $DROPLETS ]]; then
+  for s in $DROPLETS; do
     for t in 1 2; do
-      args=()
-      for s in $DROPLETS; do args+=(--scene "$s"); done
-      OMP_NUM_THREADS=$t "$PFSPH" bench --threads "$t" "${args[@]}" | tee -a "$raw" | grep '^bench'
+      OMP_NUM_THREADS=$t "$PFSPH" bench --threads "$t" --scene "$s" | tee -a "$raw" | grep '^bench'
     done
-  fi
+  done
 done
 echo "# load after: $(cut -d' ' -f1-3 /proc/loadavg)" | tee -a "$raw"
 /usr/bin/python3 "$root/scripts/bench_table.py" "$raw" | tee "$OUT/table.md"
