@@ -33,7 +33,9 @@ def main():
     source, target_png = paths(sys.argv)
     provenance, c = read_series(source)
     t_ms = [1e3 * t for t in c["time_s"]]
-    surfaces = sorted({name.split(":")[0] for name in c if ":" in name})
+    # Wall surfaces are the prefixes with a spreading ratio; free bodies, deformable bodies and the
+    # droplet have columns of their own ("body NAME:", "deformable NAME:", "droplet:").
+    surfaces = sorted({name.rsplit(":", 1)[0] for name in c if name.endswith(":spreading_ratio")})
     fig, axes = plt.subplots(2, 2, figsize=(11, 7))
     axes[0][0].plot(t_ms, c["kinetic_energy_J"], label="kinetic")
     if "surface_energy_change_J" in c:  # series written before this column have none

@@ -306,13 +306,16 @@ TEST(RunSeries, WettedAreaForceAndProvenance) {
 
 namespace {
 
-// One row of the series of a film scene: the columns by name.
-std::map<std::string, double> firstSeriesRow(const std::string& name, const std::string& text) {
+// One row of the series of a film scene: the columns by name. `change` may alter the built scene
+// just before the row is sampled.
+std::map<std::string, double> firstSeriesRow(const std::string& name, const std::string& text,
+                                             const std::function<void(BuiltScene&)>& change = {}) {
   const auto scene = loadScene(writeScene(name + ".yaml", text));
   auto built = buildScene(scene);
   RunSeries series(fs::temp_directory_path() / ("pfsph_series_" + name), scene, built, "pfsph run " + name);
   built.solver->evaluate();
   built.solver->updateOutputFields();
+  if (change) change(built);
   series.sample(0, 0);
   std::ifstream in(series.path());
   std::string line, header, row;
@@ -363,22 +366,12 @@ TEST(RunSeries, QuarterRunReportsTheWholeMirroredScene) {
 TEST(RunSeries, ParticlesInsideAWallAreCountedAsLeaked) {
   const std::string text = filmScene("[0, 0, 0]", "symmetry:\n  - {axis: x, at: 0.0, fluid_side: \"+\"}\n"
                                                    "  - {axis: y, at: 0.0, fluid_side: \"+\"}\n");
-  const auto scene = loadScene(writeScene("leak.yaml", text));
-  auto built = buildScene(scene);
-  auto& x = built.solver->fluid().position;
-  x[0] = Vec3(0.45e-3, 0.45e-3, -0.3e-4);
-  x[1] = Vec3(0.55e-3, 0.45e-3, -3.0e-4);
-  x[2] = Vec3(0.65e-3, 0.45e-3, +0.3e-4);
-  RunSeries series(fs::temp_directory_path() / "pfsph_series_leak", scene, built, "pfsph run leak");
-  series.sample(0, 0);
-  std::ifstream in(series.path());
-  std::string line, header, row;
-  for (int k = 0; k < 3; ++k) std::getline(in, line);
-  std::getline(in, header);
-  std::getline(in, row);
-  std::stringstream h(header), r(row);
-  std::map<std::string, double> values;
-  for (std::string n, v; std::getline(h, n, ',') && std::getline(r, v, ',');) values[n] = std::stod(v);
+  const auto values = firstSeriesRow("leak", text, [](BuiltScene& built) {
+    auto& x = built.solver->fluid().position;
+    x[0] = Vec3(0.45e-3, 0.45e-3, -0.3e-4);
+    x[1] = Vec3(0.55e-3, 0.45e-3, -3.0e-4);
+    x[2] = Vec3(0.65e-3, 0.45e-3, +0.3e-4);
+  });
   EXPECT_EQ(values.at("plate/flat_plate:particles_in_wall"), 4 * 2);
 }
 
