@@ -9,6 +9,7 @@ add_library(pfsph_sph
   src/density_summation.cpp
   src/density_continuity.cpp
   src/wall_boundary_adami.cpp
+  src/wall_crossing.cpp
   src/free_surface.cpp
   src/momentum_equation.cpp
   src/fluid_rows_avx2.cpp

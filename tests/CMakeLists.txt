@@ -28,6 +28,7 @@ pfsph_add_test(NAME sph_unit_tests LABEL unit SOURCES
   sph/particles_test.cpp
   sph/vectorised_rows_test.cpp
   sph/wall_pressure_test.cpp
+  sph/wall_crossing_test.cpp
   sph/conservation_test.cpp
   sph/pairwise_force_test.cpp
   sph/solver_features_test.cpp

@@ -198,9 +198,10 @@ int main(int argc, char** argv) {
                  description.name, solver.fluid().size(), wallParticles, description.dx, choice.dt,
                  sph::toString(choice.limitedBy), options.endTime);
       const auto summary = pfsph_app::runToEnd(solver, writer, options);
-      fmt::print("pfsph: {} steps in {:.1f} s ({:.3g} fluid particle-steps/s), {} snapshots, {} checkpoints, {} particles left the domain\n",
+      fmt::print("pfsph: {} steps in {:.1f} s ({:.3g} fluid particle-steps/s), {} snapshots, {} checkpoints, {} particles left the domain, "
+                 "{} put back out of a wall\n",
                  summary.steps, summary.wallSeconds, summary.particleStepsPerSecond, summary.snapshots, summary.checkpoints,
-                 solver.removedParticles());
+                 solver.removedParticles(), solver.wallReflections());
       if (summary.interrupted) {
         fmt::print("pfsph: stopped by a signal at t = {} s; continue with: pfsph run {} --restart {}\n", solver.time(), sceneFile,
                    options.checkpointFile.string());

@@ -1,4 +1,5 @@
 #include "sph/solver.hpp"
+#include "sph/wall_crossing.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -229,6 +230,13 @@ void Solver::keepOnFluidSide() {
         fluid_.position[i] = plane.reflect(fluid_.position[i]);
         fluid_.velocity[i] = plane.reflectVector(fluid_.velocity[i]);
       }
+}
+
+void Solver::keepOutOfWalls(Real dt) {
+  const auto owned = static_cast<std::size_t>(fluid_.ownedCount());
+  for (auto& w : walls_)
+    wallReflections_ += reflectOutOfWall(std::span(fluid_.position.data(), owned), std::span(fluid_.velocity.data(), owned),
+                                         std::span<const Real>(fluid_.mass.data(), owned), w, domain_, settings_.dimension, dt);
 }
 
 FluidState Solver::prepareFields(Real t) {
@@ -508,6 +516,7 @@ Real Solver::step(Real dt) {
   evaluateAt(t + 0.5 * dt);
   integrator_.correct(owned(fluid_.position), owned(fluid_.velocity), owned(std::as_const(fluid_.acceleration)), dt);
   if (continuity) correctDensity(dt);
+  keepOutOfWalls(dt);
   wrapPositions();
   keepOnFluidSide();
   for (auto& w : walls_) w.wall->completeStep(t, dt, w.force);

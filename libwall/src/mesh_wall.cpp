@@ -63,6 +63,7 @@ MeshWallCount addMeshWall(ParticleWall& wall, const WallMesh& mesh, const MeshWa
     Vec3 position, normal;
     int surface;
     int layer;
+    Real depth;
   };
   Eigen::Vector3i blocks;
   for (int k = 0; k < 3; ++k) blocks[k] = std::max(0, (last[k] - first[k] + kBlock) / kBlock);
@@ -104,7 +105,8 @@ MeshWallCount addMeshWall(ParticleWall& wall, const WallMesh& mesh, const MeshWa
           // pushed along the wall finds the gaps (the leak test).
           const Real layerDepth = (std::floor(near.distance / dx) + 0.5) * dx;
           const Vec3 place = o.conformLayers ? Vec3(near.point - layerDepth * normal) : q;
-          out.push_back({place, normal, near.surface, static_cast<int>(std::floor(near.distance / dx))});
+          out.push_back({place, normal, near.surface, static_cast<int>(std::floor(near.distance / dx)),
+                         o.conformLayers ? layerDepth : Real(near.distance)});
         }
   }
   std::vector<Candidate> all;
@@ -133,7 +135,7 @@ MeshWallCount addMeshWall(ParticleWall& wall, const WallMesh& mesh, const MeshWa
   }
   for (std::size_t c = 0; c < all.size(); ++c) {
     if (merged[c]) continue;
-    wall.add(all[c].position, all[c].normal, volume[c], o.surfaceOffset + all[c].surface);
+    wall.add(all[c].position, all[c].normal, volume[c], o.surfaceOffset + all[c].surface, all[c].depth);
     ++count.particles;
     count.volume += volume[c];
     ++count.perSurface[static_cast<std::size_t>(all[c].surface)];

@@ -4,8 +4,9 @@
 
 namespace wall {
 
-void ParticleWall::add(const Vec3& position, const Vec3& normal, Real volume, int surface) {
+void ParticleWall::add(const Vec3& position, const Vec3& normal, Real volume, int surface, std::optional<Real> depth) {
   if (!(volume > 0)) throw std::invalid_argument("wall '" + name_ + "': particle volume must be positive");
+  if (depth && !(*depth >= 0)) throw std::invalid_argument("wall '" + name_ + "': particle depth must be zero or more");
   const Real length = normal.norm();
   if (!(length > 0)) throw std::invalid_argument("wall '" + name_ + "': particle normal must be non-zero");
   position_.push_back(position);
@@ -20,6 +21,8 @@ void ParticleWall::add(const Vec3& position, const Vec3& normal, Real volume, in
   force_.push_back(Vec3::Zero());
   volume_.push_back(volume);
   surface_.push_back(surface);
+  everyDepthKnown_ = everyDepthKnown_ && depth.has_value();
+  depth_.push_back(depth.value_or(0));
   moved_ = true;
 }
 
@@ -31,7 +34,7 @@ Vec3 ParticleWall::totalFluidForce(int surface) const {
 }
 
 sph::WallParticlesView ParticleWall::wallParticles() const {
-  return {position_, velocity_, acceleration_, normal_, volume_, surface_};
+  return {position_, velocity_, acceleration_, normal_, volume_, surface_, depths()};
 }
 
 bool ParticleWall::consumeMovedFlag() {

@@ -28,7 +28,7 @@ void addTank(ParticleWall& wall, const Vec3& lower, const Vec3& upper, int layer
     if (dimension == 2) nearest[2] = 0;
     const Vec3 toFluid = nearest - p;
     if (toFluid.squaredNorm() == 0) continue;  // inside the fluid region
-    wall.add(p, toFluid, volume, surface);
+    wall.add(p, toFluid, volume, surface, toFluid.norm());
   }
 }
 

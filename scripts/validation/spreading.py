@@ -24,6 +24,7 @@ from csv_figure import save
 RADIUS = 0.82e-3
 FIT_WINDOW = (0.1, 1.0)
 CONTACT = "plate/box:contact_radius_m"
+LEAKED = "plate/box:particles_in_wall"
 
 
 def scene(theta, per_radius, end_over_tau):
@@ -60,6 +61,7 @@ def analyse(record, theta, per_radius):
     fit = {"theta_deg": theta, "particles_per_radius": per_radius, "alpha": round(alpha, 4), "C": round(C, 4),
            "fit_points": n, "t0_over_tau": round(t0 / tau, 5), "r_end_over_R": round(rel_r[-1], 4),
            "fluid_particles": int(series["fluid_particles"][0]), "wall_particles": int(series["wall_particles"][0]),
+           "most_in_wall": int(max(series[LEAKED])),
            "wall_seconds": round(record["wall_seconds"], 1), "threads": record["threads"]}
     history = [{"theta_deg": theta, "t_over_tau": round(a, 6), "r_over_R": round(b, 6)} for a, b in zip(rel_t, rel_r)]
     return fit, history
@@ -91,7 +93,7 @@ def main():
         if record["returncode"] != 0:
             fits.append({"theta_deg": theta, "particles_per_radius": n, "alpha": math.nan, "C": math.nan,
                          "fit_points": 0, "t0_over_tau": math.nan, "r_end_over_R": math.nan, "fluid_particles": 0,
-                         "wall_particles": 0, "wall_seconds": round(record["wall_seconds"], 1),
+                         "wall_particles": 0, "most_in_wall": 0, "wall_seconds": round(record["wall_seconds"], 1),
                          "threads": record["threads"]})
             continue
         fit, history = analyse(record, theta, n)
@@ -102,7 +104,7 @@ def main():
         write_rows(os.path.join(args.out, f"r_t_R{n:g}.csv"), rows)
     for f in fits:
         print(f"  R/dx {f['particles_per_radius']:g}, theta {f['theta_deg']:g}: alpha = {f['alpha']}, C = {f['C']}, "
-              f"{f['wall_seconds']} s")
+              f"{f['wall_seconds']} s, at most {f['most_in_wall']} in the plate")
 
     failures = check(fits, args.check) if args.check is not None else []
     if len(histories) > 1 and not args.no_plots:
@@ -220,7 +222,8 @@ def shapes(out, per_radius, wetting, repelling):
 
 def check(fits, tolerance):
     """Issue #7's criterion at each resolution: alpha falls with the contact angle, and the most
-    wetting wall's alpha is 0.5 +- tolerance. Returns what failed (empty: passed)."""
+    wetting wall's alpha is 0.5 +- tolerance; and no particle ever inside the plate (a leak).
+    Returns what failed (empty: passed)."""
     failures = []
     for n in sorted({f["particles_per_radius"] for f in fits}):
         rows = sorted((f for f in fits if f["particles_per_radius"] == n), key=lambda f: f["theta_deg"])
@@ -228,6 +231,9 @@ def check(fits, tolerance):
         if not all(math.isfinite(a) for a in alphas):
             failures.append(f"R/dx {n:g}: a run failed or gave no fit")
             continue
+        for f in rows:
+            if f.get("most_in_wall", 0) > 0:
+                failures.append(f"R/dx {n:g}, {f['theta_deg']:g} deg: {f['most_in_wall']} particles inside the plate")
         if abs(alphas[0] - 0.5) > tolerance:
             failures.append(f"R/dx {n:g}: alpha = {alphas[0]:.3f} at {rows[0]['theta_deg']:g} deg, not 0.5 +- {tolerance:g}")
         for a, b in zip(rows, rows[1:]):

@@ -110,6 +110,14 @@ TEST(MeshWall, PipeWallVolumeMatchesTheMesh) {
     if (p.x() < 2e-3 || p.x() > 18e-3 || depth >= o.spacing) continue;
     ASSERT_NEAR(depth, 0.5 * o.spacing, 0.05 * o.spacing) << p.transpose();
   }
+  // Each particle's depth takes it along its normal to the surface it stands for (the no-penetration
+  // guard's tangent plane, sph/wall_crossing.hpp): within 3 % of dx on the 48-sided pipe.
+  ASSERT_EQ(w.depths().size(), w.size());
+  for (std::size_t k = 0; k < w.size(); ++k) {
+    const Vec3 p = w.positions()[k];
+    if (p.x() < 2e-3 || p.x() > 18e-3) continue;
+    ASSERT_LT(pipe.nearest(p + w.depths()[k] * w.normals()[k]).distance, 0.03 * o.spacing) << p.transpose();
+  }
   // Particles near the bore point at the axis, those near the outside away from it.
   for (std::size_t k = 0; k < w.size(); ++k) {
     const Vec3 p = w.positions()[k];

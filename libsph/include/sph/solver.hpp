@@ -159,6 +159,8 @@ class Solver {
   void checkStability() const;
   //! Fluid particles removed so far because they left the domain.
   long long removedParticles() const { return removed_; }
+  //! Fluid particles put back out of a wall they had crossed, summed over the run (sph/wall_crossing.hpp).
+  long long wallReflections() const { return wallReflections_; }
   //! The adaptive time step for the current state.
   TimeStepChoice chooseTimeStep() const;
 
@@ -207,6 +209,8 @@ class Solver {
   //! A vector field's halo entries from their sources, reflected across each plane of the image.
   void refreshMirrorVectors(std::vector<Vec3>& field) const;
   void keepOnFluidSide();
+  //! sph::reflectOutOfWall for every wall; counts into wallReflections_.
+  void keepOutOfWalls(Real dt);
   void predictDensity(Real dt);
   void correctDensity(Real dt);
   void removeEscapedParticles();
@@ -237,6 +241,7 @@ class Solver {
   long long lastReorderStep_ = -1;
   long long neighbourBuilds_ = 0;
   long long removed_ = 0;
+  long long wallReflections_ = 0;
   long long evaluations_ = 0;
   std::array<StageStatistics, static_cast<std::size_t>(Stage::Count)> stages_{};
   //! Adds the seconds since `start` and `pairs` to a stage.

@@ -30,6 +30,10 @@ struct WallParticlesView {
   std::span<const Vec3> normal;        //!< unit, pointing out of the solid into the fluid
   std::span<const Real> volume;        //!< [m³] (m² in 2D)
   std::span<const int> surface;        //!< surface id (one wettability per surface, later issues)
+  //! [m] how deep each particle lies below the wall's surface along its normal, so that the surface
+  //! point it stands for is position + depth × normal; empty if the wall does not know (then the fluid
+  //! cannot tell when a particle has crossed the surface, and does not check).
+  std::span<const Real> depth = {};
 
   std::size_t size() const { return position.size(); }
   Vec3 velocityOf(std::size_t k) const { return velocity.empty() ? Vec3::Zero() : velocity[k]; }

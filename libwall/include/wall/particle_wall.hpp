@@ -25,8 +25,9 @@ class ParticleWall : public sph::WallCoupling {
   explicit ParticleWall(std::string name = "wall") : name_(std::move(name)) {}
 
   //! Adds one wall particle at its place at t = 0; `normal` (normalised here) points from the solid
-  //! into the fluid.
-  void add(const Vec3& position, const Vec3& normal, Real volume, int surface);
+  //! into the fluid, and `depth` ≥ 0 is its distance below the surface along it. A wall with any
+  //! particle added without a depth reports none (sph::WallParticlesView::depth).
+  void add(const Vec3& position, const Vec3& normal, Real volume, int surface, std::optional<Real> depth = std::nullopt);
 
   //! Makes the wall follow a prescribed motion (fixed when none is set); its particles take their
   //! place, velocity and acceleration from it at the half and the full step. Placed at t = `now`.
@@ -56,6 +57,8 @@ class ParticleWall : public sph::WallCoupling {
   std::span<const Vec3> positions() const { return position_; }
   std::span<const Vec3> normals() const { return normal_; }
   std::span<const int> surfaces() const { return surface_; }
+  //! Each particle's depth below the surface; empty unless every particle was added with one.
+  std::span<const Real> depths() const { return everyDepthKnown_ ? std::span<const Real>(depth_) : std::span<const Real>(); }
   //! Force of the fluid on each particle from the latest evaluation [N].
   std::span<const Vec3> fluidForce() const { return force_; }
   //! Sum of fluidForce() over the particles of `surface` (all surfaces if surface < 0).
@@ -78,8 +81,9 @@ class ParticleWall : public sph::WallCoupling {
   std::shared_ptr<const WallMotion> motion_;
   std::shared_ptr<const WallDeformation> deformation_;
   std::optional<sph::Domain> wrap_;
-  std::vector<Real> volume_;
+  std::vector<Real> volume_, depth_;
   std::vector<int> surface_;
+  bool everyDepthKnown_ = true;
   bool moved_ = true;
 };
 

@@ -1,0 +1,32 @@
+#pragma once
+//! The last line of defence of a particle wall: a fluid particle found behind the wall's surface is
+//! put back by an elastic bounce off it, like AQUAgpusph's "elastic bounce" boundary. (Only removing the
+//! approaching velocity, an inelastic constraint, leaves the particle on the surface, where a wetting
+//! wall's pull takes it across again next step: forty times the bounces, and a faster-spreading drop.)
+//!
+//! The wall's pressure (Adami, Hu & Adams 2012) and the pairwise force's short-range repulsion keep the
+//! fluid out, but neither is a hard barrier: wall particles are fixed, so a fluid particle that squeezes
+//! through a gap of the first layer sits among them with no net force pushing it back, and a wetting
+//! wall's adhesion pulls it further in. At θ0 = 30° and R/dx = 10 a spreading drop had lost 5 % of its
+//! particles into the plate by t = 1.2 τ, some of them through all four layers.
+#include <span>
+
+#include "sph/domain.hpp"
+#include "sph/types.hpp"
+#include "sph/wall_neighbourhood.hpp"
+
+namespace sph {
+
+//! For each of the particles `position[i]` with a wall neighbour in `wall.fluidToWall.near(i)`: the
+//! nearest wall particle k stands for the surface point s = x_k + depth_k n_k and its tangent plane. If
+//! the particle lies behind that plane (n·(x − s) < 0) and within the wall particle's own patch of it
+//! (tangential offset below 0.75 of its spacing V^(1/dim), so that fluid beside a convex edge, whose
+//! nearest wall particle stands for the other face, is left alone), its position is mirrored across the
+//! plane and its velocity's normal part relative to the wall, if approaching, reversed. The momentum it
+//! loses, m Δu, goes to that wall particle as the force m Δu / dt added to `wall.force` (the force the
+//! wall receives for this step), so fluid and wall still balance. Does nothing for a wall without
+//! depths. Returns how many particles were put back.
+long long reflectOutOfWall(std::span<Vec3> position, std::span<Vec3> velocity, std::span<const Real> mass,
+                           WallNeighbourhood& wall, const Domain& domain, int dimension, Real dt);
+
+}  // namespace sph

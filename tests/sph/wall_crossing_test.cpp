@@ -1,0 +1,92 @@
+// The no-penetration guard of particle walls (sph/wall_crossing.hpp): a fluid particle behind the
+// wall's surface is mirrored back and bounces, the wall receives the momentum, and fluid in front
+// of the surface or beside a convex edge is left alone.
+#include <gtest/gtest.h>
+
+#include <vector>
+
+#include "sph/lattice.hpp"
+#include "sph/wall_crossing.hpp"
+
+using namespace sph;
+
+namespace {
+
+constexpr Real dx = 0.01;
+
+// Three layers of a plate whose top surface is z = 0 (particles at z = −dx/2, −3dx/2, −5dx/2) over
+// x, y ∈ [0, 6 dx], with each particle's depth −z, and the lists of the given fluid particles.
+struct Plate {
+  std::vector<Vec3> position, normal, fluidPosition, fluidVelocity;
+  std::vector<Real> volume, depth, fluidMass;
+  std::vector<int> surface;
+  Domain domain;
+  WallNeighbourhood wall;
+
+  explicit Plate(std::vector<Vec3> fluid, bool withDepth = true) : fluidPosition(std::move(fluid)) {
+    for (const auto& p : latticePoints(Vec3(0, 0, -3 * dx), Vec3(6 * dx, 6 * dx, 0), dx, 3)) {
+      position.push_back(p);
+      normal.emplace_back(0, 0, 1);
+      volume.push_back(dx * dx * dx);
+      depth.push_back(-p.z());
+      surface.push_back(0);
+    }
+    fluidVelocity.assign(fluidPosition.size(), Vec3(0.1, 0, -0.5));
+    fluidMass.assign(fluidPosition.size(), 1e-3);
+    wall.view = WallParticlesView{position, {}, {}, normal, volume, surface, withDepth ? std::span<const Real>(depth) : std::span<const Real>()};
+    wall.grid.build(position, 2 * dx, domain, 3);
+    wall.fluidToWall.build(wall.grid, position, fluidPosition, false, 0);
+    wall.force.assign(position.size(), Vec3::Zero());
+  }
+  long long guard(Real dt = 1e-4) {
+    return reflectOutOfWall(fluidPosition, fluidVelocity, fluidMass, wall, domain, 3, dt);
+  }
+  Vec3 totalWallForce() const {
+    Vec3 sum = Vec3::Zero();
+    for (const auto& f : wall.force) sum += f;
+    return sum;
+  }
+};
+
+TEST(WallCrossing, AParticleBehindTheSurfaceIsMirroredAndBouncesAndTheWallTakesItsMomentum) {
+  const Vec3 inside(3.2 * dx, 2.9 * dx, -0.3 * dx), deep(1.4 * dx, 4.6 * dx, -2.2 * dx);
+  Plate plate({inside, deep});
+  const Real dt = 1e-4;
+  EXPECT_EQ(plate.guard(dt), 2);
+  EXPECT_NEAR(plate.fluidPosition[0].z(), 0.3 * dx, 1e-15);
+  EXPECT_NEAR(plate.fluidPosition[1].z(), 2.2 * dx, 1e-15);
+  EXPECT_DOUBLE_EQ(plate.fluidPosition[0].x(), inside.x());  // along the surface nothing changes
+  EXPECT_DOUBLE_EQ(plate.fluidVelocity[0].x(), 0.1);
+  EXPECT_DOUBLE_EQ(plate.fluidVelocity[0].z(), 0.5);
+  // Each particle's momentum change 2 m |u_z| goes into the wall within this step: F dt = −Δp.
+  const Vec3 fluidGain = 2 * Vec3(0, 0, 2 * 1e-3 * 0.5);
+  EXPECT_NEAR((plate.totalWallForce() * dt + fluidGain).norm(), 0, 1e-15);
+}
+
+TEST(WallCrossing, ParticlesInFrontOfTheSurfaceOrBesideAConvexEdgeAreLeftAlone) {
+  // In front: half a spacing above the plate, and just above it. Beside: outside the plate's side face
+  // x = 0, below its top; its nearest wall particle is a corner one that stands for the top face.
+  const std::vector<Vec3> fluid{Vec3(2.5 * dx, 2.5 * dx, 0.5 * dx), Vec3(4.1 * dx, 1.3 * dx, 1e-6 * dx),
+                                Vec3(-0.5 * dx, 3.5 * dx, -0.5 * dx)};
+  Plate plate(fluid);
+  EXPECT_EQ(plate.guard(), 0);
+  for (std::size_t i = 0; i < fluid.size(); ++i) EXPECT_EQ(plate.fluidPosition[i], fluid[i]);
+  EXPECT_EQ(plate.totalWallForce(), Vec3::Zero());
+}
+
+TEST(WallCrossing, AWallThatDoesNotKnowItsDepthsIsNotGuarded) {
+  Plate plate({Vec3(3.2 * dx, 2.9 * dx, -0.3 * dx)}, /*withDepth=*/false);
+  EXPECT_EQ(plate.guard(), 0);
+  EXPECT_DOUBLE_EQ(plate.fluidPosition[0].z(), -0.3 * dx);
+}
+
+TEST(WallCrossing, AParticleLeavingTheWallIsMovedOutButKeepsItsVelocity) {
+  Plate plate({Vec3(3.2 * dx, 2.9 * dx, -0.3 * dx)});
+  plate.fluidVelocity[0] = Vec3(0, 0, 0.2);  // already on its way out: no impulse
+  EXPECT_EQ(plate.guard(), 1);
+  EXPECT_NEAR(plate.fluidPosition[0].z(), 0.3 * dx, 1e-15);
+  EXPECT_DOUBLE_EQ(plate.fluidVelocity[0].z(), 0.2);
+  EXPECT_EQ(plate.totalWallForce(), Vec3::Zero());
+}
+
+}  // namespace
