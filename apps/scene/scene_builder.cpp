@@ -311,6 +311,10 @@ BuiltScene buildScene(const SceneDescription& s) {
   settings.dimension = 3;
   settings.particleSpacing = dx;
   settings.smoothingLengthRatio = s.smoothingLengthRatio;
+  settings.timeStep.acoustic *= s.timeStepFactor;
+  settings.timeStep.viscous *= s.timeStepFactor;
+  settings.timeStep.force *= s.timeStepFactor;
+  settings.timeStep.capillary *= s.timeStepFactor;
   settings.gravity = s.gravity;
   // Without cohesion the free surface is best served by continuity density. PF-SPH runs keep the
   // seed's summation (eq. 4): with continuity the Laplace jump is right once λ_eff is applied, but the

@@ -98,6 +98,7 @@ struct SceneDescription {
   Real dx = 0;                           //!< resolved from dx or particles_per_radius
   Real smoothingLengthRatio = 1.4;       //!< h/dx
   Real pairwiseCutoffRatio = 4;          //!< H_pf/dx
+  Real timeStepFactor = 1;               //!< scales every safety coefficient of sph::TimeStepCoefficients
   Vec3 gravity = Vec3(0, 0, -9.81);
   Real endTime = 0;
   std::filesystem::path outputDirectory;

@@ -404,7 +404,7 @@ SceneDescription readScene(const YAML::Node& root, const std::filesystem::path& 
 
   const auto res = r.required(root, "resolution", "");
   s.resolutionLine = res.Mark().line + 1;
-  r.allowOnly(res, "resolution", {"dx", "particles_per_radius", "smoothing_length_ratio", "pairwise_cutoff_ratio"});
+  r.allowOnly(res, "resolution", {"dx", "particles_per_radius", "smoothing_length_ratio", "pairwise_cutoff_ratio", "time_step_factor"});
   if (bool(res["dx"]) == bool(res["particles_per_radius"])) r.fail(res, "resolution", "give exactly one of 'dx' or 'particles_per_radius'");
   if (res["dx"]) {
     s.dx = r.positive(res["dx"], "resolution.dx");
@@ -416,6 +416,11 @@ SceneDescription readScene(const YAML::Node& root, const std::filesystem::path& 
   }
   if (const auto v = res["smoothing_length_ratio"]) s.smoothingLengthRatio = r.positive(v, "resolution.smoothing_length_ratio");
   if (const auto v = res["pairwise_cutoff_ratio"]) s.pairwiseCutoffRatio = r.positive(v, "resolution.pairwise_cutoff_ratio");
+  if (const auto v = res["time_step_factor"]) {
+    s.timeStepFactor = r.positive(v, "resolution.time_step_factor");
+    // Beyond 4 the acoustic limit's Courant number passes 1: no explicit scheme survives that.
+    if (s.timeStepFactor > 4) r.fail(v, "resolution.time_step_factor", "must be at most 4 (the acoustic limit's Courant number would pass 1)");
+  }
 
   if (const auto v = root["gravity"]) s.gravity = r.vector3(v, "gravity");
   s.endTime = r.positive(r.required(root, "end_time", ""), "end_time");

@@ -1,5 +1,6 @@
 #include "wall/primitives.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "sph/lattice.hpp"
@@ -9,7 +10,12 @@ namespace wall {
 void addSlab(ParticleWall& wall, const Vec3& lower, const Vec3& upper, const Vec3& normal, Real dx, int dimension,
              int surface) {
   const Real volume = std::pow(dx, dimension);
-  for (const auto& p : sph::latticePoints(lower, upper, dx, dimension)) wall.add(p, normal, volume, surface);
+  const Vec3 n = normal.normalized();
+  // The box's corner furthest along the normal lies on the face the fluid touches.
+  Vec3 front;
+  for (int a = 0; a < 3; ++a) front[a] = n[a] > 0 ? upper[a] : lower[a];
+  for (const auto& p : sph::latticePoints(lower, upper, dx, dimension))
+    wall.add(p, normal, volume, surface, std::max<Real>(0, n.dot(front - p)));
 }
 
 void addTank(ParticleWall& wall, const Vec3& lower, const Vec3& upper, int layers, Real dx, int dimension,

@@ -6,8 +6,9 @@ A D = 2 mm water drop falls at U onto a water film of thickness H on a flat 60 d
 gravity on, as a quarter by symmetry (R/dx >= 20 for the fit). We = rho U^2 D / sigma.
 Crown base radius r_c (the crown wall's foot, where it meets the film): from each snapshot the
 liquid column thickness h(r) = (particles in the annulus r..r+dx) dx^3 / (annulus area) is formed
-over the quarter; the undisturbed film reads h = H, the crown wall far more. r_c is the outermost
-radius from which two consecutive bins inward both hold h >= 1.5 H.
+over the quarter, counting the liquid below H + 0.3 D only (the crown's foot, not its outward-leaning
+rim); the undisturbed film reads h = H, the crown wall far more. r_c is the outermost radius from
+which two consecutive bins inward both hold h >= 1.5 H.
 Fit: r_c/D = C (tU/D - t0)^n over tU/D in [1, 4] (t from the first contact with the film), t0 free
 (a grid over t0, least squares in log-log for C and n at each). Criteria (issue #7): n = 0.5 +- 0.05;
 C(H1)/C(H2) = (H1/H2)^(-1/4) within 10 %; C against Yarin-Weiss (2/(3 H/D))^(1/4) reported.
@@ -72,7 +73,8 @@ def crown_radius(points, film_height, dx, span):
     """r_c of one snapshot (see the module doc); nan if no crown stands."""
     import numpy as np
 
-    x = points[(points[:, 0] > 0) & (points[:, 1] > 0)]
+    # Below H + 0.3 D only: the crown's foot, not its rim, which leans outwards, nor the droplets it sheds.
+    x = points[(points[:, 0] > 0) & (points[:, 1] > 0) & (points[:, 2] < film_height + 0.3 * DIAMETER)]
     r = np.hypot(x[:, 0], x[:, 1])
     edges = np.arange(0, span + dx, dx)
     counts = np.histogram(r, bins=edges)[0]

@@ -6,7 +6,9 @@
 
 namespace wall {
 
-//! Fills the box [lower, upper] with wall particles of normal `normal` (into the fluid).
+//! Fills the box [lower, upper] with wall particles of normal `normal` (into the fluid). Each particle's
+//! depth is its distance, along the normal, to the box's far side in that direction (exact for a normal
+//! along an axis: the face the fluid touches).
 void addSlab(ParticleWall& wall, const Vec3& lower, const Vec3& upper, const Vec3& normal, Real dx, int dimension,
              int surface);
 

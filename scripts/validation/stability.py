@@ -1,0 +1,117 @@
+#!/usr/bin/python3
+"""Issue #7, where the methods fail: stability maps, each a grid of short runs classified automatically.
+
+Map `dt_resolution`: the time-step factor (scene key resolution.time_step_factor, which scales all four
+safety coefficients) against the resolution R/dx, on the low-We impact of case 2 (We = 20 onto a
+120 deg wall, the quarter drop, free surface), run to 1.2 tau, past the maximum spread.
+
+Each run is classified by the first rule that holds (docs/validation.md, "Stability maps"):
+- blew up: pfsph stopped with an error (its stability check names the particle and the quantity:
+  a non-finite value, a speed beyond the sound speed, a density far from the reference), or the
+  series holds a non-finite number;
+- leaked: some fluid particle was inside the plate at some sample (the series' particles_in_wall);
+- inaccurate: beta_max (wetted) lies outside the Pasandideh-Fard-Laan band widened by 15 % (issue #7's
+  criterion), or differs by more than 5 % from the run with the smallest factor at that resolution;
+- stable: none of these.
+
+Usage: scripts/validation/stability.py [--map dt_resolution] [--factors ...] [--resolutions ...]
+Writes DIR/MAP.csv and DIR/MAP.png.
+"""
+import argparse
+import math
+import os
+
+import matplotlib.pyplot as plt
+
+import impact
+from common import ROOT, capillary_time, read_series, run_all, write_rows
+from csv_figure import save
+
+CLASSES = ["stable", "inaccurate", "leaked", "blew up"]
+COLOURS = {"stable": "tab:green", "inaccurate": "gold", "leaked": "tab:orange", "blew up": "tab:red"}
+LEAKED = "plate/box:particles_in_wall"
+
+
+def classify(record, reference_beta, band):
+    """(class, beta_max, detail) of one run; reference_beta may be nan (no reference run)."""
+    if record["returncode"] != 0:
+        return "blew up", math.nan, record["message"]
+    series = read_series(record["series"])
+    if any(not math.isfinite(v) for column in series.values() for v in column):
+        return "blew up", math.nan, "a non-finite number in the series"
+    beta = max(series[impact.WETTED])
+    if max(series[LEAKED]) > 0:
+        return "leaked", beta, f"{max(series[LEAKED]):g} particles inside the plate"
+    if not band[0] <= beta <= band[1]:
+        return "inaccurate", beta, f"beta_max {beta:.3f} outside [{band[0]:.3f}, {band[1]:.3f}]"
+    if math.isfinite(reference_beta) and abs(beta / reference_beta - 1) > 0.05:
+        return "inaccurate", beta, f"beta_max {beta:.3f}, {100 * (beta / reference_beta - 1):+.1f} % from the smallest factor's"
+    return "stable", beta, ""
+
+
+def dt_resolution(args):
+    weber, theta = 20.0, 120.0
+    end_time = 1.2 * capillary_time(0.5 * impact.DIAMETER)
+    jobs, keys = [], []
+    for n in args.resolutions:
+        for factor in args.factors:
+            s = impact.scene(weber, theta, n, end_time, air=False)
+            s["resolution"]["time_step_factor"] = factor
+            s["output"]["interval"] = end_time  # the series is what is classified: one snapshot at the end
+            jobs.append((s, os.path.join(args.out, "dt_resolution", f"R{n:g}_f{factor:g}")))
+            keys.append((n, factor))
+    print(f"stability map dt_resolution: {len(jobs)} runs, {args.jobs} at a time", flush=True)
+    records = run_all(jobs, args.jobs)
+    pasandideh, laan, _, _ = impact.correlations(weber, theta)
+    band = (0.85 * min(pasandideh, laan), 1.15 * max(pasandideh, laan))
+    rows = []
+    for n in args.resolutions:
+        mine = [(f, r) for (m, f), r in zip(keys, records) if m == n]
+        reference = math.nan
+        for f, r in sorted(mine):
+            if r["returncode"] == 0:
+                reference = max(read_series(r["series"])[impact.WETTED])
+                break
+        for f, r in mine:
+            cls, beta, detail = classify(r, reference, band)
+            rows.append({"particles_per_radius": n, "time_step_factor": f, "class": cls,
+                         "beta_max": round(beta, 4) if math.isfinite(beta) else "", "detail": detail,
+                         "wall_seconds": round(r["wall_seconds"], 1)})
+            print(f"  R/dx {n:g}, factor {f:g}: {cls} {detail}")
+    write_rows(os.path.join(args.out, "dt_resolution.csv"), rows)
+    draw(rows, "particles_per_radius", "time_step_factor", "R / dx", "time-step factor (× the default coefficients)",
+         f"Δt against resolution: impact We = {weber:g}, θ0 = {theta:g}°", os.path.join(args.out, "dt_resolution.png"))
+
+
+def draw(rows, xkey, ykey, xlabel, ylabel, title, path):
+    fig, ax = plt.subplots(figsize=(5.5, 4))
+    xs = sorted({r[xkey] for r in rows})
+    ys = sorted({r[ykey] for r in rows})
+    for cls in CLASSES:
+        pts = [r for r in rows if r["class"] == cls]
+        ax.scatter([xs.index(r[xkey]) for r in pts], [ys.index(r[ykey]) for r in pts], s=260, marker="s",
+                   color=COLOURS[cls], label=cls, edgecolors="k", linewidths=0.5)
+    for r in rows:
+        if r["beta_max"] != "":
+            ax.annotate(f"{r['beta_max']:.2f}", (xs.index(r[xkey]), ys.index(r[ykey])), ha="center", va="center", fontsize=6)
+    ax.set_xticks(range(len(xs)), [f"{x:g}" for x in xs])
+    ax.set_yticks(range(len(ys)), [f"{y:g}" for y in ys])
+    ax.set(xlabel=xlabel, ylabel=ylabel, title=title, xlim=(-0.6, len(xs) - 0.4), ylim=(-0.6, len(ys) - 0.4))
+    ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1))
+    fig.tight_layout()
+    save(fig, path)
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--map", choices=["dt_resolution"], default="dt_resolution")
+    parser.add_argument("--factors", type=float, nargs="+", default=[0.5, 1, 1.5, 2, 3])
+    parser.add_argument("--resolutions", type=float, nargs="+", default=[4, 6, 8, 10, 12])
+    parser.add_argument("--jobs", type=int, default=2)
+    parser.add_argument("--out", default=os.path.join(ROOT, "out", "validation", "stability"))
+    args = parser.parse_args()
+    {"dt_resolution": dt_resolution}[args.map](args)
+
+
+if __name__ == "__main__":
+    main()
