@@ -417,7 +417,7 @@ BuiltScene buildScene(const SceneDescription& s) {
     auto particles = std::make_unique<wall::ParticleWall>(w.name);
     wall::MeshWallOptions o;
     o.spacing = dx;
-    o.layers = layers;
+    o.layers = w.layers.value_or(layers);
     o.fluidSide = w.fluidInside ? wall::MeshWallOptions::FluidSide::Inside : wall::MeshWallOptions::FluidSide::Outside;
     o.openThickness = w.thickness;
     // A free or deformable body needs all of its particles wherever it goes.

@@ -71,6 +71,7 @@ struct WallSpec {
   Real rotationDegrees = 0;
   bool fluidInside = false;              //!< a vessel the fluid fills
   Real thickness = 0;                    //!< open sheets
+  std::optional<int> layers;             //!< wall-particle layers; default: enough for the kernel and the pairwise cutoff
   std::optional<Real> contactAngleDegrees;                 //!< every surface unless listed below
   std::map<std::string, Real> surfaceContactAngleDegrees;  //!< by STL solid name
   MotionSpec motion;

@@ -288,7 +288,7 @@ MotionSpec readMotion(const Reader& r, const YAML::Node& n, const std::string& w
 
 WallSpec readWall(const Reader& r, const YAML::Node& n, const std::string& where) {
   r.allowOnly(n, where, {"name", "stl", "box", "scale", "translate", "rotate", "fluid_side", "thickness", "contact_angle",
-                         "surfaces", "motion"});
+                         "surfaces", "motion", "layers"});
   WallSpec w;
   w.line = n.Mark().line + 1;
   w.name = r.text(r.required(n, "name", where), where + ".name");
@@ -323,6 +323,11 @@ WallSpec readWall(const Reader& r, const YAML::Node& n, const std::string& where
     w.fluidInside = side == "inside";
   }
   if (const auto v = n["thickness"]) w.thickness = r.positive(v, where + ".thickness");
+  if (const auto v = n["layers"]) {
+    const Real layers = r.number(v, where + ".layers");
+    if (layers != std::floor(layers) || layers < 1 || layers > 16) r.fail(v, where + ".layers", "must be a whole number from 1 to 16, got " + v.Scalar());
+    w.layers = static_cast<int>(layers);
+  }
   if (const auto v = n["contact_angle"]) w.contactAngleDegrees = r.angle(v, where + ".contact_angle");
   if (const auto v = n["surfaces"]) {
     r.requireMap(v, where + ".surfaces");

@@ -59,12 +59,16 @@ def scene(weber, film, per_radius, end_over, snapshots):
                     "upper": [span, span, H + dx]}],
         "walls": [{"name": "plate", "box": {"lower": [-0.5 * R, -0.5 * R, -depth], "upper": [span + 0.5 * R, span + 0.5 * R, 0.0]},
                    "contact_angle": 60}],
-        "symmetry": [{"axis": "x", "at": 0.0, "fluid_side": "+"}, {"axis": "y", "at": 0.0, "fluid_side": "+"}],
+        # The quarter's planes through the axis, and mirrors at the far sides: there a free film edge
+        # would retract at the Taylor-Culick speed sqrt(2 sigma / (rho H)) (0.6 m/s at H/D = 0.2, 0.6 D
+        # by tU/D = 4) and send its rim in towards the crown; mirrored, the film is unbounded.
+        "symmetry": [{"axis": "x", "at": 0.0, "fluid_side": "+"}, {"axis": "y", "at": 0.0, "fluid_side": "+"},
+                     {"axis": "x", "at": span, "fluid_side": "-"}, {"axis": "y", "at": span, "fluid_side": "-"}],
         "resolution": {"particles_per_radius": per_radius},
         "gravity": [0.0, 0.0, -9.81],
         "end_time": end_time,
         "output": {"directory": "", "interval": end_time / snapshots, "series_interval": end_time / 200},
-        # Open above and at the far sides: splashed liquid leaves the run.
+        # Open above: splashed liquid leaves the run.
         "domain": {"lower": [0.0, 0.0, -depth], "upper": [span, span, H + 2.5 * DIAMETER]},
     }
 

@@ -5,6 +5,9 @@ Map `dt_resolution`: the time-step factor (scene key resolution.time_step_factor
 safety coefficients) against the resolution R/dx, on the low-We impact of case 2 (We = 20 onto a
 120 deg wall, the quarter drop, free surface), run to 1.2 tau, past the maximum spread.
 
+Map `speed_layers`: impact speed against the number of wall layers (leakage), a drop without cohesion
+at a fixed c0 = 100 m/s (see speed_layers()).
+
 Each run is classified by the first rule that holds (docs/validation.md, "Stability maps"):
 - blew up: pfsph stopped with an error (its stability check names the particle and the quantity:
   a non-finite value, a speed beyond the sound speed, a density far from the reference), or the
@@ -12,6 +15,8 @@ Each run is classified by the first rule that holds (docs/validation.md, "Stabil
 - leaked: some fluid particle was inside the plate at some sample (the series' particles_in_wall);
 - inaccurate: beta_max (wetted) lies outside the Pasandideh-Fard-Laan band widened by 15 % (issue #7's
   criterion), or differs by more than 5 % from the run with the smallest factor at that resolution;
+- held by the guard (speed_layers only): no leak, but the no-penetration guard had to bounce particles
+  back (the wall's pressure alone did not hold them; the count is in the CSV);
 - stable: none of these.
 
 Usage: scripts/validation/stability.py [--map dt_resolution] [--factors ...] [--resolutions ...]
@@ -20,6 +25,7 @@ Writes DIR/MAP.csv and DIR/MAP.png.
 import argparse
 import math
 import os
+import re
 
 import matplotlib.pyplot as plt
 
@@ -27,8 +33,9 @@ import impact
 from common import ROOT, capillary_time, read_series, run_all, write_rows
 from csv_figure import save
 
-CLASSES = ["stable", "inaccurate", "leaked", "blew up"]
-COLOURS = {"stable": "tab:green", "inaccurate": "gold", "leaked": "tab:orange", "blew up": "tab:red"}
+CLASSES = ["stable", "held by the guard", "inaccurate", "leaked", "blew up"]
+COLOURS = {"stable": "tab:green", "held by the guard": "yellowgreen", "inaccurate": "gold", "leaked": "tab:orange",
+           "blew up": "tab:red"}
 LEAKED = "plate/box:particles_in_wall"
 
 
@@ -83,6 +90,54 @@ def dt_resolution(args):
          f"Δt against resolution: impact We = {weber:g}, θ0 = {theta:g}°", os.path.join(args.out, "dt_resolution.png"))
 
 
+def bounces(record):
+    """The no-penetration guard's bounces over the run, from pfsph's last report line (0 if none)."""
+    log = os.path.join(os.path.dirname(record["scene"]), "pfsph.log")
+    match = re.search(r"(\d+) put back out of a wall", open(log).read()) if os.path.exists(log) else None
+    return int(match.group(1)) if match else 0
+
+
+def speed_layers(args):
+    """Impact speed against wall layers: a D = 2 mm water drop without cohesion (continuity density) at
+    U onto the plate, R/dx = 8, c0 held at 100 m/s so that a faster impact works the wall harder (with
+    c0 = 10 U every speed would give the same flow), to t = 2 D/U."""
+    per_radius, sound_speed = 8.0, 100.0
+    jobs, keys = [], []
+    for layers in args.layers:
+        for U in args.speeds:
+            end_time = 2 * impact.DIAMETER / U
+            s = impact.scene(20, 120, per_radius, end_time, air=False)
+            s["fluids"][0].update({"surface_tension": 0.0, "sound_speed": sound_speed})
+            s["bodies"][0]["velocity"] = [0.0, 0.0, -U]
+            del s["walls"][0]["contact_angle"]
+            s["walls"][0]["layers"] = layers
+            s["output"].update({"interval": end_time, "series_interval": end_time / 100})
+            jobs.append((s, os.path.join(args.out, "speed_layers", f"L{layers}_U{U:g}")))
+            keys.append((layers, U))
+    print(f"stability map speed_layers: {len(jobs)} runs, {args.jobs} at a time", flush=True)
+    records = run_all(jobs, args.jobs)
+    rows = []
+    for (layers, U), r in zip(keys, records):
+        cls, detail, bounced = "stable", "", 0
+        if r["returncode"] != 0:
+            cls, detail = "blew up", r["message"]
+        else:
+            series = read_series(r["series"])
+            bounced = bounces(r)
+            if any(not math.isfinite(v) for column in series.values() for v in column):
+                cls, detail = "blew up", "a non-finite number in the series"
+            elif max(series[LEAKED]) > 0:
+                cls, detail = "leaked", f"{max(series[LEAKED]):g} particles inside the plate"
+            elif bounced > 0:
+                cls, detail = "held by the guard", f"{bounced} bounces"
+        rows.append({"layers": layers, "impact_speed_m_s": U, "mach": round(U / sound_speed, 3), "class": cls, "bounces": bounced,
+                     "beta_max": "", "detail": detail, "wall_seconds": round(r["wall_seconds"], 1)})
+        print(f"  {layers} layers, U = {U:g} m/s: {cls} {detail}")
+    write_rows(os.path.join(args.out, "speed_layers.csv"), rows)
+    draw(rows, "impact_speed_m_s", "layers", "impact speed U [m/s] (c0 = 100 m/s)", "wall layers",
+         "Impact speed against wall layers (R/dx = 8, no cohesion)", os.path.join(args.out, "speed_layers.png"))
+
+
 def draw(rows, xkey, ykey, xlabel, ylabel, title, path):
     fig, ax = plt.subplots(figsize=(5.5, 4))
     xs = sorted({r[xkey] for r in rows})
@@ -104,13 +159,15 @@ def draw(rows, xkey, ykey, xlabel, ylabel, title, path):
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--map", choices=["dt_resolution"], default="dt_resolution")
+    parser.add_argument("--map", choices=["dt_resolution", "speed_layers"], default="dt_resolution")
+    parser.add_argument("--layers", type=int, nargs="+", default=[1, 2, 3, 4, 5])
+    parser.add_argument("--speeds", type=float, nargs="+", default=[3, 6, 12, 24, 48], help="m/s")
     parser.add_argument("--factors", type=float, nargs="+", default=[0.5, 1, 1.5, 2, 3])
     parser.add_argument("--resolutions", type=float, nargs="+", default=[4, 6, 8, 10, 12])
     parser.add_argument("--jobs", type=int, default=2)
     parser.add_argument("--out", default=os.path.join(ROOT, "out", "validation", "stability"))
     args = parser.parse_args()
-    {"dt_resolution": dt_resolution}[args.map](args)
+    {"dt_resolution": dt_resolution, "speed_layers": speed_layers}[args.map](args)
 
 
 if __name__ == "__main__":

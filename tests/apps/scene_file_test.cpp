@@ -106,6 +106,31 @@ TEST(SceneFile, SeriesIntervalIsOptionalPositiveAndBounded) {
   EXPECT_NE(tiny.find("rows"), std::string::npos) << tiny;
 }
 
+// The knobs of issue #7's stability maps: the time-step factor scales all four coefficients, a wall's
+// layer count replaces the default; out-of-range values name their line and key.
+TEST(SceneFile, TimeStepFactorAndWallLayersAreOptionalAndChecked) {
+  const auto plain = buildScene(loadScene(writeScene("knobs_plain.yaml", validScene())));
+  const auto scene = loadScene(writeScene(
+      "knobs.yaml", replaceLine(replaceLine(validScene(), 17, "  particles_per_radius: 5\n  time_step_factor: 0.5"), 11,
+                                "  - name: plate\n    layers: 2")));
+  EXPECT_EQ(scene.timeStepFactor, 0.5);
+  auto built = buildScene(scene);
+  const auto& c = built.solver->settings().timeStep;
+  const auto& d = plain.solver->settings().timeStep;
+  EXPECT_DOUBLE_EQ(c.acoustic, 0.5 * d.acoustic);
+  EXPECT_DOUBLE_EQ(c.viscous, 0.5 * d.viscous);
+  EXPECT_DOUBLE_EQ(c.force, 0.5 * d.force);
+  EXPECT_DOUBLE_EQ(c.capillary, 0.5 * d.capillary);
+  // Two of the default four layers (σ > 0): about half the wall particles.
+  EXPECT_NEAR(static_cast<double>(built.walls[0]->size()) / plain.walls[0]->size(), 0.5, 0.05);
+  const std::string big = errorOf("factor_big.yaml", replaceLine(validScene(), 17, "  particles_per_radius: 5\n  time_step_factor: 5"));
+  EXPECT_NE(big.find(":18:"), std::string::npos) << big;
+  EXPECT_NE(big.find("resolution.time_step_factor"), std::string::npos) << big;
+  const std::string half = errorOf("layers_half.yaml", replaceLine(validScene(), 11, "  - name: plate\n    layers: 1.5"));
+  EXPECT_NE(half.find(":12:"), std::string::npos) << half;
+  EXPECT_NE(half.find("walls[0].layers"), std::string::npos) << half;
+}
+
 // A scene with `gas`: air fills the domain outside the droplet and the plate, with its own phase, the
 // liquid's Tait stiffness, no pairwise force, mirror planes on the domain's faces, summation density.
 TEST(SceneFile, GasFillsTheDomainOutsideLiquidAndWalls) {

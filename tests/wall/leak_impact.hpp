@@ -24,6 +24,7 @@ struct LeakResult {
   Real deepest = 0;                // farthest a particle got into the solid [dx]
   Vec3 firstLeak = Vec3::Zero();  // where and when the first leaked particle was found
   Real firstLeakTime = 0;
+  long long bounces = 0;           // particles the no-penetration guard put back (sph/wall_crossing.hpp)
 };
 
 inline LeakResult shootDropletAtPipe(Real U, int layers, Real soundSpeed = 0) {
@@ -71,6 +72,7 @@ inline LeakResult shootDropletAtPipe(Real U, int layers, Real soundSpeed = 0) {
     }
     r.leaked = std::max(r.leaked, inside);
   }
+  r.bounces = solver.wallReflections();
   return r;
 }
 

@@ -20,7 +20,7 @@ TEST(WallLeak, ImpactSpeedAtWhichLeakageStartsForOneAndThreeLayers) {
       try {
         const auto r = leak::shootDropletAtPipe(U, layers, 100.0);
         std::cout << "layers " << layers << ", U = " << U << " m/s: " << r.leaked << " particles inside the solid, the deepest "
-                  << r.deepest << " dx\n";
+                  << r.deepest << " dx, " << r.bounces << " bounces off the guard\n";
         if (r.leaked > 0 && firstLeak == 0) firstLeak = U;
       } catch (const sph::UnstableRunError& e) {
         // The impact's local speed passes the sound speed: the weakly compressible model ends there.
