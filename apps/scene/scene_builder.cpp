@@ -316,6 +316,7 @@ BuiltScene buildScene(const SceneDescription& s) {
   settings.timeStep.force *= s.timeStepFactor;
   settings.timeStep.capillary *= s.timeStepFactor;
   settings.gravity = s.gravity;
+  settings.wallNoSlip = s.wallNoSlip;
   // Without cohesion the free surface is best served by continuity density. PF-SPH runs keep the
   // seed's summation (eq. 4): with continuity the Laplace jump is right once λ_eff is applied, but the
   // contact angles move far towards non-wetting (90° → 106°, 120° → 156°, measured), while summation

@@ -100,6 +100,7 @@ struct SceneDescription {
   Real smoothingLengthRatio = 1.4;       //!< h/dx
   Real pairwiseCutoffRatio = 4;          //!< H_pf/dx
   Real timeStepFactor = 1;               //!< scales every safety coefficient of sph::TimeStepCoefficients
+  bool wallNoSlip = true;                //!< wall_slip: no_slip (Adami's ghost velocity) or free_slip
   Vec3 gravity = Vec3(0, 0, -9.81);
   Real endTime = 0;
   std::filesystem::path outputDirectory;

@@ -350,7 +350,7 @@ SceneDescription readScene(const YAML::Node& root, const std::filesystem::path& 
   if (root.IsNull()) throw SceneError(sceneMessage(file, 0, "", "the file is empty (a scene file is a mapping of keys, docs/scenes.md)"));
   if (!root.IsMap()) throw SceneError(sceneMessage(file, 0, "", "a scene file is a mapping of keys (docs/scenes.md)"));
   r.allowOnly(root, "", {"name", "fluids", "gas", "bodies", "walls", "symmetry", "contact", "resolution", "gravity", "end_time",
-                         "output", "domain"});
+                         "output", "domain", "wall_slip"});
   SceneDescription s;
   s.file = file;
   s.name = root["name"] ? r.text(root["name"], "name") : file.stem().string();
@@ -428,6 +428,11 @@ SceneDescription readScene(const YAML::Node& root, const std::filesystem::path& 
   }
 
   if (const auto v = root["gravity"]) s.gravity = r.vector3(v, "gravity");
+  if (const auto v = root["wall_slip"]) {
+    const std::string slip = r.text(v, "wall_slip");
+    if (slip != "no_slip" && slip != "free_slip") r.fail(v, "wall_slip", "must be 'no_slip' or 'free_slip', got '" + slip + "'");
+    s.wallNoSlip = slip == "no_slip";
+  }
   s.endTime = r.positive(r.required(root, "end_time", ""), "end_time");
   const auto out = r.required(root, "output", "");
   r.allowOnly(out, "output", {"directory", "interval", "series_interval"});

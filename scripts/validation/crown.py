@@ -47,7 +47,9 @@ def scene(weber, film, per_radius, end_over, snapshots):
     U = impact_speed(weber)
     H = film * DIAMETER
     # The crown reaches about C sqrt(end) D by the end; a margin of 0.4 D for the film beyond it.
-    span = (yarin_weiss(film) * math.sqrt(end_over) + 0.4) * DIAMETER
+    # A whole number of lattice steps: the film's last column then lies dx/2 from the far mirror plane
+    # and its image dx away (0.11 dx from it at H/D = 0.4 blew the run up at its first step).
+    span = math.ceil((yarin_weiss(film) * math.sqrt(end_over) + 0.4) * DIAMETER / dx) * dx
     depth = 5 * dx  # the wall layers cover the pairwise cutoff H_pf = 4 dx and the kernel support
     end_time = end_over * DIAMETER / U
     return {

@@ -13,7 +13,8 @@ Measured (from the run's time series):
   Clanet et al.'s (2004) 0.9 We^(1/4);
 - rebound: the first time after the maximum spread at which the wetted area is back to zero.
 
-Usage: scripts/validation/impact.py [--resolutions 10] [--weber 10 20 40] [--angles 120 160] [--air]
+Usage: scripts/validation/impact.py [--resolutions 10] [--weber 10 20 40] [--angles 120 160] [--air] [--full]
+       scripts/validation/impact.py --variants --resolutions 8 --weber 20 --angles 120 160
 Writes DIR/impact_fits.csv, DIR/beta_t_R<n>.csv, DIR/impact_beta_max.png and DIR/impact_beta_t.png.
 """
 import argparse
@@ -45,7 +46,9 @@ def correlations(weber, theta_deg, liquid=WATER):
     return pasandideh, laan, clanet, re
 
 
-def scene(weber, theta, per_radius, end_time, air):
+def scene(weber, theta, per_radius, end_time, air, full=False):
+    """The quarter drop (symmetry planes x = 0 and y = 0), or with `full` the whole drop on the whole
+    plate (what the quarter saves: issue #7, "model no more than a scene needs")."""
     R = 0.5 * DIAMETER
     dx = R / per_radius
     U = impact_speed(weber)
@@ -68,6 +71,10 @@ def scene(weber, theta, per_radius, end_time, air):
     }
     if air:
         s["gas"] = {"preset": "air_20C"}
+    if full:
+        del s["symmetry"]
+        s["walls"][0]["box"]["lower"] = [-span, -span, -depth]
+        s["domain"]["lower"] = [-span, -span, -depth]
     return s
 
 
@@ -94,24 +101,79 @@ def analyse(record, weber, theta, per_radius, air):
     return fit, history
 
 
+VARIANTS = {  # name: what it changes in the scene (issue #7's speed-for-accuracy trades)
+    "quarter (base)": lambda s: s,
+    "full domain": None,  # built by scene(full=True)
+    "Δt factor 0.5": lambda s: s["resolution"].update(time_step_factor=0.5) or s,
+    "Δt factor 2": lambda s: s["resolution"].update(time_step_factor=2.0) or s,
+    "H_pf = 3.5 dx": lambda s: s["resolution"].update(pairwise_cutoff_ratio=3.5) or s,
+    "H_pf = 5 dx": lambda s: s["resolution"].update(pairwise_cutoff_ratio=5.0) or s,
+}
+
+
+def variants(args, end_time):
+    """Each variant of VARIANTS at each resolution, We and angle given: beta_max against the band's
+    centre and wall time, as impact_variants.csv and a speed-accuracy chart with one series per variant."""
+    jobs, keys = [], []
+    for n in args.resolutions:
+        for theta in args.angles:
+            for we in args.weber:
+                for name, change in VARIANTS.items():
+                    s = scene(we, theta, n, end_time, False, full=change is None)
+                    if change is not None:
+                        s = change(s)
+                    slug = "".join(c if c.isalnum() else "_" for c in name)
+                    jobs.append((s, os.path.join(args.out, "variants", f"R{n:g}_theta{theta:g}_We{we:g}_{slug}")))
+                    keys.append((name, we, theta, n))
+    print(f"impact variants: {len(jobs)} runs, {args.jobs} at a time", flush=True)
+    records = run_all(jobs, args.jobs)
+    rows, points = [], []
+    for (name, we, theta, n), record in zip(keys, records):
+        if record["returncode"] != 0:
+            rows.append({"variant": name, "weber": we, "theta_deg": theta, "particles_per_radius": n, "beta_max_wetted": "",
+                         "relative_error_vs_band_centre": "", "rebound_ms": "", "wall_seconds": round(record["wall_seconds"], 1),
+                         "outcome": record["message"]})
+            continue
+        fit, _ = analyse(record, we, theta, n, False)
+        centre = (fit["pasandideh_fard"] + fit["laan"]) / 2
+        error = abs(fit["beta_max_wetted"] - centre) / centre
+        rows.append({"variant": name, "weber": we, "theta_deg": theta, "particles_per_radius": n,
+                     "beta_max_wetted": fit["beta_max_wetted"], "relative_error_vs_band_centre": round(error, 4),
+                     "rebound_ms": fit["rebound_ms"], "wall_seconds": fit["wall_seconds"], "outcome": "ok"})
+        points.append({"label": f"R/dx {n:g}", "wall_seconds": fit["wall_seconds"], "error": error, "series": name})
+        print(f"  {name}, We {we:g}, theta {theta:g}, R/dx {n:g}: beta_max {fit['beta_max_wetted']}, error {100 * error:.1f} %, "
+              f"rebound {fit['rebound_ms']}, {fit['wall_seconds']} s")
+    write_rows(os.path.join(args.out, "impact_variants.csv"), rows)
+    speed_accuracy_chart(points, os.path.join(args.out, "impact_variants.png"),
+                         f"Low-We impact, We = {'/'.join(f'{w:g}' for w in args.weber)}, θ0 = {'/'.join(f'{a:g}' for a in args.angles)}°: variants",
+                         "|β_max − band centre| / band centre")
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--resolutions", type=float, nargs="+", default=[10])
     parser.add_argument("--weber", type=float, nargs="+", default=[10, 20, 40])
     parser.add_argument("--angles", type=float, nargs="+", default=[120, 160])
     parser.add_argument("--air", action="store_true", help="with air (water/air at density ratio 830)")
+    parser.add_argument("--full", action="store_true", help="the whole drop, no symmetry planes")
+    parser.add_argument("--variants", action="store_true",
+                        help="instead: the speed-for-accuracy variants (full domain, time-step factor, pairwise cutoff)")
     parser.add_argument("--end", type=float, default=3.5, help="end time in units of tau = sqrt(rho R^3/sigma)")
     parser.add_argument("--jobs", type=int, default=2)
     parser.add_argument("--out", default=os.path.join(ROOT, "out", "validation", "impact"))
     args = parser.parse_args()
     end_time = args.end * capillary_time(0.5 * DIAMETER)  # a rebounding drop leaves after about 2.6 tau
+    if args.variants:
+        variants(args, end_time)
+        return
 
     jobs, keys = [], []
-    tag = "_air" if args.air else ""
+    tag = ("_air" if args.air else "") + ("_full" if args.full else "")
     for n in args.resolutions:
         for theta in args.angles:
             for we in args.weber:
-                jobs.append((scene(we, theta, n, end_time, args.air), os.path.join(args.out, f"R{n:g}_theta{theta:g}_We{we:g}{tag}")))
+                jobs.append((scene(we, theta, n, end_time, args.air, args.full),
+                             os.path.join(args.out, f"R{n:g}_theta{theta:g}_We{we:g}{tag}")))
                 keys.append((we, theta, n))
     print(f"impact: {len(jobs)} runs, {args.jobs} at a time", flush=True)
     records = run_all(jobs, args.jobs)

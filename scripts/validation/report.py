@@ -57,12 +57,42 @@ def impact_table(out, tag=""):
                                  ("rebound after [ms]", "rebound_ms"), ("wall time [s]", "wall_seconds")])
 
 
+def crown_table(out):
+    rows = read(os.path.join(out, "crown", "crown_fits.csv"))
+    if not rows:
+        return "(not run yet: scripts/validation/crown.py)"
+    rows.sort(key=lambda r: (float(r["particles_per_radius"]), float(r["film"])))
+    return markdown_table(rows, [("R/dx", "particles_per_radius"), ("H/D", "film"), ("We", "weber"), ("n", "n"), ("C", "C"),
+                                 ("t0", "t0"), ("Yarin–Weiss C", "yarin_weiss_C"), ("C / Yarin–Weiss", "C_over_yarin_weiss"),
+                                 ("wall time [s]", "wall_seconds"), ("threads", "threads")])
+
+
+def variants_table(out):
+    rows = read(os.path.join(out, "impact", "impact_variants.csv"))
+    if not rows:
+        return "(not run yet: scripts/validation/impact.py --variants)"
+    return markdown_table(rows, [("variant", "variant"), ("θ0 [°]", "theta_deg"), ("We", "weber"), ("R/dx", "particles_per_radius"),
+                                 ("β_max wetted", "beta_max_wetted"), ("error vs band centre", "relative_error_vs_band_centre"),
+                                 ("rebound after [ms]", "rebound_ms"), ("wall time [s]", "wall_seconds"), ("outcome", "outcome")])
+
+
+def stability_table(out, name, x, y):
+    rows = read(os.path.join(out, "stability", f"{name}.csv"))
+    if not rows:
+        return f"(not run yet: scripts/validation/stability.py --map {name})"
+    return markdown_table(rows, [(x, list(rows[0].keys())[0]), (y, list(rows[0].keys())[1]), ("class", "class"),
+                                 ("β_max", "beta_max"), ("detail", "detail"), ("wall time [s]", "wall_seconds")])
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--out", default=os.path.join(ROOT, "out", "validation"))
     args = parser.parse_args()
     tables = {"spreading": spreading_table(args.out), "impact": impact_table(args.out),
-              "impact_air": impact_table(args.out, "_air")}
+              "impact_air": impact_table(args.out, "_air"), "impact_full": impact_table(args.out, "_full"),
+              "impact_variants": variants_table(args.out), "crown": crown_table(args.out),
+              "stability_dt_resolution": stability_table(args.out, "dt_resolution", "R/dx", "Δt factor"),
+              "stability_speed_layers": stability_table(args.out, "speed_layers", "wall layers", "U [m/s]")}
     figures = os.path.join(ROOT, "docs", "validation")
     os.makedirs(figures, exist_ok=True)
     lines = []

@@ -106,9 +106,9 @@ TEST(SceneFile, SeriesIntervalIsOptionalPositiveAndBounded) {
   EXPECT_NE(tiny.find("rows"), std::string::npos) << tiny;
 }
 
-// The knobs of issue #7's stability maps: the time-step factor scales all four coefficients, a wall's
-// layer count replaces the default; out-of-range values name their line and key.
-TEST(SceneFile, TimeStepFactorAndWallLayersAreOptionalAndChecked) {
+// The knobs of issue #7's maps and variants: the time-step factor scales all four coefficients, a wall's
+// layer count replaces the default, wall_slip picks the walls' condition; bad values name their line and key.
+TEST(SceneFile, TimeStepFactorWallLayersAndSlipAreOptionalAndChecked) {
   const auto plain = buildScene(loadScene(writeScene("knobs_plain.yaml", validScene())));
   const auto scene = loadScene(writeScene(
       "knobs.yaml", replaceLine(replaceLine(validScene(), 17, "  particles_per_radius: 5\n  time_step_factor: 0.5"), 11,
@@ -126,6 +126,12 @@ TEST(SceneFile, TimeStepFactorAndWallLayersAreOptionalAndChecked) {
   const std::string big = errorOf("factor_big.yaml", replaceLine(validScene(), 17, "  particles_per_radius: 5\n  time_step_factor: 5"));
   EXPECT_NE(big.find(":18:"), std::string::npos) << big;
   EXPECT_NE(big.find("resolution.time_step_factor"), std::string::npos) << big;
+  EXPECT_TRUE(plain.solver->settings().wallNoSlip);
+  const auto slip = buildScene(loadScene(writeScene("free_slip.yaml", replaceLine(validScene(), 18, "gravity: [0.0, 0.0, 0.0]\nwall_slip: free_slip"))));
+  EXPECT_FALSE(slip.solver->settings().wallNoSlip);
+  const std::string sticky = errorOf("slip_bad.yaml", replaceLine(validScene(), 18, "gravity: [0.0, 0.0, 0.0]\nwall_slip: sticky"));
+  EXPECT_NE(sticky.find(":19:"), std::string::npos) << sticky;
+  EXPECT_NE(sticky.find("wall_slip"), std::string::npos) << sticky;
   const std::string half = errorOf("layers_half.yaml", replaceLine(validScene(), 11, "  - name: plate\n    layers: 1.5"));
   EXPECT_NE(half.find(":12:"), std::string::npos) << half;
   EXPECT_NE(half.find("walls[0].layers"), std::string::npos) << half;
