@@ -41,7 +41,7 @@ def yarin_weiss(film):
     return (2 / (3 * film)) ** 0.25
 
 
-def scene(weber, film, per_radius, end_over, snapshots):
+def scene(weber, film, per_radius, end_over, snapshots, wall_slip="no_slip"):
     R = 0.5 * DIAMETER
     dx = R / per_radius
     U = impact_speed(weber)
@@ -67,6 +67,7 @@ def scene(weber, film, per_radius, end_over, snapshots):
         "symmetry": [{"axis": "x", "at": 0.0, "fluid_side": "+"}, {"axis": "y", "at": 0.0, "fluid_side": "+"},
                      {"axis": "x", "at": span, "fluid_side": "-"}, {"axis": "y", "at": span, "fluid_side": "-"}],
         "resolution": {"particles_per_radius": per_radius},
+        "wall_slip": wall_slip,
         "gravity": [0.0, 0.0, -9.81],
         "end_time": end_time,
         "output": {"directory": "", "interval": end_time / snapshots, "series_interval": end_time / 200},
@@ -115,7 +116,7 @@ def fit_crown(t, r):
     return (math.nan, math.nan, math.nan) if best is None else best[1:]
 
 
-def analyse(record, directory, weber, film, per_radius):
+def analyse(record, directory, weber, film, per_radius, wall_slip):
     import h5py
 
     R = 0.5 * DIAMETER
@@ -132,10 +133,10 @@ def analyse(record, directory, weber, film, per_radius):
         for step in steps:
             t = float(f[step].attrs["time"])
             rc = crown_radius(f[step]["fluid"]["position"][:], H, dx, span)
-            rows.append({"film": film, "weber": weber, "particles_per_radius": per_radius,
+            rows.append({"film": film, "weber": weber, "particles_per_radius": per_radius, "wall_slip": wall_slip,
                          "tU_over_D": round((t - t_contact) * U / DIAMETER, 5), "rc_over_D": round(rc / DIAMETER, 5)})
     C, n, t0 = fit_crown([r["tU_over_D"] for r in rows], [r["rc_over_D"] for r in rows])
-    fit = {"film": film, "weber": weber, "particles_per_radius": per_radius, "C": round(C, 4), "n": round(n, 4),
+    fit = {"film": film, "weber": weber, "particles_per_radius": per_radius, "wall_slip": wall_slip, "C": round(C, 4), "n": round(n, 4),
            "t0": round(t0, 3), "yarin_weiss_C": round(yarin_weiss(film), 4), "C_over_yarin_weiss": round(C / yarin_weiss(film), 4),
            "wall_seconds": round(record["wall_seconds"], 1), "threads": record["threads"]}
     return fit, rows
@@ -150,35 +151,40 @@ def main():
     parser.add_argument("--snapshots", type=int, default=28)
     parser.add_argument("--jobs", type=int, default=1, help="runs at a time (each gets --threads)")
     parser.add_argument("--threads", type=int, default=2)
+    parser.add_argument("--wall-slip", nargs="+", choices=["no_slip", "free_slip"], default=["no_slip"],
+                        help="the plate's viscous condition; free_slip tests whether an under-resolved no-slip "
+                             "layer in a film only a few particles thick slows the crown")
     parser.add_argument("--out", default=os.path.join(ROOT, "out", "validation", "crown"))
     args = parser.parse_args()
 
     jobs, keys = [], []
-    for n in args.resolutions:
-        for film in args.films:
-            directory = os.path.join(args.out, f"R{n:g}_H{film:g}_We{args.weber:g}")
-            jobs.append((scene(args.weber, film, n, args.end, args.snapshots), directory))
-            keys.append((film, n, directory))
+    for slip in args.wall_slip:
+        for n in args.resolutions:
+            for film in args.films:
+                suffix = "" if slip == "no_slip" else f"_{slip}"
+                directory = os.path.join(args.out, f"R{n:g}_H{film:g}_We{args.weber:g}{suffix}")
+                jobs.append((scene(args.weber, film, n, args.end, args.snapshots, slip), directory))
+                keys.append((film, n, slip, directory))
     print(f"crown: {len(jobs)} runs, {args.jobs} at a time, {args.threads} threads each", flush=True)
     records = run_all(jobs, args.jobs, args.threads)
     fits, histories = [], []
-    for (film, n, directory), record in zip(keys, records):
+    for (film, n, slip, directory), record in zip(keys, records):
         if record["returncode"] != 0:
-            print(f"  H/D {film:g}, R/dx {n:g}: failed: {record['message']}")
+            print(f"  H/D {film:g}, R/dx {n:g}, {slip}: failed: {record['message']}")
             continue
-        fit, rows = analyse(record, directory, args.weber, film, n)
+        fit, rows = analyse(record, directory, args.weber, film, n, slip)
         fits.append(fit)
         histories.extend(rows)
-        print(f"  H/D {film:g}, R/dx {n:g}: C = {fit['C']} (Yarin-Weiss {fit['yarin_weiss_C']}), n = {fit['n']}, "
+        print(f"  H/D {film:g}, R/dx {n:g}, {slip}: C = {fit['C']} (Yarin-Weiss {fit['yarin_weiss_C']}), n = {fit['n']}, "
               f"t0 = {fit['t0']}, {fit['wall_seconds']} s")
     if not fits:
         return
     # The film-thickness scaling: C(H1)/C(H2) against (H1/H2)^(-1/4), per resolution.
-    for n in sorted({f["particles_per_radius"] for f in fits}):
-        mine = sorted((f for f in fits if f["particles_per_radius"] == n), key=lambda f: f["film"])
+    for n, slip in sorted({(f["particles_per_radius"], f["wall_slip"]) for f in fits}):
+        mine = sorted((f for f in fits if f["particles_per_radius"] == n and f["wall_slip"] == slip), key=lambda f: f["film"])
         for a, b in zip(mine, mine[1:]):
             measured, expected = a["C"] / b["C"], (a["film"] / b["film"]) ** -0.25
-            print(f"  R/dx {n:g}: C({a['film']:g})/C({b['film']:g}) = {measured:.4f}, (H ratio)^(-1/4) = {expected:.4f}, "
+            print(f"  R/dx {n:g}, {slip}: C({a['film']:g})/C({b['film']:g}) = {measured:.4f}, (H ratio)^(-1/4) = {expected:.4f}, "
                   f"off by {100 * (measured / expected - 1):+.1f} %")
             for f in (a, b):
                 f[f"C_ratio_{a['film']:g}_{b['film']:g}"] = round(measured, 4)
@@ -189,9 +195,10 @@ def main():
     fig, ax = plt.subplots(figsize=(5.5, 4))
     for f in fits:
         pts = [(h["tU_over_D"], h["rc_over_D"]) for h in histories
-               if h["film"] == f["film"] and h["particles_per_radius"] == f["particles_per_radius"] and math.isfinite(h["rc_over_D"])]
+               if h["film"] == f["film"] and h["particles_per_radius"] == f["particles_per_radius"]
+               and h["wall_slip"] == f["wall_slip"] and math.isfinite(h["rc_over_D"])]
         line, = ax.plot([p[0] for p in pts], [p[1] for p in pts], "o", ms=3,
-                        label=f"H/D = {f['film']:g}, R/dx = {f['particles_per_radius']:g}: C = {f['C']:.2f}, n = {f['n']:.2f}")
+                        label=f"H/D = {f['film']:g}, R/dx = {f['particles_per_radius']:g}, {f['wall_slip'].replace('_', '-')}: C = {f['C']:.2f}, n = {f['n']:.2f}")
         ts = [f["t0"] + 0.01 + k * (FIT_WINDOW[1] - f["t0"]) / 50 for k in range(51)]
         if math.isfinite(f["C"]):
             ax.plot(ts, [f["C"] * (s - f["t0"]) ** f["n"] for s in ts], "-", color=line.get_color(), lw=1)
@@ -201,7 +208,7 @@ def main():
     ax.set(xlabel="t U / D", ylabel="r_c / D", title=f"Crown base radius, We = {args.weber:g} (dotted: Yarin–Weiss)")
     ax.legend(fontsize=7)
     save(fig, os.path.join(args.out, "crown_radius.png"))
-    shapes(args.out, keys[0][2], fits[0], args.weber)
+    shapes(args.out, keys[0][3], fits[0], args.weber)
 
 
 def shapes(out, directory, fit, weber):

@@ -61,8 +61,9 @@ def crown_table(out):
     rows = read(os.path.join(out, "crown", "crown_fits.csv"))
     if not rows:
         return "(not run yet: scripts/validation/crown.py)"
-    rows.sort(key=lambda r: (float(r["particles_per_radius"]), float(r["film"])))
-    return markdown_table(rows, [("R/dx", "particles_per_radius"), ("H/D", "film"), ("We", "weber"), ("n", "n"), ("C", "C"),
+    rows.sort(key=lambda r: (r.get("wall_slip", "no_slip"), float(r["particles_per_radius"]), float(r["film"])))
+    return markdown_table(rows, [("R/dx", "particles_per_radius"), ("H/D", "film"), ("We", "weber"),
+                                 ("plate", lambda r: r.get("wall_slip", "no_slip").replace("_", "-")), ("n", "n"), ("C", "C"),
                                  ("t0", "t0"), ("Yarin–Weiss C", "yarin_weiss_C"), ("C / Yarin–Weiss", "C_over_yarin_weiss"),
                                  ("wall time [s]", "wall_seconds"), ("threads", "threads")])
 

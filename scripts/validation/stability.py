@@ -64,7 +64,9 @@ def dt_resolution(args):
         for factor in args.factors:
             s = impact.scene(weber, theta, n, end_time, air=False)
             s["resolution"]["time_step_factor"] = factor
-            s["output"]["interval"] = end_time  # the series is what is classified: one snapshot at the end
+            # The series is what is classified: one snapshot at the end, and samples no closer than the
+            # largest step (a step never passes a sample time, so end/400 capped factors above 3).
+            s["output"].update({"interval": end_time, "series_interval": end_time / 60})
             jobs.append((s, os.path.join(args.out, "dt_resolution", f"R{n:g}_f{factor:g}")))
             keys.append((n, factor))
     print(f"stability map dt_resolution: {len(jobs)} runs, {args.jobs} at a time", flush=True)
@@ -162,7 +164,7 @@ def main():
     parser.add_argument("--map", choices=["dt_resolution", "speed_layers"], default="dt_resolution")
     parser.add_argument("--layers", type=int, nargs="+", default=[1, 2, 3, 4, 5])
     parser.add_argument("--speeds", type=float, nargs="+", default=[3, 6, 12, 24, 48], help="m/s")
-    parser.add_argument("--factors", type=float, nargs="+", default=[0.5, 1, 1.5, 2, 3])
+    parser.add_argument("--factors", type=float, nargs="+", default=[0.5, 1, 2, 3, 4])
     parser.add_argument("--resolutions", type=float, nargs="+", default=[4, 6, 8, 10, 12])
     parser.add_argument("--jobs", type=int, default=2)
     parser.add_argument("--out", default=os.path.join(ROOT, "out", "validation", "stability"))
