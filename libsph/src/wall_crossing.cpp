@@ -31,10 +31,12 @@ long long reflectOutOfWall(std::span<Vec3> position, std::span<Vec3> velocity, s
     }
     const Vec3 normal = view.normal[nearest];
     const Vec3 fromSurface = fromNearest - view.depth[nearest] * normal;
-    const Real height = fromSurface.dot(normal);
-    if (height >= 0) continue;
     const Real spacing = std::pow(view.volume[nearest], inverseDimension);
-    if ((fromSurface - height * normal).squaredNorm() > 0.5625 * spacing * spacing) continue;  // (0.75 spacing)²
+    // Height above the guard plane, half a spacing behind the surface (the first layer's centres).
+    const Real height = fromSurface.dot(normal) + Real(0.5) * spacing;
+    if (height >= 0) continue;
+    const Vec3 tangential = fromSurface - fromSurface.dot(normal) * normal;
+    if (tangential.squaredNorm() > 0.5625 * spacing * spacing) continue;  // (0.75 spacing)²
     position[static_cast<std::size_t>(i)] = x - 2 * height * normal;
     Vec3& u = velocity[static_cast<std::size_t>(i)];
     const Real approach = (u - view.velocityOf(static_cast<std::size_t>(nearest))).dot(normal);

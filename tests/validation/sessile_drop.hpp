@@ -52,6 +52,7 @@ struct SessileResult {
   Real fitRadius = 0;        //!< last sample's fitted radius / R0
   Real maxSpeedLate = 0;     //!< max |u| over the averaging window / √(σ/(ρ R0))
   int particles = 0;
+  long long guardBounces = 0;  //!< particles the no-penetration guard put back over the run
 };
 
 //! Model switches the sessile drop is run with (defaults: what scene files use).
@@ -74,6 +75,8 @@ struct SessileOptions {
   Real soundSpeed = 15;
   //! The plate's particle spacing / dx.
   Real wallSpacingRatio = 1;
+  //! The no-penetration guard on the plate (sph/wall_crossing.hpp).
+  bool noPenetrationGuard = true;
 };
 
 inline SessileResult runSessileDrop(Real targetDeg, Real radiusOverDx, Real endTime, const SessileOptions& options = {}) {
@@ -119,6 +122,7 @@ inline SessileResult runSessileDrop(Real targetDeg, Real radiusOverDx, Real endT
   normal[up] = 1;
   if (dim == 2) plateLower[2] = plateUpper[2] = 0;
   wall::addSlab(plate, plateLower, plateUpper, normal, wallDx, dim, 0);
+  if (!options.noPenetrationGuard) plate.forgetDepths();
   s.addWall(plate);
 
   std::mt19937 rng(3);
@@ -164,6 +168,7 @@ inline SessileResult runSessileDrop(Real targetDeg, Real radiusOverDx, Real endT
     r.fitCentreUp = c.sphere.centre[up] / R0;
     r.fitRadius = c.sphere.radius / R0;
   }
+  r.guardBounces = s.wallReflections();
   r.fittedAngleDeg = sumFit / samples * 180 / std::numbers::pi;
   r.volumeAngleDeg = sumVolume / samples * 180 / std::numbers::pi;
   r.baseRadius = sumBase / samples;

@@ -50,7 +50,8 @@ void runContactAngles(double radiusOverDx, const Tolerances& tol) {
     std::cout << "sessile drop theta0 = " << target << " deg, R0/dx = " << radiusOverDx << " (" << r.particles
               << " particles): fit " << r.fittedAngleDeg << " deg, volume/base " << r.volumeAngleDeg
               << " deg, a/R0 = " << r.baseRadius << " (equimolar cap " << r.equimolarBaseRadius << ", fitted " << r.fittedBaseRadius << ", equilibrium " << r.targetBaseRadius
-              << "), max |u|/sqrt(sigma/(rho R0)) late = " << r.maxSpeedLate << "\n";
+              << "), max |u|/sqrt(sigma/(rho R0)) late = " << r.maxSpeedLate << ", " << r.guardBounces
+              << " bounces off the guard\n";
     const bool flatCap = target < 45;
     EXPECT_NEAR(flatCap ? r.volumeAngleDeg : r.fittedAngleDeg, target, tol.angleDeg[n]) << target;
     EXPECT_NEAR((flatCap ? r.baseRadius : r.equimolarBaseRadius) / r.targetBaseRadius, 1.0, tol.baseRadius) << target;

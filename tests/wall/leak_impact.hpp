@@ -3,8 +3,10 @@
 // (inner radius 5 mm) at speed U, gravity off, no surface tension, continuity density, c0 (10 U unless given),
 // artificial viscosity α = 0.1 (an impact needs some). Only the part of the pipe wall within
 // the droplet's reach is made: its initial extent grown by its travel, 3R, and the kernel support
-// (the region of interest). A particle leaks if it ends up inside the pipe's
-// solid; the count is the most found at once, checked every 10 steps until t = 3 R / U.
+// (the region of interest). A particle leaks if it ends up inside the pipe's solid by more than half a
+// spacing, past the first layer's centres (nearer, it sits in the layer's hollows, as on any wetting
+// wall; sph/wall_crossing.hpp); the count is the most found at once, checked every 10 steps until
+// t = 3 R / U.
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -18,7 +20,8 @@ namespace leak {
 using namespace sph;
 
 struct LeakResult {
-  int leaked = 0;            // most fluid particles inside the solid at one check
+  int leaked = 0;            // most fluid particles past the first layer at one check
+  int inHollows = 0;         // most inside the solid by up to half a spacing at one check
   std::size_t wallParticles = 0;
   std::size_t fluidParticles = 0;
   Real deepest = 0;                // farthest a particle got into the solid [dx]
@@ -62,15 +65,21 @@ inline LeakResult shootDropletAtPipe(Real U, int layers, Real soundSpeed = 0) {
   r.fluidParticles = static_cast<std::size_t>(solver.fluid().size());
   while (solver.time() < 3 * R / U) {
     for (int n = 0; n < 10; ++n) solver.step();
-    int inside = 0;
+    int inside = 0, hollows = 0;
     for (Index i = 0; i < solver.fluid().ownedCount(); ++i) {
       const Vec3 x = solver.fluid().position[i];
       if (!pipe.inside(x)) continue;
+      const Real depth = pipe.nearest(x).distance / dx;
+      r.deepest = std::max(r.deepest, depth);
+      if (depth <= 0.5) {
+        ++hollows;
+        continue;
+      }
       ++inside;
-      r.deepest = std::max(r.deepest, pipe.nearest(x).distance / dx);
-      if (r.leaked == 0) r.firstLeak = x, r.firstLeakTime = solver.time();
+      if (r.leaked == 0 && inside == 1) r.firstLeak = x, r.firstLeakTime = solver.time();
     }
     r.leaked = std::max(r.leaked, inside);
+    r.inHollows = std::max(r.inHollows, hollows);
   }
   r.bounces = solver.wallReflections();
   return r;

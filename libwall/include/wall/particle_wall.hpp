@@ -28,6 +28,9 @@ class ParticleWall : public sph::WallCoupling {
   //! into the fluid, and `depth` ≥ 0 is its distance below the surface along it. A wall with any
   //! particle added without a depth reports none (sph::WallParticlesView::depth).
   void add(const Vec3& position, const Vec3& normal, Real volume, int surface, std::optional<Real> depth = std::nullopt);
+  //! Forgets the depths, which turns the no-penetration guard (sph/wall_crossing.hpp) off for this
+  //! wall: for studies of what the wall's forces alone hold.
+  void forgetDepths() { everyDepthKnown_ = false; }
 
   //! Makes the wall follow a prescribed motion (fixed when none is set); its particles take their
   //! place, velocity and acceleration from it at the half and the full step. Placed at t = `now`.
