@@ -130,17 +130,17 @@ void RunSeries::sample(Real dt, long long steps) {
     const auto& wall = *built_.walls[k];
     std::vector<std::size_t> wetted(mesh.surfaceNames().size(), 0), leaked(wetted.size(), 0);
     // Leakage: fluid particles (any phase) on the solid side of their nearest face, inside the part
-    // (closed) or within its thickness (an open sheet), by more than half a spacing: past the first
-    // layer's centres, where the no-penetration guard acts (sph/wall_crossing.hpp); nearer, a wetting
-    // wall's contact line sits in the layer's hollows. The solid side is the one the wall particles
-    // were placed on. A sound run keeps this at zero.
+    // (closed) or within its thickness (an open sheet), by more than one spacing: through the first
+    // layer, where the no-penetration guard acts (sph/wall_crossing.hpp); nearer, a wetting wall's
+    // contact line rests in the layer's hollows and holes. The solid side is the one the wall
+    // particles were placed on. A sound run keeps this at zero.
     const auto& spec = scene_.walls[k];
     const bool closed = mesh.isClosed();
     for (sph::Index i = 0; i < f.ownedCount(); ++i) {
       const auto near = mesh.nearest(f.position[i]);
       // An open sheet's solid lies behind its face normals (wall::MeshWallOptions::openThickness).
       const bool behind = (f.position[i] - near.point).dot(near.normal) < 0;
-      if (near.distance > 0.5 * dx && (closed ? behind != spec.fluidInside : behind && near.distance < spec.thickness))
+      if (near.distance > dx && (closed ? behind != spec.fluidInside : behind && near.distance < spec.thickness))
         ++leaked[static_cast<std::size_t>(near.surface)];
       if (f.phase[i] != 0) continue;  // the liquid wets; a modelled gas does not count
       if (near.distance < dx) ++wetted[static_cast<std::size_t>(near.surface)];

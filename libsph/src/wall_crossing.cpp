@@ -32,8 +32,8 @@ long long reflectOutOfWall(std::span<Vec3> position, std::span<Vec3> velocity, s
     const Vec3 normal = view.normal[nearest];
     const Vec3 fromSurface = fromNearest - view.depth[nearest] * normal;
     const Real spacing = std::pow(view.volume[nearest], inverseDimension);
-    // Height above the guard plane, half a spacing behind the surface (the first layer's centres).
-    const Real height = fromSurface.dot(normal) + Real(0.5) * spacing;
+    // Height above the guard plane, one spacing behind the surface (past the first layer).
+    const Real height = fromSurface.dot(normal) + spacing;
     if (height >= 0) continue;
     const Vec3 tangential = fromSurface - fromSurface.dot(normal) * normal;
     if (tangential.squaredNorm() > 0.5625 * spacing * spacing) continue;  // (0.75 spacing)²

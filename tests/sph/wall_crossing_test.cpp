@@ -1,7 +1,7 @@
-// The no-penetration guard of particle walls (sph/wall_crossing.hpp): a fluid particle that has passed
-// the wall's first layer (more than half a spacing behind the surface) is mirrored back across that
-// plane and bounces, the wall receives the momentum, and fluid in front of it, in the first layer's
-// hollows or beside a convex edge is left alone.
+// The no-penetration guard of particle walls (sph/wall_crossing.hpp): a fluid particle that has gone
+// through the wall's first layer (more than one spacing behind the surface) is mirrored back across
+// that plane and bounces, the wall receives the momentum, and fluid in front of the surface, in the
+// first layer's hollows and holes, or beside a convex edge is left alone.
 #include <gtest/gtest.h>
 
 #include <vector>
@@ -50,13 +50,13 @@ struct Plate {
 };
 
 TEST(WallCrossing, AParticleBehindTheSurfaceIsMirroredAndBouncesAndTheWallTakesItsMomentum) {
-  // Mirrored across the guard plane z = −dx/2.
-  const Vec3 inside(3.2 * dx, 2.9 * dx, -0.7 * dx), deep(1.4 * dx, 4.6 * dx, -2.2 * dx);
+  // Mirrored across the guard plane z = −dx.
+  const Vec3 inside(3.2 * dx, 2.9 * dx, -1.3 * dx), deep(1.4 * dx, 4.6 * dx, -2.2 * dx);
   Plate plate({inside, deep});
   const Real dt = 1e-4;
   EXPECT_EQ(plate.guard(dt), 2);
-  EXPECT_NEAR(plate.fluidPosition[0].z(), -0.3 * dx, 1e-15);
-  EXPECT_NEAR(plate.fluidPosition[1].z(), 1.2 * dx, 1e-15);
+  EXPECT_NEAR(plate.fluidPosition[0].z(), -0.7 * dx, 1e-15);
+  EXPECT_NEAR(plate.fluidPosition[1].z(), 0.2 * dx, 1e-15);
   EXPECT_DOUBLE_EQ(plate.fluidPosition[0].x(), inside.x());  // along the surface nothing changes
   EXPECT_DOUBLE_EQ(plate.fluidVelocity[0].x(), 0.1);
   EXPECT_DOUBLE_EQ(plate.fluidVelocity[0].z(), 0.5);
@@ -66,11 +66,13 @@ TEST(WallCrossing, AParticleBehindTheSurfaceIsMirroredAndBouncesAndTheWallTakesI
 }
 
 TEST(WallCrossing, ParticlesInFrontOfTheSurfaceOrBesideAConvexEdgeAreLeftAlone) {
-  // In front: half a spacing above the plate, and just above it. In a hollow of the first layer, 0.42 dx
-  // behind the surface, where a wetting wall's contact line settles. Beside: outside the plate's side
-  // face x = 0, below its top; its nearest wall particle is a corner one that stands for the top face.
+  // In front: half a spacing above the plate, and just above it. Over a hollow of the first layer, 0.42 dx
+  // behind the surface, and in one of its holes, 0.58 dx behind it, where a wetting wall's contact line
+  // rests. Beside: outside the plate's side face x = 0, below its top; its nearest wall particle is a
+  // second-layer corner one, whose patch does not reach it.
   const std::vector<Vec3> fluid{Vec3(2.5 * dx, 2.5 * dx, 0.5 * dx), Vec3(4.1 * dx, 1.3 * dx, 1e-6 * dx),
-                                Vec3(3.0 * dx, 4.0 * dx, -0.42 * dx), Vec3(-0.5 * dx, 3.5 * dx, -0.7 * dx)};
+                                Vec3(3.0 * dx, 4.0 * dx, -0.42 * dx), Vec3(2.0 * dx, 3.0 * dx, -0.58 * dx),
+                                Vec3(-0.5 * dx, 3.5 * dx, -1.3 * dx)};
   Plate plate(fluid);
   EXPECT_EQ(plate.guard(), 0);
   for (std::size_t i = 0; i < fluid.size(); ++i) EXPECT_EQ(plate.fluidPosition[i], fluid[i]);
@@ -78,16 +80,16 @@ TEST(WallCrossing, ParticlesInFrontOfTheSurfaceOrBesideAConvexEdgeAreLeftAlone) 
 }
 
 TEST(WallCrossing, AWallThatDoesNotKnowItsDepthsIsNotGuarded) {
-  Plate plate({Vec3(3.2 * dx, 2.9 * dx, -0.7 * dx)}, /*withDepth=*/false);
+  Plate plate({Vec3(3.2 * dx, 2.9 * dx, -1.3 * dx)}, /*withDepth=*/false);
   EXPECT_EQ(plate.guard(), 0);
-  EXPECT_DOUBLE_EQ(plate.fluidPosition[0].z(), -0.7 * dx);
+  EXPECT_DOUBLE_EQ(plate.fluidPosition[0].z(), -1.3 * dx);
 }
 
 TEST(WallCrossing, AParticleLeavingTheWallIsMovedOutButKeepsItsVelocity) {
-  Plate plate({Vec3(3.2 * dx, 2.9 * dx, -0.7 * dx)});
+  Plate plate({Vec3(3.2 * dx, 2.9 * dx, -1.3 * dx)});
   plate.fluidVelocity[0] = Vec3(0, 0, 0.2);  // already on its way out: no impulse
   EXPECT_EQ(plate.guard(), 1);
-  EXPECT_NEAR(plate.fluidPosition[0].z(), -0.3 * dx, 1e-15);
+  EXPECT_NEAR(plate.fluidPosition[0].z(), -0.7 * dx, 1e-15);
   EXPECT_DOUBLE_EQ(plate.fluidVelocity[0].z(), 0.2);
   EXPECT_EQ(plate.totalWallForce(), Vec3::Zero());
 }

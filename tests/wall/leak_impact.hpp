@@ -3,10 +3,10 @@
 // (inner radius 5 mm) at speed U, gravity off, no surface tension, continuity density, c0 (10 U unless given),
 // artificial viscosity α = 0.1 (an impact needs some). Only the part of the pipe wall within
 // the droplet's reach is made: its initial extent grown by its travel, 3R, and the kernel support
-// (the region of interest). A particle leaks if it ends up inside the pipe's solid by more than half a
-// spacing, past the first layer's centres (nearer, it sits in the layer's hollows, as on any wetting
-// wall; sph/wall_crossing.hpp); the count is the most found at once, checked every 10 steps until
-// t = 3 R / U.
+// (the region of interest). A particle leaks if it ends up inside the pipe's solid by more than one
+// spacing, through the first layer (nearer, it sits in the layer's hollows and holes, as on any wetting
+// wall; sph/wall_crossing.hpp), plus kFacetAllowance; the count is the most found at once, checked
+// every 10 steps until t = 3 R / U.
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -19,9 +19,14 @@ namespace leak {
 
 using namespace sph;
 
+//! The guard's plane is the tangent plane of the nearest wall particle, and depth here is measured to
+//! the mesh. pipe_straight.stl has 48 facets around its bore, 7.5° apart, so beside a facet edge, within
+//! the guard's patch of 0.75 dx, the two differ by up to 0.75 sin 7.5° = 0.098 dx [dx].
+constexpr Real kFacetAllowance = 0.75 * 0.1305;
+
 struct LeakResult {
-  int leaked = 0;            // most fluid particles past the first layer at one check
-  int inHollows = 0;         // most inside the solid by up to half a spacing at one check
+  int leaked = 0;            // most fluid particles through the first layer at one check
+  int inHollows = 0;         // most inside the solid by up to one spacing (+ the allowance) at one check
   std::size_t wallParticles = 0;
   std::size_t fluidParticles = 0;
   Real deepest = 0;                // farthest a particle got into the solid [dx]
@@ -71,7 +76,7 @@ inline LeakResult shootDropletAtPipe(Real U, int layers, Real soundSpeed = 0) {
       if (!pipe.inside(x)) continue;
       const Real depth = pipe.nearest(x).distance / dx;
       r.deepest = std::max(r.deepest, depth);
-      if (depth <= 0.5) {
+      if (depth <= 1 + kFacetAllowance) {
         ++hollows;
         continue;
       }

@@ -12,7 +12,7 @@
 // Measured before the no-penetration guard (c0 = 100 m/s): one layer leaked from 6 m/s (0.62 dx deep)
 // and let particles through the wall from 12 m/s; three layers held to 12 m/s and let 8 particles
 // 0.07 dx in at 24 m/s; at 48 m/s (impact Mach 0.48) both runs exceeded the sound speed locally and
-// the stability check stopped them. With the guard (sph/wall_crossing.hpp) no particle passes the
+// the stability check stopped them. With the guard (sph/wall_crossing.hpp) no particle goes through the
 // first layer at any speed the run survives; what the guard has to do shows how much the wall's
 // pressure alone lets through, and it is less with more layers.
 TEST(WallLeak, ImpactSpeedAtWhichLeakageStartsForOneAndThreeLayers) {
@@ -25,12 +25,12 @@ TEST(WallLeak, ImpactSpeedAtWhichLeakageStartsForOneAndThreeLayers) {
       const double U = speeds[k];
       try {
         const auto r = leak::shootDropletAtPipe(U, layers, 100.0);
-        std::cout << "layers " << layers << ", U = " << U << " m/s: " << r.leaked << " particles past the first layer, "
+        std::cout << "layers " << layers << ", U = " << U << " m/s: " << r.leaked << " particles through the first layer, "
                   << r.inHollows << " in its hollows, the deepest " << r.deepest << " dx, " << r.bounces
                   << " bounces off the guard" << std::endl;
         if (r.leaked > 0 && firstLeak == 0) firstLeak = U;
         EXPECT_EQ(r.leaked, 0) << layers << " layer(s), " << U << " m/s";
-        EXPECT_LE(r.deepest, 0.5) << layers << " layer(s), " << U << " m/s";
+        EXPECT_LE(r.deepest, 1.0 + leak::kFacetAllowance) << layers << " layer(s), " << U << " m/s";
         bouncesOf[layers == 3][k] = r.bounces;
         stableOf[layers == 3][k] = true;
       } catch (const sph::UnstableRunError& e) {

@@ -1,6 +1,6 @@
 #pragma once
-//! The last line of defence of a particle wall: a fluid particle found to have passed the wall's first
-//! layer is put back by an elastic bounce, like AQUAgpusph's "elastic bounce" boundary. (Only removing the
+//! The last line of defence of a particle wall: a fluid particle found to have gone through the wall's
+//! first layer is put back by an elastic bounce, like AQUAgpusph's "elastic bounce" boundary. (Only removing the
 //! approaching velocity, an inelastic constraint, leaves the particle on the surface, where a wetting
 //! wall's pull takes it across again next step: forty times the bounces, and a faster-spreading drop.)
 //!
@@ -19,17 +19,20 @@ namespace sph {
 
 //! For each of the particles `position[i]` with a wall neighbour in `wall.fluidToWall.near(i)`: the
 //! nearest wall particle k stands for the surface point s = x_k + depth_k n_k and its tangent plane;
-//! the guard plane lies half a spacing Δ_k = V_k^(1/dim) behind it, through the first layer's centres.
-//! If the particle lies behind the guard plane (n·(x − s) < −Δ_k/2) and within the wall particle's own
+//! the guard plane lies one spacing Δ_k = V_k^(1/dim) behind it, between the first layer's centres and
+//! the second's. If the particle lies behind the guard plane (n·(x − s) < −Δ_k) and within the wall particle's own
 //! patch (tangential offset below 0.75 Δ_k, so that fluid beside a convex edge, whose nearest wall
 //! particle stands for the other face, is left alone), its position is mirrored across the guard plane
 //! and its velocity's normal part relative to the wall, if approaching, reversed.
 //!
-//! Why not at the surface itself: on a wetting wall the contact line's particles settle in the hollows
-//! of the first layer, up to 0.42 dx behind the surface (a 90° sessile drop at R0/dx = 8 without the
-//! guard: 8 of 544 particles, none deeper than 0.5 dx). A guard at the surface bounced them 6866 times
-//! in 30 ms, and the energy of putting them back, against the wall's pull, spread the drop to 77.6°
-//! instead of 79.9°. A particle whose centre has passed the first layer has crossed the wall. The momentum it
+//! Why not nearer the surface: on a wetting wall the contact line's particles settle in the hollows
+//! over the first layer and in its holes (sessile drops at R0/dx = 8 without the guard: at 90°, 8 of
+//! 544 particles up to 0.42 dx behind the surface; at 60°, 10 in the first layer's plane, 0.50–0.58 dx
+//! behind it), and that is where they rest. A guard at the surface bounced the 90° drop's contact line
+//! 6866 times in 30 ms and spread it to 77.6° instead of 79.9°; one at the first layer's centres made
+//! the 60° drop's resting particles chatter (4574 bounces, max |u| 0.46 √(σ/ρR0) against 0.03). With
+//! the plane one spacing deep, none of these drops is touched (0 bounces at 30°, 60°, 90°), while a
+//! particle that has gone through the first layer, as in a fast spreading or impact, is put back. The momentum it
 //! loses, m Δu, goes to that wall particle as the force m Δu / dt added to `wall.force` (the force the
 //! wall receives for this step), so fluid and wall still balance. Does nothing for a wall without
 //! depths. Returns how many particles were put back.
