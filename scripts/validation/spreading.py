@@ -104,7 +104,7 @@ def main():
         write_rows(os.path.join(args.out, f"r_t_R{n:g}.csv"), rows)
     for f in fits:
         print(f"  R/dx {f['particles_per_radius']:g}, theta {f['theta_deg']:g}: alpha = {f['alpha']}, C = {f['C']}, "
-              f"{f['wall_seconds']} s, at most {f['most_in_wall']} in the plate")
+              f"{f['wall_seconds']} s, at most {f['most_in_wall']} through the first wall layer")
 
     failures = check(fits, args.check) if args.check is not None else []
     if len(histories) > 1 and not args.no_plots:
@@ -222,7 +222,7 @@ def shapes(out, per_radius, wetting, repelling):
 
 def check(fits, tolerance):
     """Issue #7's criterion at each resolution: alpha falls with the contact angle, and the most
-    wetting wall's alpha is 0.5 +- tolerance; and no particle ever inside the plate (a leak).
+    wetting wall's alpha is 0.5 +- tolerance; and no particle ever through the first wall layer (a leak).
     Returns what failed (empty: passed)."""
     failures = []
     for n in sorted({f["particles_per_radius"] for f in fits}):
@@ -233,7 +233,7 @@ def check(fits, tolerance):
             continue
         for f in rows:
             if f.get("most_in_wall", 0) > 0:
-                failures.append(f"R/dx {n:g}, {f['theta_deg']:g} deg: {f['most_in_wall']} particles inside the plate")
+                failures.append(f"R/dx {n:g}, {f['theta_deg']:g} deg: {f['most_in_wall']} particles through the first wall layer")
         if abs(alphas[0] - 0.5) > tolerance:
             failures.append(f"R/dx {n:g}: alpha = {alphas[0]:.3f} at {rows[0]['theta_deg']:g} deg, not 0.5 +- {tolerance:g}")
         for a, b in zip(rows, rows[1:]):

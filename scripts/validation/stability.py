@@ -12,7 +12,7 @@ Each run is classified by the first rule that holds (docs/validation.md, "Stabil
 - blew up: pfsph stopped with an error (its stability check names the particle and the quantity:
   a non-finite value, a speed beyond the sound speed, a density far from the reference), or the
   series holds a non-finite number;
-- leaked: some fluid particle was inside the plate at some sample (the series' particles_in_wall);
+- leaked: some fluid particle went through the first wall layer at some sample (the series' particles_in_wall);
 - inaccurate: beta_max (wetted) lies outside the Pasandideh-Fard-Laan band widened by 15 % (issue #7's
   criterion), or differs by more than 5 % from the run with the smallest factor at that resolution;
 - held by the guard (speed_layers only): no leak, but the no-penetration guard had to bounce particles
@@ -48,7 +48,7 @@ def classify(record, reference_beta, band):
         return "blew up", math.nan, "a non-finite number in the series"
     beta = max(series[impact.WETTED])
     if max(series[LEAKED]) > 0:
-        return "leaked", beta, f"{max(series[LEAKED]):g} particles inside the plate"
+        return "leaked", beta, f"{max(series[LEAKED]):g} particles through the first wall layer"
     if not band[0] <= beta <= band[1]:
         return "inaccurate", beta, f"beta_max {beta:.3f} outside [{band[0]:.3f}, {band[1]:.3f}]"
     if math.isfinite(reference_beta) and abs(beta / reference_beta - 1) > 0.05:
@@ -129,7 +129,7 @@ def speed_layers(args):
             if any(not math.isfinite(v) for column in series.values() for v in column):
                 cls, detail = "blew up", "a non-finite number in the series"
             elif max(series[LEAKED]) > 0:
-                cls, detail = "leaked", f"{max(series[LEAKED]):g} particles inside the plate"
+                cls, detail = "leaked", f"{max(series[LEAKED]):g} particles through the first wall layer"
             elif bounced > 0:
                 cls, detail = "held by the guard", f"{bounced} bounces"
         rows.append({"layers": layers, "impact_speed_m_s": U, "mach": round(U / sound_speed, 3), "class": cls, "bounces": bounced,
