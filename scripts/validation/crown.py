@@ -13,8 +13,8 @@ Fit: r_c/D = C (tU/D - t0)^n over tU/D in [1, 4] (t from the first contact with 
 (a grid over t0, least squares in log-log for C and n at each). Criteria (issue #7): n = 0.5 +- 0.05;
 C(H1)/C(H2) = (H1/H2)^(-1/4) within 10 %; C against Yarin-Weiss (2/(3 H/D))^(1/4) reported.
 
-Status: written, not yet run at full resolution (each R/dx = 20 run is estimated at 40-60 min on
-2 cores; docs/validation.md says what has been measured).
+Status: run at R/dx = 10 (820 and 917 s on one core; n = 0.33-0.35, a miss); R/dx = 20 is estimated
+at about 2 h per run on 2 cores, over the 1 h budget (docs/validation.md says what has been measured).
 
 Usage: scripts/validation/crown.py [--resolutions 20] [--films 0.2 0.4] [--weber 500]
 Writes DIR/crown_fits.csv, DIR/crown_radius.csv, DIR/crown_radius.png, DIR/crown_shapes.png.
