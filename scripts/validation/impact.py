@@ -11,7 +11,8 @@ Measured (from the run's time series):
 - beta_max of each, and the band of the Pasandideh-Fard et al. (1996) and Laan et al. (2014)
   correlations with theta_a = theta0, widened by 15 % (issue #7's criterion); at 160 deg also
   Clanet et al.'s (2004) 0.9 We^(1/4);
-- rebound: the first time after the maximum spread at which the wetted area is back to zero.
+- rebound: the first time after the maximum spread at which the wetted area is back to at most 4 dx^2,
+  a few stray particles (one particle off the mirror planes counts four times in the quarter).
 
 Usage: scripts/validation/impact.py [--resolutions 10] [--weber 10 20 40] [--angles 120 160] [--air] [--full]
        scripts/validation/impact.py --variants --resolutions 8 --weber 20 --angles 120 160
@@ -84,7 +85,10 @@ def analyse(record, weber, theta, per_radius, air):
     lateral = [d / DIAMETER for d in series[LATERAL]]
     k_max = max(range(len(beta)), key=lambda k: beta[k])
     touched = next((k for k, b in enumerate(beta) if b > 0), None)
-    rebound = next((t[k] for k in range(k_max, len(beta)) if beta[k] == 0), math.nan)
+    # beta of a wetted area of 4 dx^2: 2 sqrt(4 dx^2 / pi) / D0 with dx = D0 / (2 R/dx). A particle or
+    # two left on the plate is not the drop (the whole drop at 160 deg leaves one behind).
+    stray = 2 / (math.sqrt(math.pi) * per_radius)
+    rebound = next((t[k] for k in range(k_max, len(beta)) if beta[k] <= stray), math.nan)
     pasandideh, laan, clanet, re = correlations(weber, theta)
     lo, hi = 0.85 * min(pasandideh, laan), 1.15 * max(pasandideh, laan)
     t_touch = t[touched] if touched is not None else math.nan
