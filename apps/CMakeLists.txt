@@ -14,13 +14,16 @@ add_library(pfsph_scene scene/scene_file.cpp scene/scene_limits.cpp scene/scene_
 target_include_directories(pfsph_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/scene)
 target_link_libraries(pfsph_scene PUBLIC pfsph::sph pfsph::wall fmt::fmt PRIVATE yaml-cpp)
 pfsph_project_options(pfsph_scene)
-# Provenance: the git commit the program was built from goes into every time series.
-execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-                OUTPUT_VARIABLE PFSPH_GIT_HASH OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT PFSPH_GIT_HASH)
-  set(PFSPH_GIT_HASH "unknown")
-endif()
-set_source_files_properties(scene/run_series.cpp PROPERTIES COMPILE_DEFINITIONS PFSPH_VERSION="${PROJECT_VERSION}-${PFSPH_GIT_HASH}")
+# Provenance: the git commit the program was built from goes into every time series, read at each
+# build (cmake/write_git_version.cmake), not once at configure time.
+set(PFSPH_VERSION_HEADER ${CMAKE_CURRENT_BINARY_DIR}/generated/pfsph_version.hpp)
+add_custom_target(pfsph_version
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUTPUT=${PFSPH_VERSION_HEADER}
+          -DVERSION=${PROJECT_VERSION} -P ${PROJECT_SOURCE_DIR}/cmake/write_git_version.cmake
+  BYPRODUCTS ${PFSPH_VERSION_HEADER}
+  COMMENT "pfsph: the commit of this build")
+add_dependencies(pfsph_scene pfsph_version)
+target_include_directories(pfsph_scene PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 
 # The run loop (progress, snapshots, checkpoints, signals), shared by the program and its tests.
 add_library(pfsph_run pfsph/run_loop.cpp)

@@ -14,11 +14,8 @@
 
 #include <unistd.h>
 
+#include "pfsph_version.hpp"  // generated at build time: PFSPH_VERSION, "<version>-<commit>[-dirty]"
 #include "sph/diagnostics.hpp"
-
-#ifndef PFSPH_VERSION
-#define PFSPH_VERSION "unknown"
-#endif
 
 namespace pfsph_scene {
 

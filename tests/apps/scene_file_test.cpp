@@ -392,16 +392,18 @@ TEST(RunSeries, QuarterRunReportsTheWholeMirroredScene) {
   EXPECT_EQ(quarter.at("plate/flat_plate:force_y_N"), 0);
 }
 
-// Leakage is counted: a film particle moved into the plate's solid (0.3 dx and 3 dx below its top
-// face) counts as in the wall, once per mirror image of a quarter run; one above it does not.
+// Leakage is counted: a film particle moved through the plate's first layer (1.5 dx and 3 dx below its
+// top face) counts as in the wall, once per mirror image of a quarter run; one in the first layer's
+// hollows (0.3 dx below, where a wetting wall's contact line rests) and one above it do not.
 TEST(RunSeries, ParticlesInsideAWallAreCountedAsLeaked) {
   const std::string text = filmScene("[0, 0, 0]", "symmetry:\n  - {axis: x, at: 0.0, fluid_side: \"+\"}\n"
                                                    "  - {axis: y, at: 0.0, fluid_side: \"+\"}\n");
   const auto values = firstSeriesRow("leak", text, [](BuiltScene& built) {
     auto& x = built.solver->fluid().position;
-    x[0] = Vec3(0.45e-3, 0.45e-3, -0.3e-4);
+    x[0] = Vec3(0.45e-3, 0.45e-3, -1.5e-4);
     x[1] = Vec3(0.55e-3, 0.45e-3, -3.0e-4);
     x[2] = Vec3(0.65e-3, 0.45e-3, +0.3e-4);
+    x[3] = Vec3(0.75e-3, 0.45e-3, -0.3e-4);
   });
   EXPECT_EQ(values.at("plate/flat_plate:particles_in_wall"), 4 * 2);
 }
