@@ -113,6 +113,15 @@ if(PFSPH_BUILD_APPS)
                    --check 0.15 --no-plots --out ${CMAKE_CURRENT_BINARY_DIR}/validation_spreading)
   set_tests_properties(validation_spreading_reduced PROPERTIES LABELS physics TIMEOUT 300
                        ENVIRONMENT "PFSPH=$<TARGET_FILE:pfsph>;OMP_NUM_THREADS=1" PROCESSORS 2)
+  # Issue #7's low-We impact (scripts/validation/impact.py) reduced to one We (20) at R/dx = 8: beta_max
+  # in the Pasandideh-Fard-Laan band widened by 25 % (full case: R/dx 8 and 10, three We, 15 %), the drop
+  # rebounds from the 160 deg wall and stays on the 120 deg one. (At R/dx = 6 the 160 deg drop has not
+  # left the wall by 3.5 tau.)
+  add_test(NAME validation_impact_reduced
+           COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/validation/impact.py --resolutions 8 --weber 20
+                   --angles 120 160 --check 0.25 --no-plots --out ${CMAKE_CURRENT_BINARY_DIR}/validation_impact)
+  set_tests_properties(validation_impact_reduced PROPERTIES LABELS physics TIMEOUT 300
+                       ENVIRONMENT "PFSPH=$<TARGET_FILE:pfsph>;OMP_NUM_THREADS=1" PROCESSORS 2)
   # Crafted bad inputs (tests/reliability/corpus, written by make_corpus.py), one test each.
   pfsph_add_test(NAME reliability_tests LABEL unit SOURCES
     reliability/allocation_probe.cpp

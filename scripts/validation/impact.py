@@ -21,6 +21,7 @@ Writes DIR/impact_fits.csv, DIR/beta_t_R<n>.csv, DIR/impact_beta_max.png and DIR
 import argparse
 import math
 import os
+import sys
 
 import matplotlib.pyplot as plt
 
@@ -165,6 +166,11 @@ def main():
     parser.add_argument("--end", type=float, default=3.5, help="end time in units of tau = sqrt(rho R^3/sigma)")
     parser.add_argument("--jobs", type=int, default=2)
     parser.add_argument("--out", default=os.path.join(ROOT, "out", "validation", "impact"))
+    parser.add_argument("--check", type=float, metavar="TOL",
+                        help="exit 1 unless every run's beta_max lies in the Pasandideh-Fard-Laan band widened by TOL "
+                             "(issue #7: 0.15; the reduced test: 0.25), the drop rebounds on walls of 150 deg or more "
+                             "at We <= 20 and stays on the others")
+    parser.add_argument("--no-plots", action="store_true")
     args = parser.parse_args()
     end_time = args.end * capillary_time(0.5 * DIAMETER)  # a rebounding drop leaves after about 2.6 tau
     if args.variants:
@@ -191,11 +197,19 @@ def main():
         histories.setdefault(n, []).extend(history)
         print(f"  We {we:g}, theta {theta:g}, R/dx {n:g}: beta_max {fit['beta_max_wetted']} (lateral {fit['beta_max_lateral']}), "
               f"band [{fit['band_low']}, {fit['band_high']}], rebound {fit['rebound_ms']} ms, {fit['wall_seconds']} s")
+    failures = [f"We {we:g}, theta {theta:g}, R/dx {n:g}: failed" for (we, theta, n), r in zip(keys, records)
+                if r["returncode"] != 0]
+    if args.check is not None:
+        failures += check(fits, args.check)
+        for failure in failures:
+            print(f"  check failed: {failure}")
     if not fits:
-        return
+        sys.exit(1 if failures else 0)
     write_rows(os.path.join(args.out, f"impact_fits{tag}.csv"), fits)
     for n, rows in histories.items():
         write_rows(os.path.join(args.out, f"beta_t_R{n:g}{tag}.csv"), rows)
+    if args.no_plots:
+        sys.exit(1 if failures else 0)
 
     fig, axes = plt.subplots(1, len(args.angles), figsize=(5 * len(args.angles), 4), squeeze=False)
     for ax, theta in zip(axes[0], args.angles):
@@ -243,6 +257,27 @@ def main():
         ax.set(xlabel="t − t_contact [ms]", ylabel="β = D / D0", title=f"θ0 = {theta:g}°, R/dx = {finest:g}")
         ax.legend(fontsize=7)
     save(fig, os.path.join(args.out, f"impact_beta_t{tag}.png"))
+    if failures:
+        sys.exit(1)
+
+
+def check(fits, tolerance):
+    """Issue #7's criteria for each run: beta_max (wetted) inside the band of the two correlations widened
+    by `tolerance`; on a wall of 150 deg or more at We <= 20 the drop rebounds (Richard et al.: bouncing
+    drops leave after about 2.6 tau), on the others it stays. Returns what failed (empty: passed)."""
+    failures = []
+    for f in fits:
+        where = f"We {f['weber']:g}, theta {f['theta_deg']:g}, R/dx {f['particles_per_radius']:g}"
+        lo = (1 - tolerance) * min(f["pasandideh_fard"], f["laan"])
+        hi = (1 + tolerance) * max(f["pasandideh_fard"], f["laan"])
+        if not lo <= f["beta_max_wetted"] <= hi:
+            failures.append(f"{where}: beta_max {f['beta_max_wetted']} outside [{lo:.3f}, {hi:.3f}]")
+        rebounded = f["rebound_ms"] != "none"
+        if f["theta_deg"] >= 150 and f["weber"] <= 20 and not rebounded:
+            failures.append(f"{where}: the drop did not rebound")
+        if f["theta_deg"] < 150 and rebounded:
+            failures.append(f"{where}: the drop rebounded after {f['rebound_ms']} ms")
+    return failures
 
 
 if __name__ == "__main__":
