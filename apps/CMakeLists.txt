@@ -31,7 +31,7 @@ target_include_directories(pfsph_run PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/pfsph)
 target_link_libraries(pfsph_run PUBLIC pfsph::sph pfsph_io PRIVATE fmt::fmt)
 pfsph_project_options(pfsph_run)
 
-add_executable(pfsph pfsph/main.cpp pfsph/bench.cpp pfsph/dam_break_scene.cpp pfsph/python_figure.cpp pfsph/face_output.cpp)
+add_executable(pfsph pfsph/main.cpp pfsph/bench.cpp pfsph/dam_break_scene.cpp pfsph/python_figure.cpp pfsph/face_output.cpp pfsph/omp_wait_policy.cpp)
 target_link_libraries(pfsph PRIVATE pfsph::sph pfsph::wall pfsph_io pfsph_scene pfsph_run CLI11::CLI11 fmt::fmt)
 target_compile_definitions(pfsph PRIVATE PFSPH_SCRIPT_DIR="${PROJECT_SOURCE_DIR}/scripts")
 pfsph_project_options(pfsph)

@@ -2,8 +2,10 @@
 """Table of scripts/bench_vs_peers.sh: medians over rounds and the ratios of issue #6's targets.
 
 Input: the raw log (lines `bench ...`, `pass ...` from pfsph bench; `pysph ...`, `lammps ...` from
-run-peers.sh; `yardstick threads=T ...` from pair-yardstick). Ratios are taken within each round (the
-runs of one round are next to each other in time) and their median is printed.
+run-peers.sh; `yardstick threads=T ...` from pair-yardstick, and `yardstick-beside scene=S threads=T ...`,
+the yardstick run right after scene S at T threads). Ratios are taken within each round (the runs of one
+round are next to each other in time) and their median is printed; the 2-thread speed-up of a scene is
+compared with the speed-up of the yardstick runs beside it where the log has them.
 Usage: bench_table.py RAW.txt
 """
 import re
@@ -33,6 +35,7 @@ def main(path):
     passes = defaultdict(dict)  # (scene, threads, pass) -> round -> fields
     peers = defaultdict(dict)   # (code, dx, threads) -> round -> fields
     yard = defaultdict(dict)    # (kind, threads) -> round -> pairs/s
+    beside = defaultdict(dict)  # (scene, threads) -> round -> CSR double pairs/s of the yardstick beside it
     header = []
     for line in open(path):
         line = line.rstrip("\n")
@@ -51,6 +54,9 @@ def main(path):
             code = line.split()[0]
             t = int(f.get("threads", f.get("ranks")))
             peers[(code, f["dx"], t)][rnd] = f
+        elif line.startswith("yardstick-beside"):
+            f = fields(line)
+            beside[(f["scene"], int(f["threads"]))][rnd] = float(f["pairs/s"])
         elif line.startswith("yardstick"):
             f = fields(line)
             t = int(f["threads"])
@@ -164,8 +170,13 @@ def main(path):
         if not d1 or not d2:
             continue
         s = speedup(val(d2, "particle_steps_per_s"), val(d1, "particle_steps_per_s"))
-        row("%s: 2-thread speed-up %s / yardstick's %s" % (scene, fmt(med(s.values())), fmt(med(ys.values()))),
-            ratio(s, ys), "≥ 0.9", lambda v: v >= 0.9)
+        yb = speedup(beside.get((scene, 2), {}), beside.get((scene, 1), {}))
+        yref, where = (yb, "beside it") if yb else (ys, "of the round")
+        per_round = [s[r] / yref[r] for r in s if r in yref and yref[r]]
+        passing = sum(v >= 0.9 for v in per_round)
+        row("%s: 2-thread speed-up %s / yardstick's %s (%s; %d of %d rounds ≥ 0.9)"
+            % (scene, fmt(med(s.values())), fmt(med(yref.values())), where, passing, len(per_round)),
+            ratio(s, yref), "≥ 0.9", lambda v: v >= 0.9)
     for (scene, t), d in sorted(bench.items()):
         if t != 1:
             continue

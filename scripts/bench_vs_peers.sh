@@ -5,10 +5,16 @@
 # ../shared/peers/run-peers.sh (PySPH and LAMMPS at 1 and 2 threads/ranks) and the yardstick at 1 and 2
 # threads. Then scripts/bench_table.py prints the medians and the ratios of issue #6's targets.
 #
+# The 2-thread criterion compares pfsph's speed-up with the yardstick's, and this machine's second core
+# changes speed from minute to minute; so each scene's pair of runs is interleaved with a yardstick pair,
+# pfsph 1 thread, yardstick 1, pfsph 2, yardstick 2, seconds apart: a drift linear in time then moves both
+# speed-ups alike, and each round gives one ratio per scene.
+#
 # Usage: scripts/bench_vs_peers.sh [ROUNDS=3]
 #   DX="0.02"          dam-break spacings (0.03 and/or 0.02)
 #   DROPLETS="droplet_free_R10 droplet_air_R10 droplet_free_R15 droplet_air_R15"  droplet scenes ("" for none)
 #   PFSPH=build/release/apps/pfsph   PEERS_DIR=/work/shared/peers   OUT=out/bench_vs_peers
+#   PEERS=1            0: skip PySPH and LAMMPS (the speed-up rounds alone, about 2 min per round)
 # Needs the peers installed (PEERS_DIR/setup-peers.sh, as root) and a release build of pfsph.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -18,8 +24,9 @@ DROPLETS=${DROPLETS-droplet_free_R10 droplet_air_R10 droplet_free_R15 droplet_ai
 PFSPH=${PFSPH:-$root/build/release/apps/pfsph}
 PEERS_DIR=${PEERS_DIR:-$root/../shared/peers}
 OUT=${OUT:-$root/out/bench_vs_peers}
+PEERS=${PEERS:-1}
 [[ -x $PFSPH ]] || { echo "bench_vs_peers: no pfsph program at $PFSPH (build the release preset first)" >&2; exit 1; }
-[[ -x $PEERS_DIR/run-peers.sh ]] || { echo "bench_vs_peers: no $PEERS_DIR/run-peers.sh" >&2; exit 1; }
+[[ $PEERS == 0 || -x $PEERS_DIR/run-peers.sh ]] || { echo "bench_vs_peers: no $PEERS_DIR/run-peers.sh" >&2; exit 1; }
 mkdir -p "$OUT"
 raw=$OUT/raw.txt
 : >"$raw"
@@ -35,26 +42,27 @@ fi
   echo "# load before: $(cut -d' ' -f1-3 /proc/loadavg)"
 } | tee -a "$raw"
 
+# One scene at 1 and 2 threads, each run followed by the yardstick at the same thread count (its lines
+# tagged with the scene, for the speed-up ratio of that round).
+scene_pair() {
+  for t in 1 2; do
+    OMP_NUM_THREADS=$t "$PFSPH" bench --threads "$t" --scene "$1" | tee -a "$raw" | grep '^bench'
+    OMP_NUM_THREADS=$t "$yard" 50 2.6 | grep '^csr double' | sed "s/^/yardstick-beside scene=$1 threads=$t /" | tee -a "$raw"
+  done
+}
+
 for ((r = 1; r <= rounds; ++r)); do
   echo "== round $r of $rounds" | tee -a "$raw"
   for dx in $DX; do
-    # Each scene at 1 and then at 2 threads, back to back: the speed-up compares runs seconds apart,
-    # not a minute apart (the machine's speed drifts by tens of per cent over minutes).
-    for s in "dambreak_summation_dx$dx" "dambreak_continuity_dx$dx"; do
-      for t in 1 2; do
-        OMP_NUM_THREADS=$t "$PFSPH" bench --threads "$t" --scene "$s" | tee -a "$raw" | grep '^bench'
-      done
-    done
-    "$PEERS_DIR/run-peers.sh" "$dx" | tee -a "$raw"
+    # Each scene at 1 and then at 2 threads, back to back (scene_pair): the speed-up compares runs
+    # seconds apart, not a minute apart (the machine's speed drifts by tens of per cent over minutes).
+    for s in "dambreak_summation_dx$dx" "dambreak_continuity_dx$dx"; do scene_pair "$s"; done
+    [[ $PEERS == 0 ]] || "$PEERS_DIR/run-peers.sh" "$dx" | tee -a "$raw"
   done
   for t in 1 2; do
     OMP_NUM_THREADS=$t "$yard" 50 2.6 | sed "s/^/yardstick threads=$t /" | tee -a "$raw"
   done
-  for s in $DROPLETS; do
-    for t in 1 2; do
-      OMP_NUM_THREADS=$t "$PFSPH" bench --threads "$t" --scene "$s" | tee -a "$raw" | grep '^bench'
-    done
-  done
+  for s in $DROPLETS; do scene_pair "$s"; done
 done
 echo "# load after: $(cut -d' ' -f1-3 /proc/loadavg)" | tee -a "$raw"
 /usr/bin/python3 "$root/scripts/bench_table.py" "$raw" | tee "$OUT/table.md"

@@ -100,6 +100,7 @@ if(PFSPH_BUILD_APPS)
     -DCSV=${CMAKE_CURRENT_SOURCE_DIR}/apps/data/series_example.csv -DPNG=${CMAKE_CURRENT_BINARY_DIR}/series_example.png)
   pfsph_add_program_test(pfsph_render_impact unit 300 check_render.cmake ${check_png}
     -DSCENE=${scenes}/impact_on_tube.yaml -DNAME=impact_on_tube -DDIR=${CMAKE_CURRENT_BINARY_DIR}/render_impact)
+  pfsph_add_program_test(pfsph_wait_policy unit 120 check_wait_policy.cmake)
   pfsph_add_program_test(pfsph_example_scenes unit 300 check_scenes.cmake -DSCENES=${scenes})
   pfsph_add_program_test(pfsph_full_disk unit 300 check_full_disk.cmake -DSCENE=${scenes}/static_droplet.yaml
     -DNAME=static_droplet -DDIR=${CMAKE_CURRENT_BINARY_DIR}/full_disk)

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <functional>
 #include <memory>
@@ -271,12 +272,13 @@ int runOne(const SceneRecipe& recipe, const BenchOptions& options) {
              "particle_steps_per_s={:.4g} pair_visits_per_s={:.4g} support_pairs_per_s={:.4g} sim_s_per_wall_s={:.4g} "
              "peak_rss_bytes_per_particle={:.0f} rss_growth_bytes_per_particle={:.0f} neighbour_builds={} "
              "support_pairs_per_particle={:.1f} list_entries_per_particle={:.1f} all_support_pairs_per_particle={:.1f} "
-             "other_seconds={:.3g}\n",
+             "other_seconds={:.3g} wait_policy={}\n",
              recipe.name, omp_get_max_threads(), fluid, wallCount, total, steps, evaluationsPerStep, double(passes) / steps, simulated / steps, seconds,
              double(total) * steps / seconds, visits / seconds, usefulPairs / seconds, simulated / seconds,
              peakRss / double(total), (peakRss - baseRss) / double(total), solver.neighbourBuilds() - builds0,
              double(support.inRange) / double(total), double(support.listed) / double(total),
-             double(countAllPairs(solver, solver.kernel().supportRadius())) / double(total), seconds - stageSeconds);
+             double(countAllPairs(solver, solver.kernel().supportRadius())) / double(total), seconds - stageSeconds,
+             std::getenv("OMP_WAIT_POLICY") ? std::getenv("OMP_WAIT_POLICY") : (std::getenv("GOMP_SPINCOUNT") ? "spincount" : "default"));
   if (options.passes)
     for (int st = 0; st < static_cast<int>(sph::Stage::Count); ++st) {
       const auto stage = static_cast<sph::Stage>(st);

@@ -26,6 +26,7 @@
 #include "face_output.hpp"
 #include "pfsph_io/snapshot_writer.hpp"
 #include "python_figure.hpp"
+#include "omp_wait_policy.hpp"
 #include "run_loop.hpp"
 
 namespace {
@@ -51,6 +52,7 @@ const CLI::Validator nonNegative(
 }  // namespace
 
 int main(int argc, char** argv) {
+  pfsph_app::useThePassiveWaitPolicyUnlessChosen(argv);
 #if defined(__GLIBC__)
   // Arrays of 1 MB and more (particle fields, neighbour lists) are mapped and unmapped whole. By
   // default glibc raises its mmap threshold each time it frees such an array, so the lists regrown at
