@@ -5,7 +5,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 out=${1:-out/valgrind}
-# OMP_WAIT_POLICY set: otherwise pfsph restarts itself to set it, and the restart would leave valgrind.
-OMP_WAIT_POLICY=passive OMP_NUM_THREADS=1 valgrind --error-exitcode=3 --leak-check=full --errors-for-leak-kinds=definite \
+# GOMP_SPINCOUNT set: otherwise pfsph restarts itself to set it, and the restart would leave valgrind.
+GOMP_SPINCOUNT=1000 OMP_NUM_THREADS=1 valgrind --error-exitcode=3 --leak-check=full --errors-for-leak-kinds=definite \
   build/release/apps/pfsph run apps/scenes/droplet_on_two_surfaces.yaml --end-time 2e-5 --snapshot-interval 1e-5 -o "$out" -q
 echo "valgrind: no errors"

@@ -1,5 +1,6 @@
 // pfsph bench (bench.hpp): the benchmark scenes and their accounting.
 #include "bench.hpp"
+#include "omp_wait_policy.hpp"
 
 #include <fmt/core.h>
 #include <omp.h>
@@ -278,7 +279,7 @@ int runOne(const SceneRecipe& recipe, const BenchOptions& options) {
              peakRss / double(total), (peakRss - baseRss) / double(total), solver.neighbourBuilds() - builds0,
              double(support.inRange) / double(total), double(support.listed) / double(total),
              double(countAllPairs(solver, solver.kernel().supportRadius())) / double(total), seconds - stageSeconds,
-             std::getenv("OMP_WAIT_POLICY") ? std::getenv("OMP_WAIT_POLICY") : (std::getenv("GOMP_SPINCOUNT") ? "spincount" : "default"));
+             barrierWaitDescription());
   if (options.passes)
     for (int st = 0; st < static_cast<int>(sph::Stage::Count); ++st) {
       const auto stage = static_cast<sph::Stage>(st);

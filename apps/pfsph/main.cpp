@@ -52,7 +52,7 @@ const CLI::Validator nonNegative(
 }  // namespace
 
 int main(int argc, char** argv) {
-  pfsph_app::useThePassiveWaitPolicyUnlessChosen(argv);
+  pfsph_app::useAShortBarrierSpinUnlessChosen(argv);
 #if defined(__GLIBC__)
   // Arrays of 1 MB and more (particle fields, neighbour lists) are mapped and unmapped whole. By
   // default glibc raises its mmap threshold each time it frees such an array, so the lists regrown at
