@@ -26,7 +26,7 @@ void NeighborList::build(const CellGrid& grid, std::span<const Vec3> targets, st
   }
   for (Index i = 0; i < n; ++i) offsets[i + 1] += offsets[i];
   const auto total = static_cast<std::size_t>(offsets[n]);
-  if (total > indices.capacity()) indices = std::vector<Index>();  // free the old list before the new one
+  if (total > indices.capacity()) indices = decltype(indices)();  // free the old list before the new one
   indices.resize(total);
 #pragma omp parallel for schedule(static)
   for (Index i = 0; i < n; ++i) {

@@ -6,16 +6,39 @@
 //! radius when the list was built, then the others, each part in the grid's visiting order. Passes
 //! whose range is the kernel support read only the near part (`near(i)`) when the list also has to
 //! reach the longer pairwise-force cutoff (PF-SPH: 2.8 dx against 4 dx, a quarter of the entries).
+#include <memory>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include "sph/cell_grid.hpp"
 
 namespace sph {
 
+//! An allocator whose resize leaves new elements uninitialised (default-initialised) instead of
+//! zeroing them. A list's entries are all written by the parallel fill of `build`; zeroing them first
+//! was a serial pass over fresh pages (5 % memset and 4 % page faults of droplet_free_R15 at 2 threads,
+//! docs/performance.md), which the fill's threads now touch first, each its own rows.
+template <class T>
+struct UninitialisedOnResize : std::allocator<T> {
+  template <class U>
+  struct rebind {
+    using other = UninitialisedOnResize<U>;
+  };
+  using std::allocator<T>::allocator;
+  template <class U>
+  void construct(U* p) noexcept {
+    ::new (static_cast<void*>(p)) U;
+  }
+  template <class U, class... Args>
+  void construct(U* p, Args&&... args) {
+    ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+  }
+};
+
 struct NeighborList {
   std::vector<Index> offsets{0};
-  std::vector<Index> indices;
+  std::vector<Index, UninitialisedOnResize<Index>> indices;
   //! Entries of each row in its near part; empty when the list was built without a near radius.
   std::vector<Index> nearCount;
 
