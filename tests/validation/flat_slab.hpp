@@ -5,6 +5,7 @@
 #include <cmath>
 #include <iostream>
 #include <random>
+#include <vector>
 
 #include "sph/diagnostics.hpp"
 #include "sph/lattice.hpp"
@@ -23,16 +24,20 @@ struct SlabResult {
   bool measured = false; //!< the set-up has a measured λ_eff entry
   int particles = 0;
   long long steps = 0;
+  std::vector<Real> sampleTimes, sampleRatios;  //!< every sample of σ_eff/σ (calibrated) over the free half
 };
 
 //! `dim` 3: 16 × 16 dx periodic; 2D: 64 dx periodic (a 2D slab of 16 dx reads ±5 % from sample to sample). calibrated = false uses the continuum λ (to
 //! measure λ_eff for a set-up that has no entry yet). gasDensity: 1000 is density ratio 1; below
 //! that the gas gets γ = 1.4, μ = 1.8e-5 Pa s and the liquid's Tait stiffness (equalStiffnessSoundSpeed).
 //! cutoffOverDx: H_pf/dx (4 is the default of every scene; the others measure λ_eff(H_pf)).
+//! vacuumDensity: the density model of a free-surface slab (in gas it is summation, eq. 4). endTime:
+//! the velocities are damped over its first half and σ sampled over the second.
 inline SlabResult runSlab(LiquidSurroundings around, unsigned seed, int dim = 3, bool calibrated = true,
-                          Real gasDensity = 1000, Real cutoffOverDx = 4) {
+                          Real gasDensity = 1000, Real cutoffOverDx = 4,
+                          DensityUpdate vacuumDensity = DensityUpdate::Continuity, Real endTime = 0.008) {
   const bool gas = around == LiquidSurroundings::Gas;
-  const Real dx = 1e-4, sigma = 0.0728, cutoff = cutoffOverDx * dx, endTime = 0.008;
+  const Real dx = 1e-4, sigma = 0.0728, cutoff = cutoffOverDx * dx;
   // A periodic side must hold three interaction radii (the neighbour search's minimum): 16 dx up to
   // H_pf = 4.9 dx, wider beyond.
   const int across = dim == 3 ? std::max(16, static_cast<int>(std::ceil(3.3 * cutoffOverDx))) : 64, thick = 16,
@@ -43,7 +48,7 @@ inline SlabResult runSlab(LiquidSurroundings around, unsigned seed, int dim = 3,
   st.gravity = Vec3::Zero();
   st.damping = {0, 0.5 * endTime, 2e-4};
   if (!gas) {
-    st.densityUpdate = DensityUpdate::Continuity;
+    st.densityUpdate = vacuumDensity;
     st.densityDiffusion = 0;
   }
   const auto calibration = calibrated ? lambdaCalibration(dim, st.kernel, st.smoothingLengthRatio, cutoff / dx, st.densityUpdate, around)
@@ -95,6 +100,8 @@ inline SlabResult runSlab(LiquidSurroundings around, unsigned seed, int dim = 3,
     next += endTime / 40;
     const Real ratio = slabSurfaceTension(s.pairVirial(), normal, area, dim) / sigma;
     sum += ratio;
+    r.sampleTimes.push_back(s.time());
+    r.sampleRatios.push_back(ratio);
     lowest = std::min(lowest, ratio);
     highest = std::max(highest, ratio);
     ++samples;

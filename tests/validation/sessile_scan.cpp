@@ -5,7 +5,8 @@
 //   a free 2D drop started as an ellipse (elliptic_drop.hpp):
 //     `sessile_scan ellipse e R0/dx end_time viscosity [anneal] [c0, m/s] [H_pf/dx] [continuity (0|1)]`;
 //   a flat slab with the continuum λ (flat_slab.hpp), which measures λ_eff/λ for
-//   sph/pairwise_calibration.hpp: `sessile_scan slab dimension vacuum|gas H_pf/dx seed`.
+//   sph/pairwise_calibration.hpp: `sessile_scan slab dimension vacuum|gas H_pf/dx seed [summation (0|1)] [end time, s]`
+//   (a free-surface slab has continuity density unless summation is 1; with an end time every sample is printed).
 #include <cstdlib>
 #include <cstring>
 #include <iostream>
@@ -30,10 +31,16 @@ int main(int argc, char** argv) {
       std::cout << "t " << a.time << " aspect " << a.aspect << " umax " << a.maxSpeed << "\n";
     return 0;
   }
-  if (argc == 6 && std::strcmp(argv[1], "slab") == 0) {
+  if (argc >= 6 && argc <= 8 && std::strcmp(argv[1], "slab") == 0) {
     const bool gas = std::strcmp(argv[3], "gas") == 0;
+    const auto density = argc > 6 && std::atoi(argv[6]) != 0 ? sph::DensityUpdate::Summation : sph::DensityUpdate::Continuity;
+    const sph::Real endTime = argc > 7 ? std::atof(argv[7]) : 0.008;
     const auto r = slab::runSlab(gas ? sph::LiquidSurroundings::Gas : sph::LiquidSurroundings::Vacuum,
-                                 static_cast<unsigned>(std::atoi(argv[5])), std::atoi(argv[2]), false, 1000, std::atof(argv[4]));
+                                 static_cast<unsigned>(std::atoi(argv[5])), std::atoi(argv[2]), false, 1000, std::atof(argv[4]),
+                                 density, endTime);
+    if (argc > 7)
+      for (std::size_t k = 0; k < r.sampleTimes.size(); ++k)
+        std::cout << "t " << r.sampleTimes[k] << " lambda_eff/lambda " << r.sampleRatios[k] << "\n";
     std::cout << "slab " << argv[2] << "D " << argv[3] << " H_pf/dx " << argv[4] << " seed " << argv[5]
               << ": lambda_eff/lambda = " << r.ratio << " (samples within " << r.spread << "), " << r.particles
               << " particles, " << r.steps << " steps\n";

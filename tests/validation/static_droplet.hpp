@@ -70,6 +70,7 @@ struct StaticDropletVariation {
   DensitySummation summation = DensitySummation::PerPhaseReference;  //!< seed eq. 4, or eq. 3
   Real strengthFactor = 1;  //!< s (and so σ) times the water value: cohesion against the Tait stiffness
   Real cutoffOverDx = 4;    //!< H_pf/dx; λ_eff is measured only at 4, elsewhere the continuum λ
+  DensityUpdate vacuumDensity = DensityUpdate::Continuity;  //!< a free-surface drop's density model (in air: summation)
 };
 
 //! The least distance between two particles of `phase` (brute force: the liquid of a validation drop
@@ -98,7 +99,7 @@ inline StaticDropletResult runStaticDroplet(int dim, Real radiusOverDx, Real end
   st.damping = {0, endTime / 6, 2e-4};
   st.densitySummation = vary.summation;
   if (!air) {
-    st.densityUpdate = DensityUpdate::Continuity;
+    st.densityUpdate = vary.vacuumDensity;
     st.densityDiffusion = 0;
   }
   Material water;

@@ -1,7 +1,8 @@
 // The static-droplet points of two stability maps of issue #7 (scripts/validation/stability.py), one
 // run per call, as one CSV row on stdout:
-//   static_droplet_scan DIM R/dx END_TIME GAS_RATIO SUMMATION STRENGTH H_PF/DX
-// GAS_RATIO 0: a free surface (no gas); otherwise ρ_l/ρ_g of a light gas without pairwise force.
+//   static_droplet_scan DIM R/dx END_TIME GAS_RATIO SUMMATION STRENGTH H_PF/DX [continuity|summation]
+// GAS_RATIO 0: a free surface (no gas), whose density model the last argument picks (default
+// continuity without diffusion); otherwise ρ_l/ρ_g of a light gas without pairwise force.
 // SUMMATION: eq4 (per-phase reference density, the default) or eq3 (mass-weighted). STRENGTH: s and σ
 // times water's. A run that the solver's stability guard stops prints its message as the outcome,
 // so a map never records a number from a run that went unstable.
@@ -27,8 +28,9 @@ std::string csvQuoted(std::string text) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc != 8 || (std::strcmp(argv[5], "eq3") != 0 && std::strcmp(argv[5], "eq4") != 0)) {
-    std::cerr << "usage: static_droplet_scan DIM R/dx END_TIME GAS_RATIO eq3|eq4 STRENGTH H_PF/DX\n";
+  if ((argc != 8 && argc != 9) || (std::strcmp(argv[5], "eq3") != 0 && std::strcmp(argv[5], "eq4") != 0) ||
+      (argc == 9 && std::strcmp(argv[8], "continuity") != 0 && std::strcmp(argv[8], "summation") != 0)) {
+    std::cerr << "usage: static_droplet_scan DIM R/dx END_TIME GAS_RATIO eq3|eq4 STRENGTH H_PF/DX [continuity|summation]\n";
     return 2;
   }
   const int dim = std::atoi(argv[1]);
@@ -39,6 +41,7 @@ int main(int argc, char** argv) {
                                                      : sph::DensitySummation::PerPhaseReference;
   vary.strengthFactor = std::atof(argv[6]);
   vary.cutoffOverDx = std::atof(argv[7]);
+  if (argc == 9 && std::strcmp(argv[8], "summation") == 0) vary.vacuumDensity = sph::DensityUpdate::Summation;
   if ((dim != 2 && dim != 3) || !(radiusOverDx >= 2) || !(endTime > 0) || (gasRatio < 1 && gasRatio != 0) ||
       !(vary.strengthFactor > 0) || !(vary.cutoffOverDx >= 2)) {
     std::cerr << "static_droplet_scan: DIM 2 or 3, R/dx >= 2, END_TIME > 0, GAS_RATIO 0 or >= 1, STRENGTH > 0, "
