@@ -58,7 +58,7 @@ def impact_table(out, tag=""):
 
 
 def crown_table(out):
-    # crown_R12: R/dx = 12 on the thinner film only (campaign.sh; the 0.4 film there is another 30 min).
+    # crown_R12: R/dx = 12, run on its own (campaign.sh: 23 and 26 min on one core).
     rows = (read(os.path.join(out, "crown", "crown_fits.csv")) or []) + (read(os.path.join(out, "crown_R12", "crown_fits.csv")) or [])
     if not rows:
         return "(not run yet: scripts/validation/crown.py)"
