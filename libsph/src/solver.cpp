@@ -80,15 +80,36 @@ void Solver::addWall(WallCoupling& wall) {
 }
 
 bool Solver::fluidMovedBeyondSkin() const {
-  if (positionsAtBuild_.size() != fluid_.position.size()) return true;
-  const Real limit = 0.5 * neighbourSkin();
-  const Real limit2 = limit * limit;
   const Index n = fluid_.ownedCount();  // a mirror image moves exactly as its source
+  if (positionsAtBuild_.empty() || particlesAtBuild_ != fluid_.position.size() ||
+      positionsAtBuild_.size() != static_cast<std::size_t>(n))
+    return true;
+  const Real limit = 0.5 * neighbourSkin() - buildRoundOff_;
+  if (!(limit > 0)) return true;
+  const Real limit2 = limit * limit;
+  const Vec3 origin = buildOrigin_;
   int beyond = 0;
 #pragma omp parallel for reduction(| : beyond)
   for (Index i = 0; i < n; ++i)
-    beyond |= domain_.displacement(fluid_.position[i], positionsAtBuild_[i]).squaredNorm() > limit2;
+    beyond |= domain_.displacement(fluid_.position[i], origin + positionsAtBuild_[i].cast<Real>()).squaredNorm() > limit2;
   return beyond != 0;
+}
+
+void Solver::rememberPositionsAtBuild() {
+  const Index n = fluid_.ownedCount();
+  buildOrigin_ = n > 0 ? fluid_.position[0] : Vec3::Zero();
+  positionsAtBuild_.resize(static_cast<std::size_t>(n));
+  Real farthest = 0;
+#pragma omp parallel for reduction(max : farthest)
+  for (Index i = 0; i < n; ++i) {
+    const Vec3 offset = fluid_.position[i] - buildOrigin_;
+    positionsAtBuild_[i] = offset.cast<float>();
+    farthest = std::max(farthest, offset.cwiseAbs().maxCoeff());
+  }
+  // Rounding to float moves each coordinate by at most half an ulp, 2^-24 of its magnitude; the
+  // double sums of the test add far less. Doubled for margin.
+  buildRoundOff_ = 2 * std::sqrt(3.0) * farthest * std::ldexp(1.0, -24);
+  particlesAtBuild_ = fluid_.position.size();
 }
 
 void Solver::updateNeighbourhoods() {
@@ -138,7 +159,7 @@ void Solver::updateNeighbourhoods() {
     w.fluidToWall.build(w.grid, w.view.position, x, /*excludeSelf=*/false, nearRadius);
     w.wallToFluid.build(fluidGrid_, x, w.view.position, /*excludeSelf=*/false, nearRadius);
   }
-  positionsAtBuild_.assign(fluid_.position.begin(), fluid_.position.end());
+  rememberPositionsAtBuild();
   ++neighbourBuilds_;
   long long built = fluidNeighbours_.totalPairs() + wallSidePairs(false);
   for (const auto& w : walls_) built += w.fluidToWall.totalPairs();

@@ -197,6 +197,7 @@ class Solver {
   Vec3 gravityAt(Real time) const;
   void updateNeighbourhoods();
   bool fluidMovedBeyondSkin() const;
+  void rememberPositionsAtBuild();  //!< after a list build: positionsAtBuild_ and its round-off
   Real neighbourSkin() const { return settings_.neighbourSkinRatio * kernel_.supportRadius(); }
   //! The longest interaction range: the kernel support or the pairwise-force cutoff.
   Real interactionRadius() const { return std::max(kernel_.supportRadius(), settings_.pairwise.cutoff()); }
@@ -234,7 +235,14 @@ class Solver {
   Real time_ = 0;
   long long steps_ = 0;
   bool evaluated_ = false;
-  std::vector<Vec3> positionsAtBuild_;
+  //! Where the owned particles were at the last list build, in single precision relative to
+  //! `buildOrigin_` (the skin test needs no more: the rounding, at most `buildRoundOff_`, is taken off
+  //! the allowed travel). 12 B per particle instead of 24: the dam break's peak memory is within
+  //! issue #6's 400 B per particle by about that (docs/performance.md).
+  std::vector<Eigen::Vector3f> positionsAtBuild_;
+  Vec3 buildOrigin_ = Vec3::Zero();
+  Real buildRoundOff_ = 0;
+  std::size_t particlesAtBuild_ = 0;  //!< fluid_.size() at the last build (particles added or removed: rebuild)
   std::vector<Index> mirrorSource_;     //!< owned particle each halo entry is the image of
   std::vector<unsigned> mirrorPlanes_;  //!< bit p set: reflected across symmetry plane p
   std::vector<Vec3> pairAcceleration_;  //!< SolverSettings::pairForceInWallPressure's body force
