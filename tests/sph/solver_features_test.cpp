@@ -151,3 +151,41 @@ TEST(SolverFeatures, ParticlesLeavingTheDomainAreRemovedAndCounted) {
 }
 
 }  // namespace
+
+// The skin test keeps the positions at the last list build in single precision, relative to the first
+// particle (solver.hpp, positionsAtBuild_). Far from the origin, where a float's spacing (1e-3 m at
+// 1e4 m) is five times half the skin, two particles moving together must rebuild their lists exactly as
+// often as the same pair near the origin: not every step (positions rounded absolutely would), nor late.
+namespace {
+long long listBuildsOfAMovingPair(const Vec3& start, Real& halfSkinsTravelled) {
+  const Real dx = 1e-3, speed = 1.0;
+  SolverSettings st;
+  st.dimension = 3;
+  st.particleSpacing = dx;
+  st.gravity = Vec3::Zero();
+  Material water;
+  water.soundSpeed = 15;
+  water.dynamicViscosity = 0;
+  Domain domain;
+  domain.lower = start - Vec3::Constant(0.1);
+  domain.upper = start + Vec3::Constant(0.1);
+  Solver s(st, MaterialTable(std::vector<Material>{water}), domain);
+  // 10 dx apart: beyond each other's reach, so nothing changes their velocity.
+  s.fluid().add(start, Vec3(speed, 0, 0), latticeParticleMass(1000, dx, 3), 0, 0);
+  s.fluid().add(start + Vec3(0, 10 * dx, 0), Vec3(speed, 0, 0), latticeParticleMass(1000, dx, 3), 0, 1);
+  while (s.time() < 0.02) s.step();
+  halfSkinsTravelled = (s.fluid().position[0].x() - start.x()) / (0.5 * st.neighbourSkinRatio * s.kernel().supportRadius());
+  return s.neighbourBuilds();
+}
+}  // namespace
+
+TEST(SolverFeatures, SkinTestFarFromTheOriginRebuildsAsNearIt) {
+  Real nearTravel = 0, farTravel = 0;
+  const long long nearBuilds = listBuildsOfAMovingPair(Vec3::Constant(0.2), nearTravel);
+  const long long farBuilds = listBuildsOfAMovingPair(Vec3::Constant(1e4), farTravel);
+  std::cout << "list builds over " << nearTravel << " half skins: " << nearBuilds << " near the origin, " << farBuilds
+            << " at 1e4 m\n";
+  EXPECT_NEAR(farTravel, nearTravel, 1e-6 * nearTravel);
+  EXPECT_GE(nearBuilds, static_cast<long long>(nearTravel) / 2);  // the skin test is active at all
+  EXPECT_EQ(farBuilds, nearBuilds);
+}
