@@ -517,9 +517,13 @@ void Solver::correctDensity(Real dt) {
 
 Real Solver::step(Real dt) {
   removeEscapedParticles();
-  // Reorder only between steps: the integrator holds per-particle copies during a step.
-  if (settings_.reorderInterval > 0 &&
-      (lastReorderStep_ < 0 || steps_ - lastReorderStep_ >= settings_.reorderInterval)) {
+  // Reorder only between steps (the integrator holds per-particle copies during a step), and only when
+  // the lists are due for a rebuild anyway: a reorder invalidates them, and forcing a build every
+  // reorderInterval steps cost a settled drop, whose lists last hundreds of steps, one PF-SPH list build
+  // (about three steps' work) per 25 steps.
+  const bool reorderDue =
+      settings_.reorderInterval > 0 && (lastReorderStep_ < 0 || steps_ - lastReorderStep_ >= settings_.reorderInterval);
+  if (reorderDue && fluidMovedBeyondSkin()) {
     dropMirrorHalo();  // mirror images are rebuilt with the lists
     reorder();
     lastReorderStep_ = steps_;

@@ -155,7 +155,8 @@ TEST(SolverFeatures, ParticlesLeavingTheDomainAreRemovedAndCounted) {
 // The skin test keeps the positions at the last list build in single precision, relative to the first
 // particle (solver.hpp, positionsAtBuild_). Far from the origin, where a float's spacing (1e-3 m at
 // 1e4 m) is five times half the skin, two particles moving together must rebuild their lists exactly as
-// often as the same pair near the origin: not every step (positions rounded absolutely would), nor late.
+// often as the same pair near the origin: not every step (positions rounded absolutely would), nor late;
+// and that is once per half skin travelled.
 namespace {
 long long listBuildsOfAMovingPair(const Vec3& start, Real& halfSkinsTravelled) {
   const Real dx = 1e-3, speed = 1.0;
@@ -186,6 +187,10 @@ TEST(SolverFeatures, SkinTestFarFromTheOriginRebuildsAsNearIt) {
   std::cout << "list builds over " << nearTravel << " half skins: " << nearBuilds << " near the origin, " << farBuilds
             << " at 1e4 m\n";
   EXPECT_NEAR(farTravel, nearTravel, 1e-6 * nearTravel);
-  EXPECT_GE(nearBuilds, static_cast<long long>(nearTravel) / 2);  // the skin test is active at all
   EXPECT_EQ(farBuilds, nearBuilds);
+  // One build at the start, then one each time the travel since the last build passes half the skin,
+  // which takes half a skin plus at most one step's travel (about a tenth of it here); the spatial
+  // reorder every 25 steps waits for such a build instead of forcing one.
+  EXPECT_LE(nearBuilds, 1 + static_cast<long long>(nearTravel));
+  EXPECT_GE(nearBuilds, static_cast<long long>(nearTravel / 1.1));
 }
