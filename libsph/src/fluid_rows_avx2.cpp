@@ -126,6 +126,19 @@ inline V pairwiseShape(V r, double cutoff) {
   return _mm256_blendv_pd(magnitude, _mm256_sub_pd(_mm256_setzero_pd(), magnitude), negative);
 }
 
+// Adds s_ab cos(3π r/(2H)) r_ij / r of the group's pairs within the cutoff to (sx, sy, sz).
+inline void addPairwise(const FluidRowArrays& a, const FluidRowQuery& q, const PairGroup& g, V r, V& sx, V& sy, V& sz) {
+  const V zero = _mm256_setzero_pd();
+  const V within = _mm256_and_pd(g.valid, _mm256_and_pd(_mm256_cmp_pd(r, splat(a.pairwiseCutoff), _CMP_LT_OQ),
+                                                        _mm256_cmp_pd(r, zero, _CMP_GT_OQ)));
+  const V safeR = _mm256_blendv_pd(splat(1), r, within);
+  const V c = _mm256_and_pd(within, _mm256_div_pd(_mm256_mul_pd(lookup4(q.strength, a.phase, g.j),
+                                                                pairwiseShape(safeR, a.pairwiseCutoff)), safeR));
+  sx = _mm256_fmadd_pd(c, g.dx, sx);
+  sy = _mm256_fmadd_pd(c, g.dy, sy);
+  sz = _mm256_fmadd_pd(c, g.dz, sz);
+}
+
 }  // namespace
 
 bool fluidRowsAvailable() { return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma"); }
@@ -144,16 +157,7 @@ FluidRowSums sumFluidRow(const FluidRowArrays& a, const FluidRowQuery& q, const 
     const V valid = g.valid, dx = g.dx, dy = g.dy, dz = g.dz;
     const V r2 = _mm256_fmadd_pd(dx, dx, _mm256_fmadd_pd(dy, dy, _mm256_mul_pd(dz, dz)));
     const V r = _mm256_sqrt_pd(r2);
-    if constexpr (Pairwise) {
-      const V within = _mm256_and_pd(valid, _mm256_and_pd(_mm256_cmp_pd(r, splat(a.pairwiseCutoff), _CMP_LT_OQ),
-                                                          _mm256_cmp_pd(r, zero, _CMP_GT_OQ)));
-      const V safeR = _mm256_blendv_pd(splat(1), r, within);
-      const V c = _mm256_and_pd(within, _mm256_div_pd(_mm256_mul_pd(lookup4(q.strength, a.phase, j),
-                                                                    pairwiseShape(safeR, a.pairwiseCutoff)), safeR));
-      sx = _mm256_fmadd_pd(c, dx, sx);
-      sy = _mm256_fmadd_pd(c, dy, sy);
-      sz = _mm256_fmadd_pd(c, dz, sz);
-    }
+    if constexpr (Pairwise) addPairwise(a, q, g, r, sx, sy, sz);
     const V dW = _mm256_and_pd(valid, derivativeOverR(a, r));
     const V Vj = load4(a.volume, j, 1, 0);
     const V uxij = _mm256_sub_pd(uxi, load4(a.velocity, j, 3, 0));
@@ -186,6 +190,18 @@ FluidRowSums sumFluidRow(const FluidRowArrays& a, const FluidRowQuery& q, const 
 }
 
 template <bool Periodic>
+PairwiseRowSum sumPairwiseRow(const FluidRowArrays& a, const FluidRowQuery& q, const std::int32_t* neighbours, std::int32_t count) {
+  const V xi = splat(q.position[0]), yi = splat(q.position[1]), zi = splat(q.position[2]);
+  V sx = _mm256_setzero_pd(), sy = sx, sz = sx;
+  for (std::int32_t start = 0; start < count; start += 4) {
+    const PairGroup g = loadGroup<Periodic>(a.position, a.periodicLength, xi, yi, zi, neighbours, count, start);
+    const V r = _mm256_sqrt_pd(_mm256_fmadd_pd(g.dx, g.dx, _mm256_fmadd_pd(g.dy, g.dy, _mm256_mul_pd(g.dz, g.dz))));
+    addPairwise(a, q, g, r, sx, sy, sz);
+  }
+  return {{sum4(sx), sum4(sy), sum4(sz)}};
+}
+
+template <bool Periodic>
 double sumKernelWeighted(const KernelSumArrays& a, const double* x, const std::int32_t* neighbours, std::int32_t count) {
   const V xi = splat(x[0]), yi = splat(x[1]), zi = splat(x[2]);
   V sum = _mm256_setzero_pd();
@@ -208,6 +224,10 @@ FluidRowSums sumFluidRow(const FluidRowArrays&, const FluidRowQuery&, const std:
   return {};
 }
 template <bool Periodic>
+PairwiseRowSum sumPairwiseRow(const FluidRowArrays&, const FluidRowQuery&, const std::int32_t*, std::int32_t) {
+  return {};
+}
+template <bool Periodic>
 double sumKernelWeighted(const KernelSumArrays&, const double*, const std::int32_t*, std::int32_t) {
   return 0;
 }
@@ -227,6 +247,8 @@ PFSPH_FLUID_ROW(true, false, true)
 PFSPH_FLUID_ROW(true, true, false)
 PFSPH_FLUID_ROW(true, true, true)
 #undef PFSPH_FLUID_ROW
+template PairwiseRowSum sumPairwiseRow<false>(const FluidRowArrays&, const FluidRowQuery&, const std::int32_t*, std::int32_t);
+template PairwiseRowSum sumPairwiseRow<true>(const FluidRowArrays&, const FluidRowQuery&, const std::int32_t*, std::int32_t);
 template double sumKernelWeighted<false>(const KernelSumArrays&, const double*, const std::int32_t*, std::int32_t);
 template double sumKernelWeighted<true>(const KernelSumArrays&, const double*, const std::int32_t*, std::int32_t);
 }  // namespace sph::simd

@@ -43,6 +43,11 @@ struct FluidRowSums {
   double pressure[3], viscous[3], artificial[3], pairwise[3];
 };
 
+//! The pairwise-force sum Σ s cos(…) r_ij / r alone, as an x, y, z triple.
+struct PairwiseRowSum {
+  double force[3];
+};
+
 //! True when this processor runs AVX2 and FMA (and the library was built for x86-64).
 bool fluidRowsAvailable();
 
@@ -50,6 +55,11 @@ bool fluidRowsAvailable();
 //! that momentum_equation.cpp instantiates its own loop for.
 template <bool Pairwise, bool Periodic, bool Artificial>
 FluidRowSums sumFluidRow(const FluidRowArrays& arrays, const FluidRowQuery& query, const std::int32_t* j, std::int32_t count);
+
+//! The pairwise force alone over neighbours `j[0 .. count)`: the far part of a row (NeighborList::near),
+//! beyond the kernel's support, where the pressure and viscous terms are exact zeros.
+template <bool Periodic>
+PairwiseRowSum sumPairwiseRow(const FluidRowArrays& arrays, const FluidRowQuery& query, const std::int32_t* j, std::int32_t count);
 
 //! What a kernel-weighted sum over a row reads: the points (x, y, z triples), one weight per point,
 //! the kernel and the box.

@@ -110,16 +110,24 @@ void accelerateFluidRows(FluidState& s, const FluidPairTables& t) {
     const Real* viscosityRow = t.harmonicViscosity + static_cast<std::size_t>(phi) * t.phases;
     const Real* alphaRow = t.alphaSoundH + static_cast<std::size_t>(phi) * t.phases;
     Vec3 pressureSum = Vec3::Zero(), viscousSum = Vec3::Zero(), artificialSum = Vec3::Zero(), pairForce = Vec3::Zero();
-    const auto row = s.fluidNeighbours.of(i);
+    // The row's near part holds every pair within the kernel's support (NeighborList::near); beyond it,
+    // where the list reaches only for the longer pairwise cutoff (about two thirds of a PF-SPH row),
+    // the pressure and viscous terms are exact zeros and only the pairwise force is summed.
+    const auto row = s.fluidNeighbours.near(i);
+    const auto farRow = s.fluidNeighbours.of(i).subspan(row.size());
+    const Real* strengthRow = t.strength + static_cast<std::size_t>(phi) * t.phases;
     if (vectorised) {
-      const simd::FluidRowQuery query{xi.data(), ui.data(), pi, rhoi, viscosityRow, alphaRow,
-                                      t.strength + static_cast<std::size_t>(phi) * t.phases};
+      const simd::FluidRowQuery query{xi.data(), ui.data(), pi, rhoi, viscosityRow, alphaRow, strengthRow};
       const auto sums =
           simd::sumFluidRow<Pairwise, Periodic, Artificial>(arrays, query, row.data(), static_cast<std::int32_t>(row.size()));
       pressureSum = Vec3(sums.pressure[0], sums.pressure[1], sums.pressure[2]);
       viscousSum = Vec3(sums.viscous[0], sums.viscous[1], sums.viscous[2]);
       artificialSum = Vec3(sums.artificial[0], sums.artificial[1], sums.artificial[2]);
       pairForce = Vec3(sums.pairwise[0], sums.pairwise[1], sums.pairwise[2]);
+      if constexpr (Pairwise) {
+        const auto far = simd::sumPairwiseRow<Periodic>(arrays, query, farRow.data(), static_cast<std::int32_t>(farRow.size()));
+        pairForce += Vec3(far.force[0], far.force[1], far.force[2]);
+      }
     }
     for (const Index j : vectorised ? std::span<const Index>() : row) {
       const Vec3 rij = Periodic ? domain.displacement(xi, position[j]) : Vec3(xi - position[j]);
@@ -128,12 +136,12 @@ void accelerateFluidRows(FluidState& s, const FluidPairTables& t) {
       const int phj = phase[j];
       if constexpr (Pairwise) {
         if (r < cutoff) {
-          const Real strength = t.strength[static_cast<std::size_t>(phi) * t.phases + phj];
+          const Real strength = strengthRow[phj];
           if (strength != 0 && r > 0) pairForce += (strength * pairwiseForceShape(r, cutoff) / r) * rij;
         }
       }
       const Real dWdrOverR = kernel.derivativeOverR(r);
-      if (dWdrOverR == 0) continue;  // beyond the support (the list reaches H_pf + skin)
+      if (dWdrOverR == 0) continue;  // beyond the support (the near part reaches support + skin)
       const Vec3 gradW = dWdrOverR * rij;
       const Real Vj = volume[j];
       const Vec3 uij = ui - velocity[j];
@@ -147,6 +155,14 @@ void accelerateFluidRows(FluidState& s, const FluidPairTables& t) {
         const Real approach = std::min(uij.dot(rij), Real(0));
         const Real Pi = -alphaRow[phj] * approach * inverseSoftR2 * 2 / (rhoi + density[j]);
         artificialSum -= (mass[j] * Pi) * gradW;
+      }
+    }
+    if constexpr (Pairwise) {
+      for (const Index j : vectorised ? std::span<const Index>() : farRow) {
+        const Vec3 rij = Periodic ? domain.displacement(xi, position[j]) : Vec3(xi - position[j]);
+        const Real r = rij.norm();
+        const Real strength = strengthRow[phase[j]];
+        if (r < cutoff && strength != 0 && r > 0) pairForce += (strength * pairwiseForceShape(r, cutoff) / r) * rij;
       }
     }
     Vec3 a = s.gravity + artificialSum;

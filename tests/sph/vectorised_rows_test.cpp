@@ -21,8 +21,10 @@ struct Case {
   bool pairwise, periodic, artificial;
 };
 
-// Largest |a_vectorised − a_scalar| over the particles, relative to the largest |a_scalar|.
-Real vectorisedDeviation(const Case& c) {
+// The accelerations of the case's lattice, by the vectorised or the scalar rows, from a list whose rows
+// are split at the kernel support (near part first, NeighborList::near) or whole. `farEntries` gets the
+// number of entries beyond the near parts.
+std::vector<Vec3> accelerations(const Case& c, bool vectorised, bool splitRows, Index* farEntries = nullptr) {
   const Real dx = 0.01;
   Domain domain;
   domain.lower = Vec3(0, 0, 0);
@@ -61,20 +63,32 @@ Real vectorisedDeviation(const Case& c) {
   }
   const Real radius = c.pairwise ? cutoff : lattice.kernel.supportRadius();
   lattice.grid.build(f.position, radius, domain, 3);
-  lattice.neighbours.build(lattice.grid, f.position, f.position, true, c.pairwise ? lattice.kernel.supportRadius() : 0);
+  lattice.neighbours.build(lattice.grid, f.position, f.position, true,
+                           c.pairwise && splitRows ? lattice.kernel.supportRadius() : 0);
+  if (farEntries) {
+    *farEntries = 0;
+    for (Index i = 0; i < f.size(); ++i)
+      *farEntries += static_cast<Index>(lattice.neighbours.of(i).size() - lattice.neighbours.near(i).size());
+  }
 
   FluidState state = lattice.state(Vec3(0, 0, -9.81));
-  state.vectorisedRows = false;
+  state.vectorisedRows = vectorised;
   computeAccelerations(state);
-  const std::vector<Vec3> scalar = f.acceleration;
-  state.vectorisedRows = true;
-  computeAccelerations(state);
+  return f.acceleration;
+}
+
+// Largest |a − reference| over the particles, relative to the largest |reference|.
+Real relativeDeviation(const std::vector<Vec3>& a, const std::vector<Vec3>& reference) {
   Real largest = 0, deviation = 0;
-  for (Index i = 0; i < f.size(); ++i) {
-    largest = std::max(largest, scalar[i].norm());
-    deviation = std::max(deviation, (f.acceleration[i] - scalar[i]).norm());
+  for (std::size_t i = 0; i < reference.size(); ++i) {
+    largest = std::max(largest, reference[i].norm());
+    deviation = std::max(deviation, (a[i] - reference[i]).norm());
   }
   return deviation / largest;
+}
+
+Real vectorisedDeviation(const Case& c) {
+  return relativeDeviation(accelerations(c, true, true), accelerations(c, false, true));
 }
 
 }  // namespace
@@ -93,6 +107,24 @@ TEST(VectorisedRows, MatchTheScalarLoopForEverySwitch) {
               << " periodic " << periodic << " artificial " << artificial;
           EXPECT_GT(deviation, 0) << "bit-identical: the vectorised rows did not run";
         }
+}
+
+// With PF-SPH the force pass sums only the pairwise force over a row's far part (beyond the kernel
+// support + skin when the list was built). The same accelerations from whole rows, both loops.
+TEST(VectorisedRows, SplitRowsMatchWholeRows) {
+  for (const KernelType kernel : {KernelType::WendlandC2, KernelType::CubicSpline})
+    for (const bool periodic : {false, true})
+      for (const bool vectorised : {false, true}) {
+        if (vectorised && !vectorisedRowsAvailable()) continue;
+        const Case c{kernel, true, periodic, true};
+        Index farEntries = 0;
+        const auto split = accelerations(c, vectorised, true, &farEntries);
+        EXPECT_GT(farEntries, 0) << "no row has a far part: the split is not tested";
+        // Measured 2e-17 to 3e-16: the pairwise sum is added in another order.
+        EXPECT_LT(relativeDeviation(split, accelerations(c, vectorised, false)), 1e-12)
+            << "kernel " << (kernel == KernelType::WendlandC2 ? "Wendland" : "cubic") << " periodic " << periodic
+            << " vectorised " << vectorised;
+      }
 }
 
 // Density summation: the fluid and the wall sums, a wall slab under the lattice, both kernels, with
