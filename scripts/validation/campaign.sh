@@ -8,11 +8,13 @@ set -euo pipefail
 cd "$(dirname "$0")"
 python=/usr/bin/python3
 $python spreading.py --resolutions 8 10 14 20
+$python spreading.py --air-comparison --resolutions 6 8 --angles 30 90 150 --out ../../out/validation/spreading_air
 $python impact.py --resolutions 6 8 10 12
 $python impact.py --variants --resolutions 8 --weber 20 --angles 120 160
 $python impact.py --air-comparison --resolutions 6 8 --weber 20 --angles 160 120 --end 1
 $python crown.py --resolutions 8 10 --films 0.2 0.4 --jobs 2 --threads 1
 $python crown.py --resolutions 12 --films 0.2 0.4 --jobs 1 --threads 1 --out ../../out/validation/crown_R12
+$python crown.py --air-comparison --resolutions 8 --films 0.4 --end 1.5 --compare-from 1 --jobs 1 --threads 1 --out ../../out/validation/crown_air
 $python stability.py --map dt_resolution
 $python stability.py --map speed_layers
 $python stability.py --map density_formulation

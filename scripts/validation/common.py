@@ -18,6 +18,39 @@ import csv_figure  # noqa: E402  (sets the Agg backend before pyplot is imported
 WATER = {"density": 998.2, "surface_tension": 0.07274, "viscosity": 1.002e-3}  # preset water_20C (physics.md §9)
 
 
+# sigma_eff / sigma of free-surface static droplets (docs/ARCHITECTURE.md, "Surface tension"): the
+# free-surface set-up has no measured lambda_eff (summation density never settles on a slab), while the
+# liquid in gas is calibrated.
+FREE_SURFACE_SIGMA_RATIO = 1.18
+
+
+def sigma_matched(scene):
+    """The free surface at sigma / 1.18, the free-surface set-up's own effective sigma: beside a run in
+    air it tells the air's effect from that of the two set-ups' different effective sigma."""
+    scene["fluids"][0]["surface_tension"] = WATER["surface_tension"] / FREE_SURFACE_SIGMA_RATIO
+    return scene
+
+
+def in_air(scene, span, dx, overhang):
+    """Fills the scene's domain with air at 20 C (water/air, density ratio 830). The gas is held in by
+    the domain's faces, which pfsph moves to the lattice: the far x and y faces are rounded to it here,
+    and the plate (the first wall) is taken `overhang` through them, so no gas gets under it."""
+    scene["gas"] = {"preset": "air_20C"}
+    scene["domain"]["upper"][:2] = [math.ceil(span / dx - 1e-9) * dx] * 2
+    scene["walls"][0]["box"]["upper"][:2] = [span + overhang] * 2
+    return scene
+
+
+# The models an air comparison runs: name -> (with air, change to the scene, directory suffix, line
+# style, label). Air is said to change a result where the run in air differs from the sigma-matched
+# free surface by more than 5 % (the finer of issue #7's error levels).
+AIR_MODELS = {
+    "free": (False, lambda s: s, "", "--", "free surface"),
+    "matched": (False, sigma_matched, "_sigma_matched", ":", f"free surface, σ / {FREE_SURFACE_SIGMA_RATIO:g}"),
+    "air": (True, lambda s: s, "_air", "-", "with air"),
+}
+
+
 def pfsph_program():
     return os.environ.get("PFSPH", os.path.join(ROOT, "build", "release", "apps", "pfsph"))
 

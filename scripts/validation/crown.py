@@ -17,6 +17,7 @@ Status: run at R/dx = 10 (820 and 917 s on one core; n = 0.33-0.35, a miss); R/d
 at about 2 h per run on 2 cores, over the 1 h budget (docs/validation.md says what has been measured).
 
 Usage: scripts/validation/crown.py [--resolutions 20] [--films 0.2 0.4] [--weber 500]
+       scripts/validation/crown.py --air-comparison --resolutions 8 --films 0.4 --end 1.5 --compare-from 0.5 --out DIR
 Writes DIR/crown_fits.csv, DIR/crown_radius.csv, DIR/crown_radius.png, DIR/crown_shapes.png.
 """
 import argparse
@@ -25,7 +26,7 @@ import os
 
 import matplotlib.pyplot as plt
 
-from common import ROOT, WATER, run_all, write_rows
+from common import AIR_MODELS, ROOT, WATER, read_series, run_all, write_rows
 from csv_figure import save
 
 DIAMETER = 2.0e-3
@@ -41,7 +42,7 @@ def yarin_weiss(film):
     return (2 / (3 * film)) ** 0.25
 
 
-def scene(weber, film, per_radius, end_over, snapshots, wall_slip="no_slip"):
+def scene(weber, film, per_radius, end_over, snapshots, wall_slip="no_slip", air=False):
     R = 0.5 * DIAMETER
     dx = R / per_radius
     U = impact_speed(weber)
@@ -52,7 +53,7 @@ def scene(weber, film, per_radius, end_over, snapshots, wall_slip="no_slip"):
     span = math.ceil((yarin_weiss(film) * math.sqrt(end_over) + 0.4) * DIAMETER / dx) * dx
     depth = 5 * dx  # the wall layers cover the pairwise cutoff H_pf = 4 dx and the kernel support
     end_time = end_over * DIAMETER / U
-    return {
+    s = {
         "name": "crown",
         "fluids": [{"name": "water", "preset": "water_20C"}],
         "bodies": [{"shape": "sphere", "fluid": "water", "diameter": DIAMETER, "centre": [0.0, 0.0, H + R + 1.5 * dx],
@@ -74,6 +75,13 @@ def scene(weber, film, per_radius, end_over, snapshots, wall_slip="no_slip"):
         # Open above: splashed liquid leaves the run.
         "domain": {"lower": [0.0, 0.0, -depth], "upper": [span, span, H + 2.5 * DIAMETER]},
     }
+    if air:
+        # Air at 20 C fills the box; its top face holds the gas in (docs/scenes.md), and the far sides are
+        # the mirrors already. The gas costs by its volume, so the box is cut to 1.5 D above the film:
+        # the crown's wall stays below it to tU/D = 3 in the runs without air (its rim at about 1 D).
+        s["gas"] = {"preset": "air_20C"}
+        s["domain"]["upper"][2] = H + 1.5 * DIAMETER
+    return s
 
 
 def crown_radius(points, film_height, dx, span):
@@ -94,14 +102,14 @@ def crown_radius(points, film_height, dx, span):
     return math.nan
 
 
-def fit_crown(t, r):
+def fit_crown(t, r, window=FIT_WINDOW):
     """(C, n, t0) of r = C (t - t0)^n over the fit window, t0 on a grid in [-1, 0.9] (least squares in
     log-log at each t0; the best residual wins)."""
     best = None
     for k in range(191):
         t0 = -1.0 + 0.01 * k
         pts = [(math.log(a - t0), math.log(b)) for a, b in zip(t, r)
-               if FIT_WINDOW[0] <= a <= FIT_WINDOW[1] and a > t0 and b > 0 and math.isfinite(b)]
+               if window[0] <= a <= window[1] and a > t0 and b > 0 and math.isfinite(b)]
         if len(pts) < 4:
             continue
         m = len(pts)
@@ -116,7 +124,7 @@ def fit_crown(t, r):
     return (math.nan, math.nan, math.nan) if best is None else best[1:]
 
 
-def analyse(record, directory, weber, film, per_radius, wall_slip):
+def analyse(record, directory, weber, film, per_radius, wall_slip, window=FIT_WINDOW):
     import h5py
 
     R = 0.5 * DIAMETER
@@ -132,14 +140,105 @@ def analyse(record, directory, weber, film, per_radius, wall_slip):
         t_contact = 1.5 * dx / U
         for step in steps:
             t = float(f[step].attrs["time"])
-            rc = crown_radius(f[step]["fluid"]["position"][:], H, dx, span)
+            fluid = f[step]["fluid"]
+            points = fluid["position"][:]
+            if "phase" in fluid:
+                points = points[fluid["phase"][:].reshape(-1) == 0]  # the liquid; a modelled gas is phase 1
+            rc = crown_radius(points, H, dx, span)
             rows.append({"film": film, "weber": weber, "particles_per_radius": per_radius, "wall_slip": wall_slip,
                          "tU_over_D": round((t - t_contact) * U / DIAMETER, 5), "rc_over_D": round(rc / DIAMETER, 5)})
-    C, n, t0 = fit_crown([r["tU_over_D"] for r in rows], [r["rc_over_D"] for r in rows])
+    C, n, t0 = fit_crown([r["tU_over_D"] for r in rows], [r["rc_over_D"] for r in rows], window)
     fit = {"film": film, "weber": weber, "particles_per_radius": per_radius, "wall_slip": wall_slip, "C": round(C, 4), "n": round(n, 4),
            "t0": round(t0, 3), "yarin_weiss_C": round(yarin_weiss(film), 4), "C_over_yarin_weiss": round(C / yarin_weiss(film), 4),
            "wall_seconds": round(record["wall_seconds"], 1), "threads": record["threads"]}
     return fit, rows
+
+
+def rms_relative_difference(rows, reference, window):
+    """The RMS relative difference of r_c(t) from a reference run's, interpolated linearly to each
+    snapshot time (the runs' snapshots fall on their own steps), over the window; snapshots where either
+    run has no crown are skipped."""
+    ref = sorted((r["tU_over_D"], r["rc_over_D"]) for r in reference if math.isfinite(r["rc_over_D"]))
+
+    def at(t):
+        for (t0, r0), (t1, r1) in zip(ref, ref[1:]):
+            if t0 <= t <= t1:
+                return r0 + (r1 - r0) * (t - t0) / (t1 - t0) if t1 > t0 else r0
+        return math.nan
+
+    squares = []
+    for r in rows:
+        if window[0] <= r["tU_over_D"] <= window[1] and math.isfinite(r["rc_over_D"]):
+            expected = at(r["tU_over_D"])
+            if math.isfinite(expected) and expected > 0:
+                squares.append(((r["rc_over_D"] - expected) / expected) ** 2)
+    return math.sqrt(sum(squares) / len(squares)) if squares else math.nan
+
+
+def air_comparison(args):
+    """Each resolution and film three times (common.AIR_MODELS): free surface, free surface at sigma / 1.18
+    and in air (water/air, density ratio 830, the box cut to 1.5 D above the film), to args.end. Per case
+    C, n and t0 of each over tU/D in [compare_from, min(4, end)], the RMS difference of r_c(t) in air
+    from the sigma-matched free surface's there, the particle counts and wall times, as
+    crown_air_comparison.csv; r_c(t) of all three in crown_air_radius.png. Air is said to change the
+    result where that RMS difference exceeds 5 %, or, over a window of at least 2 D/U, n moves by more
+    than the criterion's 0.05 (over a shorter one n is reported, not judged)."""
+    window = (args.compare_from, min(FIT_WINDOW[1], args.end))
+    jobs, keys = [], []
+    for n in args.resolutions:
+        for film in args.films:
+            name = os.path.join(args.out, f"R{n:g}_H{film:g}_We{args.weber:g}_end{args.end:g}")
+            for model, (air, change, suffix, _, _) in AIR_MODELS.items():
+                jobs.append((change(scene(args.weber, film, n, args.end, args.snapshots, air=air)), name + suffix))
+                keys.append((film, n, model, name + suffix))
+    print(f"crown air comparison: {len(jobs)} runs, {args.jobs} at a time, {args.threads} threads each", flush=True)
+    records = run_all(jobs, args.jobs, args.threads)
+    results = {}
+    for (film, n, model, directory), record in zip(keys, records):
+        if record["returncode"] != 0:
+            print(f"  H/D {film:g}, R/dx {n:g}, {model}: failed: {record['message']}")
+            results[(film, n, model)] = None
+            continue
+        fit, history = analyse(record, directory, args.weber, film, n, "no_slip", window)
+        fit["fluid_particles"] = int(read_series(record["series"])["fluid_particles"][0])
+        results[(film, n, model)] = (fit, history)
+    rows = []
+    for film, n, model, _ in keys:
+        if model != "free":
+            continue
+        runs = [results[(film, n, m)] for m in ("free", "matched", "air")]
+        if any(r is None for r in runs):
+            rows.append({"film": film, "particles_per_radius": n, "outcome": "a run failed"})
+            continue
+        (free, free_h), (matched, matched_h), (gas, gas_h) = runs
+        rms = rms_relative_difference(gas_h, matched_h, window)
+        rows.append({"film": film, "particles_per_radius": n, "weber": args.weber, "end_tU_over_D": args.end,
+                     "fit_from": window[0], "fit_to": window[1],
+                     "n_free_surface": free["n"], "n_sigma_matched": matched["n"], "n_air": gas["n"],
+                     "C_free_surface": free["C"], "C_sigma_matched": matched["C"], "C_air": gas["C"],
+                     "rc_rms_air_vs_free": round(rms_relative_difference(gas_h, free_h, window), 4),
+                     "rc_rms_air_vs_sigma_matched": round(rms, 4),
+                     "particles_free_surface": free["fluid_particles"], "particles_air": gas["fluid_particles"],
+                     "wall_seconds_free_surface": free["wall_seconds"], "wall_seconds_air": gas["wall_seconds"],
+                     "threads": gas["threads"], "cost_ratio": round(gas["wall_seconds"] / free["wall_seconds"], 1),
+                     "air_changes_result": int(rms > 0.05 or (window[1] - window[0] >= 2 and abs(gas["n"] - matched["n"]) > 0.05)),
+                     "outcome": "ok"})
+        print(f"  H/D {film:g}, R/dx {n:g}: n {free['n']} free surface, {matched['n']} sigma-matched, {gas['n']} with air; "
+              f"r_c(t) in air {100 * rms:.1f} % RMS from the sigma-matched run; {free['wall_seconds']} s against {gas['wall_seconds']} s")
+    write_rows(os.path.join(args.out, "crown_air_comparison.csv"), rows)
+    fig, ax = plt.subplots(figsize=(5.5, 4))
+    for (film, n, model), result in sorted(results.items()):
+        if result is None:
+            continue
+        _, _, _, style, what = AIR_MODELS[model]
+        pts = [(h["tU_over_D"], h["rc_over_D"]) for h in result[1] if math.isfinite(h["rc_over_D"])]
+        ax.plot([p[0] for p in pts], [p[1] for p in pts], style, marker="o", ms=3, lw=1,
+                label=f"H/D = {film:g}, R/dx = {n:g}, {what}: n = {result[0]['n']:.2f}")
+    for edge in window:
+        ax.axvline(edge, color="0.7", lw=0.6)
+    ax.set(xlabel="t U / D", ylabel="r_c / D", title=f"Crown base radius with and without air, We = {args.weber:g}")
+    ax.legend(fontsize=7)
+    save(fig, os.path.join(args.out, "crown_air_radius.png"))
 
 
 def main():
@@ -155,7 +254,15 @@ def main():
                         help="the plate's viscous condition; free_slip tests whether an under-resolved no-slip "
                              "layer in a film only a few particles thick slows the crown")
     parser.add_argument("--out", default=os.path.join(ROOT, "out", "validation", "crown"))
+    parser.add_argument("--air-comparison", action="store_true",
+                        help="instead: each case free surface, free surface at sigma / 1.18 and in air, side by side "
+                             "(crown_air_comparison.csv)")
+    parser.add_argument("--compare-from", type=float, default=FIT_WINDOW[0],
+                        help="with --air-comparison: the start of the compared window, in tU/D")
     args = parser.parse_args()
+    if args.air_comparison:
+        air_comparison(args)
+        return
 
     jobs, keys = [], []
     for slip in args.wall_slip:

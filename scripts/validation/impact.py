@@ -26,7 +26,8 @@ import sys
 
 import matplotlib.pyplot as plt
 
-from common import ROOT, WATER, capillary_time, read_series, run_all, speed_accuracy_chart, write_rows
+from common import (AIR_MODELS, ROOT, WATER, capillary_time, in_air, read_series, run_all, speed_accuracy_chart,
+                    write_rows)
 from csv_figure import save
 
 DIAMETER = 2.0e-3
@@ -73,11 +74,7 @@ def scene(weber, theta, per_radius, end_time, air, full=False):
         "domain": {"lower": [0.0, 0.0, -depth], "upper": [span, span, 4.0 * R]},
     }
     if air:
-        # The gas is held in by the domain's faces, which pfsph moves to the lattice: the span is
-        # rounded to it here, and the plate passes through the far faces, so no gas gets under it.
-        s["gas"] = {"preset": "air_20C"}
-        s["domain"]["upper"][:2] = [math.ceil(span / dx - 1e-9) * dx] * 2
-        s["walls"][0]["box"]["upper"][:2] = [span + 0.5 * R] * 2
+        in_air(s, span, dx, overhang=0.5 * R)
     if full:
         del s["symmetry"]
         s["walls"][0]["box"]["lower"] = [-span, -span, -depth]
@@ -159,31 +156,12 @@ def variants(args, end_time):
                          "|β_max − band centre| / band centre")
 
 
-FREE_SURFACE_SIGMA_RATIO = 1.18  # sigma_eff / sigma of free-surface static droplets (docs/ARCHITECTURE.md)
-
-
-def sigma_matched_scene(s):
-    """The free surface at sigma / 1.18: the free-surface set-up has no measured lambda_eff and its static
-    droplets read 1.17-1.20 x sigma (docs/ARCHITECTURE.md, "Surface tension"), while the liquid in gas is
-    calibrated; this run tells that difference from the air's."""
-    s["fluids"][0]["surface_tension"] = WATER["surface_tension"] / FREE_SURFACE_SIGMA_RATIO
-    return s
-
-
-# The models compared: name -> (with air, change to the scene, directory suffix, line style, label).
-AIR_MODELS = {
-    "free": (False, lambda s: s, "", "--", "free surface"),
-    "matched": (False, sigma_matched_scene, "_sigma_matched", ":", f"free surface, σ / {FREE_SURFACE_SIGMA_RATIO:g}"),
-    "air": (True, lambda s: s, "_air", "-", "with air"),
-}
-
-
 def air_comparison(args, end_time):
     """Each resolution, angle and We with and without air (water/air, density ratio 830), to end_time:
     beta_max, its time and the lateral beta_max side by side, the relative difference, and each run's
     wall time and particle count, as impact_air_comparison.csv; beta(t) of both in impact_air_beta_t.png.
     A third run per case is the free surface at sigma / 1.18, the free-surface set-up's own effective
-    sigma (see sigma_matched_scene). Air is said to change the result where beta_max with air differs
+    sigma (common.sigma_matched). Air is said to change the result where beta_max with air differs
     by more than 5 % (the finer of issue #7's error levels) from that run, or the rebound differs."""
     jobs, keys = [], []
     for n in args.resolutions:

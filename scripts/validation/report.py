@@ -117,6 +117,36 @@ def air_table(out):
                                  ("air changes β_max", lambda r: "yes" if r["air_changes_result"] == "1" else "no")])
 
 
+def spreading_air_table(out):
+    rows = read(os.path.join(out, "spreading_air", "spreading_air_comparison.csv"))
+    if not rows:
+        return "(not run yet: scripts/validation/spreading.py --air-comparison)"
+    return markdown_table(rows, [("θ0 [°]", "theta_deg"), ("R/dx", "particles_per_radius"),
+                                 ("α free / σ-matched / air", lambda r: f"{r['alpha_free_surface']} / {r['alpha_sigma_matched']} / {r['alpha_air']}"),
+                                 ("α in air vs σ-matched", lambda r: f"{100 * float(r['alpha_change_vs_sigma_matched']):+.1f} %"),
+                                 ("r/R at the end, free / σ-matched / air", lambda r: f"{r['r_end_free_surface']} / {r['r_end_sigma_matched']} / {r['r_end_air']}"),
+                                 ("r(t) RMS, air vs free / vs σ-matched", lambda r: f"{100 * float(r['r_t_rms_air_vs_free']):.1f} / {100 * float(r['r_t_rms_air_vs_sigma_matched']):.1f} %"),
+                                 ("particles free / air", lambda r: f"{r['particles_free_surface']} / {r['particles_air']}"),
+                                 ("wall time [s] free / air", lambda r: f"{r['wall_seconds_free_surface']} / {r['wall_seconds_air']}"),
+                                 ("cost ratio", "cost_ratio"),
+                                 ("air changes the result", lambda r: "yes" if r["air_changes_result"] == "1" else "no")])
+
+
+def crown_air_table(out):
+    rows = read(os.path.join(out, "crown_air", "crown_air_comparison.csv"))
+    if not rows:
+        return "(not run yet: scripts/validation/crown.py --air-comparison)"
+    return markdown_table(rows, [("H/D", "film"), ("R/dx", "particles_per_radius"), ("We", "weber"), ("to tU/D", "end_tU_over_D"),
+                                 ("fit window", lambda r: f"{r['fit_from']}–{r['fit_to']}"),
+                                 ("n free / σ-matched / air", lambda r: f"{r['n_free_surface']} / {r['n_sigma_matched']} / {r['n_air']}"),
+                                 ("C free / σ-matched / air", lambda r: f"{r['C_free_surface']} / {r['C_sigma_matched']} / {r['C_air']}"),
+                                 ("r_c(t) RMS, air vs free / vs σ-matched", lambda r: f"{100 * float(r['rc_rms_air_vs_free']):.1f} / {100 * float(r['rc_rms_air_vs_sigma_matched']):.1f} %"),
+                                 ("particles free / air", lambda r: f"{r['particles_free_surface']} / {r['particles_air']}"),
+                                 ("wall time [s] free / air", lambda r: f"{r['wall_seconds_free_surface']} / {r['wall_seconds_air']}"),
+                                 ("threads", "threads"), ("cost ratio", "cost_ratio"),
+                                 ("air changes the result", lambda r: "yes" if r["air_changes_result"] == "1" else "no")])
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--out", default=os.path.join(ROOT, "out", "validation"))
@@ -128,7 +158,8 @@ def main():
               "stability_speed_layers": stability_table(args.out, "speed_layers", "wall layers", "U [m/s]"),
               "stability_density_formulation": droplet_map_table(args.out, "density_formulation", "ρ_l/ρ_g", "seed eq."),
               "stability_strength_cutoff": droplet_map_table(args.out, "strength_cutoff", "s / s_water", "H_pf / dx"),
-              "impact_air_comparison": air_table(args.out)}
+              "impact_air_comparison": air_table(args.out), "spreading_air_comparison": spreading_air_table(args.out),
+              "crown_air_comparison": crown_air_table(args.out)}
     figures = os.path.join(ROOT, "docs", "validation")
     os.makedirs(figures, exist_ok=True)
     lines = []

@@ -10,6 +10,7 @@ non-empty. The criterion (issue #7): alpha falls with the contact angle, and is 
 most wetting wall.
 
 Usage: scripts/validation/spreading.py [--resolutions 20] [--angles 30 60 90 120 150] [--out DIR]
+       scripts/validation/spreading.py --air-comparison --resolutions 6 8 --angles 30 90 150 --out DIR
 Writes DIR/spreading_fits.csv, DIR/r_t_R<n>.csv and DIR/spreading.png, DIR/spreading_alpha.png.
 """
 import argparse
@@ -18,7 +19,8 @@ import os
 
 import matplotlib.pyplot as plt
 
-from common import ROOT, capillary_time, power_law_fit, read_series, run_all, speed_accuracy_chart, write_rows
+from common import (AIR_MODELS, ROOT, capillary_time, in_air, power_law_fit, read_series, run_all, speed_accuracy_chart,
+                    write_rows)
 from csv_figure import save
 
 RADIUS = 0.82e-3
@@ -27,13 +29,13 @@ CONTACT = "plate/box:contact_radius_m"
 LEAKED = "plate/box:particles_in_wall"
 
 
-def scene(theta, per_radius, end_over_tau):
+def scene(theta, per_radius, end_over_tau, air=False):
     R = RADIUS
     dx = R / per_radius
     tau = capillary_time(R)
     span = 3.2 * R  # the 30 deg cap's base is 2.13 R (physics.md §3)
     depth = max(0.6e-3, 6 * dx)
-    return {
+    s = {
         "name": "spreading",
         "fluids": [{"name": "water", "preset": "water_20C"}],
         # The lowest lattice layer of the drop sits dx/2 or 3dx/2 above the wall: it touches at once.
@@ -47,6 +49,9 @@ def scene(theta, per_radius, end_over_tau):
         "output": {"directory": "", "interval": end_over_tau * tau / 4, "series_interval": tau / 200},
         "domain": {"lower": [0.0, 0.0, -depth], "upper": [span, span, 2.6 * R]},
     }
+    if air:
+        in_air(s, span, dx, overhang=0.5 * R)
+    return s
 
 
 def analyse(record, theta, per_radius):
@@ -78,7 +83,13 @@ def main():
                         help="exit 1 unless, at every resolution, alpha falls with the angle and the most wetting "
                              "wall's alpha is 0.5 +- TOL (issue #7: 0.1; the reduced test: 0.15)")
     parser.add_argument("--no-plots", action="store_true")
+    parser.add_argument("--air-comparison", action="store_true",
+                        help="instead: each case free surface, free surface at sigma / 1.18 and in air, side by side "
+                             "(spreading_air_comparison.csv)")
     args = parser.parse_args()
+    if args.air_comparison:
+        air_comparison(args)
+        return
 
     jobs, keys = [], []
     for n in args.resolutions:
@@ -146,35 +157,108 @@ def main():
         raise SystemExit(1)
 
 
+def interpolate(curve, t):
+    """r at t on a curve of (t, r) points sorted by t; nan outside it."""
+    for (t0, r0), (t1, r1) in zip(curve, curve[1:]):
+        if t0 <= t <= t1:
+            return r0 + (r1 - r0) * (t - t0) / (t1 - t0) if t1 > t0 else r0
+    return math.nan
+
+
+def rms_relative_difference(history, reference):
+    """The RMS relative difference of r(t) from a reference run's over the fit window, all the angles
+    both hold (each history: rows of theta_deg, t_over_tau, r_over_R)."""
+    curves = {}
+    for h in reference:
+        curves.setdefault(h["theta_deg"], []).append((h["t_over_tau"], h["r_over_R"]))
+    squares = []
+    for h in history:
+        if FIT_WINDOW[0] <= h["t_over_tau"] <= FIT_WINDOW[1]:
+            r_ref = interpolate(curves.get(h["theta_deg"], []), h["t_over_tau"])
+            if math.isfinite(r_ref) and r_ref > 0:
+                squares.append(((h["r_over_R"] - r_ref) / r_ref) ** 2)
+    return math.sqrt(sum(squares) / len(squares)) if squares else math.nan
+
+
+def air_comparison(args):
+    """Each resolution and angle three times (common.AIR_MODELS): free surface, free surface at
+    sigma / 1.18 (the free-surface set-up's own effective sigma) and in air (water/air, density ratio
+    830). Per case alpha of each, the RMS difference of r(t) in air from the sigma-matched free
+    surface's over the fit window, the particle counts and wall times, as spreading_air_comparison.csv;
+    r(t) of all three in spreading_air_r_t.png. Air is said to change the result where that RMS
+    difference, or the relative change of alpha, exceeds 5 %."""
+    jobs, keys = [], []
+    for n in args.resolutions:
+        for theta in args.angles:
+            name = os.path.join(args.out, f"R{n:g}_theta{theta:g}")
+            for model, (air, change, suffix, _, _) in AIR_MODELS.items():
+                jobs.append((change(scene(theta, n, args.end, air)), name + suffix))
+                keys.append((theta, n, model))
+    print(f"spreading air comparison: {len(jobs)} runs, {args.jobs} at a time", flush=True)
+    records = run_all(jobs, args.jobs)
+    results = {}
+    for key, record in zip(keys, records):
+        if record["returncode"] != 0:
+            print(f"  theta {key[0]:g}, R/dx {key[1]:g}, {key[2]}: failed: {record['message']}")
+            results[key] = None
+            continue
+        results[key] = analyse(record, key[0], key[1])
+    rows = []
+    for theta, n, model in keys:
+        if model != "free":
+            continue
+        runs = [results[(theta, n, m)] for m in ("free", "matched", "air")]
+        if any(r is None for r in runs):
+            rows.append({"theta_deg": theta, "particles_per_radius": n, "outcome": "a run failed"})
+            continue
+        (free, free_h), (matched, matched_h), (gas, gas_h) = runs
+        rms_matched = rms_relative_difference(gas_h, matched_h)
+        alpha_change = gas["alpha"] / matched["alpha"] - 1
+        rows.append({"theta_deg": theta, "particles_per_radius": n, "end_tau": args.end,
+                     "alpha_free_surface": free["alpha"], "alpha_sigma_matched": matched["alpha"], "alpha_air": gas["alpha"],
+                     "alpha_change_vs_sigma_matched": round(alpha_change, 4),
+                     "r_end_free_surface": free["r_end_over_R"], "r_end_sigma_matched": matched["r_end_over_R"],
+                     "r_end_air": gas["r_end_over_R"],
+                     "r_t_rms_air_vs_free": round(rms_relative_difference(gas_h, free_h), 4),
+                     "r_t_rms_air_vs_sigma_matched": round(rms_matched, 4),
+                     "particles_free_surface": free["fluid_particles"], "particles_air": gas["fluid_particles"],
+                     "wall_seconds_free_surface": free["wall_seconds"], "wall_seconds_air": gas["wall_seconds"],
+                     "cost_ratio": round(gas["wall_seconds"] / free["wall_seconds"], 1),
+                     "air_changes_result": int(rms_matched > 0.05 or abs(alpha_change) > 0.05), "outcome": "ok"})
+        print(f"  theta {theta:g}, R/dx {n:g}: alpha {free['alpha']} free surface, {matched['alpha']} sigma-matched, "
+              f"{gas['alpha']} with air; r(t) in air {100 * rms_matched:.1f} % RMS from the sigma-matched run; "
+              f"{free['wall_seconds']} s against {gas['wall_seconds']} s")
+    write_rows(os.path.join(args.out, "spreading_air_comparison.csv"), rows)
+    if args.no_plots:
+        return
+    fig, axes = plt.subplots(1, len(args.angles), figsize=(4.5 * len(args.angles), 4), squeeze=False)
+    for ax, theta in zip(axes[0], args.angles):
+        for (th, n, model), result in results.items():
+            if th != theta or result is None:
+                continue
+            _, _, _, style, what = AIR_MODELS[model]
+            pts = [(h["t_over_tau"], h["r_over_R"]) for h in result[1] if h["t_over_tau"] > 0]
+            ax.loglog([p[0] for p in pts], [p[1] for p in pts], style, lw=1,
+                      label=f"R/dx = {n:g}, {what}: α = {result[0]['alpha']:.3f}")
+        for edge in FIT_WINDOW:
+            ax.axvline(edge, color="0.7", lw=0.6)
+        ax.set(xlabel="(t − t0) / τ", ylabel="r / R", title=f"θ0 = {theta:g}°: with and without air")
+        ax.legend(fontsize=7)
+    save(fig, os.path.join(args.out, "spreading_air_r_t.png"))
+
+
 def speed_accuracy(out, fits, histories, wetting):
     """Two errors per resolution against its wall time: the most wetting wall's |alpha - 0.5| (the
     reference, Biance et al.'s inertial t^(1/2)), and the RMS relative difference of r(t) from the
     finest run's over the fit window, all angles (self-convergence; the finest run has none)."""
     finest = max(histories)
-    reference = {}
-    for h in histories[finest]:
-        reference.setdefault(h["theta_deg"], []).append((h["t_over_tau"], h["r_over_R"]))
-
-    def interpolate(curve, t):
-        for (t0, r0), (t1, r1) in zip(curve, curve[1:]):
-            if t0 <= t <= t1:
-                return r0 + (r1 - r0) * (t - t0) / (t1 - t0) if t1 > t0 else r0
-        return math.nan
-
     points, rows = [], []
     for n in sorted(histories):
         mine = [f for f in fits if f["particles_per_radius"] == n]
         seconds = sum(f["wall_seconds"] for f in mine)
         wet = next((f for f in mine if f["theta_deg"] == wetting), None)
         alpha_error = abs(wet["alpha"] - 0.5) if wet else math.nan
-        squares = []
-        if n != finest:
-            for h in histories[n]:
-                if FIT_WINDOW[0] <= h["t_over_tau"] <= FIT_WINDOW[1]:
-                    r_ref = interpolate(reference.get(h["theta_deg"], []), h["t_over_tau"])
-                    if math.isfinite(r_ref) and r_ref > 0:
-                        squares.append(((h["r_over_R"] - r_ref) / r_ref) ** 2)
-        r_error = math.sqrt(sum(squares) / len(squares)) if squares else math.nan
+        r_error = rms_relative_difference(histories[n], histories[finest]) if n != finest else math.nan
         rows.append({"particles_per_radius": n, "wall_seconds_all_angles": round(seconds, 1),
                      "alpha_error_wetting": round(alpha_error, 4), "r_t_rms_vs_finest": round(r_error, 4)})
         points.append({"label": f"R/dx {n:g}", "wall_seconds": seconds, "error": alpha_error, "series": f"|α({wetting:g}°) − 0.5|"})
