@@ -63,6 +63,7 @@ struct FluidPairTables {
   const Real* alphaSoundH;        //!< α c̄ h of artificialViscosityAcceleration
   const Real* viscosityOf;        //!< μ_a, for the wall pairs
   const Real* strength;           //!< s_ab of seed eq. (7)
+  const unsigned char* pairwiseRow;  //!< per phase a: some s_ab ≠ 0 (else a's rows skip the pairwise force)
   const Real* volume;             //!< V_j
 };
 
@@ -113,18 +114,22 @@ void accelerateFluidRows(FluidState& s, const FluidPairTables& t) {
     // The row's near part holds every pair within the kernel's support (NeighborList::near); beyond it,
     // where the list reaches only for the longer pairwise cutoff (about two thirds of a PF-SPH row),
     // the pressure and viscous terms are exact zeros and only the pairwise force is summed.
+    // A phase with no pairwise strength (a gas under the default table) adds only exact zeros there:
+    // its rows skip the pairwise force and the far part altogether.
+    const bool rowPairwise = Pairwise && t.pairwiseRow[phi];
     const auto row = s.fluidNeighbours.near(i);
-    const auto farRow = s.fluidNeighbours.of(i).subspan(row.size());
+    const auto farRow = rowPairwise ? s.fluidNeighbours.of(i).subspan(row.size()) : std::span<const Index>();
     const Real* strengthRow = t.strength + static_cast<std::size_t>(phi) * t.phases;
     if (vectorised) {
       const simd::FluidRowQuery query{xi.data(), ui.data(), pi, rhoi, viscosityRow, alphaRow, strengthRow};
-      const auto sums =
-          simd::sumFluidRow<Pairwise, Periodic, Artificial>(arrays, query, row.data(), static_cast<std::int32_t>(row.size()));
+      const auto count = static_cast<std::int32_t>(row.size());
+      const auto sums = rowPairwise ? simd::sumFluidRow<true, Periodic, Artificial>(arrays, query, row.data(), count)
+                                    : simd::sumFluidRow<false, Periodic, Artificial>(arrays, query, row.data(), count);
       pressureSum = Vec3(sums.pressure[0], sums.pressure[1], sums.pressure[2]);
       viscousSum = Vec3(sums.viscous[0], sums.viscous[1], sums.viscous[2]);
       artificialSum = Vec3(sums.artificial[0], sums.artificial[1], sums.artificial[2]);
       pairForce = Vec3(sums.pairwise[0], sums.pairwise[1], sums.pairwise[2]);
-      if constexpr (Pairwise) {
+      if (rowPairwise) {
         const auto far = simd::sumPairwiseRow<Periodic>(arrays, query, farRow.data(), static_cast<std::int32_t>(farRow.size()));
         pairForce += Vec3(far.force[0], far.force[1], far.force[2]);
       }
@@ -135,7 +140,7 @@ void accelerateFluidRows(FluidState& s, const FluidPairTables& t) {
       const Real r = std::sqrt(r2);
       const int phj = phase[j];
       if constexpr (Pairwise) {
-        if (r < cutoff) {
+        if (rowPairwise && r < cutoff) {
           const Real strength = strengthRow[phj];
           if (strength != 0 && r > 0) pairForce += (strength * pairwiseForceShape(r, cutoff) / r) * rij;
         }
@@ -157,7 +162,7 @@ void accelerateFluidRows(FluidState& s, const FluidPairTables& t) {
         artificialSum -= (mass[j] * Pi) * gradW;
       }
     }
-    if constexpr (Pairwise) {
+    if (rowPairwise) {
       for (const Index j : vectorised ? std::span<const Index>() : farRow) {
         const Vec3 rij = Periodic ? domain.displacement(xi, position[j]) : Vec3(xi - position[j]);
         const Real r = rij.norm();
@@ -175,7 +180,7 @@ void accelerateFluidRows(FluidState& s, const FluidPairTables& t) {
 }
 }  // namespace
 
-void computeAccelerations(FluidState& s) {
+long long computeAccelerations(FluidState& s) {
   auto& f = s.fluid;
   const Index n = f.ownedCount();
   const Kernel kernel = s.kernel;
@@ -185,10 +190,12 @@ void computeAccelerations(FluidState& s) {
   // no table arithmetic: the harmonic-mean viscosity factor 4 μ_a μ_b / (μ_a + μ_b) of
   // viscousAcceleration and α c̄ h of artificialViscosityAcceleration (sph/pair_terms.hpp).
   std::vector<Real> viscosityOf(phases), harmonicViscosity(phases * phases), alphaSoundH(phases * phases), strength(phases * phases, 0);
+  std::vector<unsigned char> pairwiseRow(phases, 0);
   for (int a = 0; a < phases; ++a) {
     viscosityOf[a] = s.materials[a].dynamicViscosity;
     for (int b = 0; b < phases; ++b) {
       if (s.pairwise.enabled()) strength[a * phases + b] = s.pairwise.fluidFluid(a, b);
+      if (strength[a * phases + b] != 0) pairwiseRow[a] = 1;
       const Material &ma = s.materials[a], &mb = s.materials[b];
       const Real muSum = ma.dynamicViscosity + mb.dynamicViscosity;
       harmonicViscosity[a * phases + b] = muSum > 0 ? 4 * ma.dynamicViscosity * mb.dynamicViscosity / muSum : 0;
@@ -203,7 +210,7 @@ void computeAccelerations(FluidState& s) {
 #pragma omp parallel for schedule(static)
   for (Index j = 0; j < f.size(); ++j) volume[j] = f.mass[j] / f.density[j];
   const FluidPairTables tables{phases, harmonicViscosity.data(), alphaSoundH.data(), viscosityOf.data(), strength.data(),
-                               volume.data()};
+                               pairwiseRow.data(), volume.data()};
   // One instantiation of the row loop per combination of the switches that change its inner loop
   // (pairwise force, periodic axes, artificial viscosity), so that it carries none of the tests per pair.
   const bool pairwise = s.pairwise.enabled();
@@ -232,6 +239,17 @@ void computeAccelerations(FluidState& s) {
       w.force[k] = F;
     });
   }
+
+  // The entries evaluated (the bench's pair rates): every row's near part and wall entries, and the
+  // far parts of the rows that sum the pairwise force.
+  long long evaluated = 0;
+  for (Index i = 0; i < n; ++i) {
+    const auto& list = s.fluidNeighbours;
+    evaluated += static_cast<long long>(pairwise && pairwiseRow[f.phase[i]] ? list.of(i).size() : list.near(i).size());
+    for (const auto& w : s.walls) evaluated += static_cast<long long>(w.fluidToWall.of(i).size());
+  }
+  for (const auto& w : s.walls) evaluated += static_cast<long long>(w.wallToFluid.totalPairs());
+  return evaluated;
 }
 
 bool vectorisedRowsAvailable() { return simd::fluidRowsAvailable(); }

@@ -311,8 +311,8 @@ void Solver::evaluateAt(Real t) {
   FluidState s = prepareFields(t);
   ++evaluations_;
   double start = omp_get_wtime();
-  computeAccelerations(s);
-  account(Stage::Forces, start, fluidSidePairs(false) + wallSidePairs(false));
+  const long long forcePairs = computeAccelerations(s);
+  account(Stage::Forces, start, forcePairs);
   if (settings_.densityUpdate == DensityUpdate::Continuity) {
     start = omp_get_wtime();
     computeDensityRate(s);

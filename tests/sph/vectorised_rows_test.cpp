@@ -24,7 +24,15 @@ struct Case {
 // The accelerations of the case's lattice, by the vectorised or the scalar rows, from a list whose rows
 // are split at the kernel support (near part first, NeighborList::near) or whole. `farEntries` gets the
 // number of entries beyond the near parts.
-std::vector<Vec3> accelerations(const Case& c, bool vectorised, bool splitRows, Index* farEntries = nullptr) {
+// With `inertGas` the second phase has no pairwise strength with either phase but `gasSelfStrength`
+// with itself (0: a gas of the default table, whose rows the force pass skips for the pairwise force).
+struct GasTable {
+  bool inertGas = false;
+  Real gasSelfStrength = 0;
+  long long* evaluated = nullptr;  //!< the list entries the force pass evaluated
+};
+std::vector<Vec3> accelerations(const Case& c, bool vectorised, bool splitRows, Index* farEntries = nullptr,
+                                GasTable gas = {}) {
   const Real dx = 0.01;
   Domain domain;
   domain.lower = Vec3(0, 0, 0);
@@ -58,8 +66,8 @@ std::vector<Vec3> accelerations(const Case& c, bool vectorised, bool splitRows, 
   if (c.pairwise) {
     lattice.pairwise = PairwiseForceTable(cutoff, 2, 1);
     lattice.pairwise.setFluidFluid(0, 0, 2e-6);
-    lattice.pairwise.setFluidFluid(0, 1, 0.5e-6);
-    lattice.pairwise.setFluidFluid(1, 1, 0);
+    lattice.pairwise.setFluidFluid(0, 1, gas.inertGas ? 0 : 0.5e-6);
+    lattice.pairwise.setFluidFluid(1, 1, gas.inertGas ? gas.gasSelfStrength : 0);
   }
   const Real radius = c.pairwise ? cutoff : lattice.kernel.supportRadius();
   lattice.grid.build(f.position, radius, domain, 3);
@@ -73,7 +81,8 @@ std::vector<Vec3> accelerations(const Case& c, bool vectorised, bool splitRows, 
 
   FluidState state = lattice.state(Vec3(0, 0, -9.81));
   state.vectorisedRows = vectorised;
-  computeAccelerations(state);
+  const long long evaluated = computeAccelerations(state);
+  if (gas.evaluated) *gas.evaluated = evaluated;
   return f.acceleration;
 }
 
@@ -125,6 +134,23 @@ TEST(VectorisedRows, SplitRowsMatchWholeRows) {
             << "kernel " << (kernel == KernelType::WendlandC2 ? "Wendland" : "cubic") << " periodic " << periodic
             << " vectorised " << vectorised;
       }
+}
+
+// A phase with no pairwise strength (a gas under the default table) skips the pairwise force and its
+// rows' far parts. The same accelerations as when that gas carries a negligible strength (1e-300 N)
+// with itself, which makes its rows sum everything, both loops.
+TEST(VectorisedRows, InertGasRowsSkipOnlyZeros) {
+  for (const KernelType kernel : {KernelType::WendlandC2, KernelType::CubicSpline})
+    for (const bool vectorised : {false, true}) {
+      if (vectorised && !vectorisedRowsAvailable()) continue;
+      const Case c{kernel, true, false, true};
+      long long skippedEntries = 0, summedEntries = 0;
+      const auto skipped = accelerations(c, vectorised, true, nullptr, {true, 0, &skippedEntries});
+      const auto summed = accelerations(c, vectorised, true, nullptr, {true, 1e-300, &summedEntries});
+      EXPECT_LT(skippedEntries, summedEntries) << "the gas rows' far parts were not skipped";
+      EXPECT_EQ(relativeDeviation(skipped, summed), 0)
+          << "kernel " << (kernel == KernelType::WendlandC2 ? "Wendland" : "cubic") << " vectorised " << vectorised;
+    }
 }
 
 // Density summation: the fluid and the wall sums, a wall slab under the lattice, both kernels, with

@@ -130,8 +130,10 @@ void extrapolateWallValues(FluidState& s);
 void pairAccelerationsNearWalls(const FluidState& s, std::vector<Vec3>& out);
 
 //! 4. Accelerations of the owned fluid particles (pressure, viscosity, pairwise force, gravity) and
-//!    the equal and opposite force on each wall particle.
-void computeAccelerations(FluidState& s);
+//!    the equal and opposite force on each wall particle. Returns the list entries it evaluated: all
+//!    of them, less the far parts of the rows whose phase has no pairwise force with any fluid phase
+//!    (a gas under the default strengths, docs/ARCHITECTURE.md), which it skips.
+long long computeAccelerations(FluidState& s);
 
 //! Whether computeAccelerations can take its vectorised rows here (FluidState::vectorisedRows).
 bool vectorisedRowsAvailable();
