@@ -102,6 +102,14 @@ def droplet_map_table(out, name, x, y):
     return markdown_table(rows, columns)
 
 
+def air_cost_columns(verdict, threads=False):
+    """The last columns of every air comparison's table: particles, wall times, the cost ratio and the verdict."""
+    return [("particles free / air", lambda r: f"{r['particles_free_surface']} / {r['particles_air']}"),
+            ("wall time [s] free / air", lambda r: f"{r['wall_seconds_free_surface']} / {r['wall_seconds_air']}"),
+            *([("threads", "threads")] if threads else []), ("cost ratio", "cost_ratio"),
+            (verdict, lambda r: "yes" if r["air_changes_result"] == "1" else "no")]
+
+
 def air_table(out):
     rows = read(os.path.join(out, "impact_air", "impact_air_comparison.csv"))
     if not rows:
@@ -111,10 +119,7 @@ def air_table(out):
                                  ("change", lambda r: f"{100 * float(r['beta_max_change']):+.1f} %"),
                                  ("t(β_max) [ms] free / air", lambda r: f"{r['t_beta_max_ms_free_surface']} / {r['t_beta_max_ms_air']}"),
                                  ("β_lat free / air", lambda r: f"{r['beta_lateral_free_surface']} / {r['beta_lateral_air']}"),
-                                 ("particles free / air", lambda r: f"{r['particles_free_surface']} / {r['particles_air']}"),
-                                 ("wall time [s] free / air", lambda r: f"{r['wall_seconds_free_surface']} / {r['wall_seconds_air']}"),
-                                 ("cost ratio", "cost_ratio"),
-                                 ("air changes β_max", lambda r: "yes" if r["air_changes_result"] == "1" else "no")])
+                                 *air_cost_columns("air changes β_max")])
 
 
 def spreading_air_table(out):
@@ -126,10 +131,7 @@ def spreading_air_table(out):
                                  ("α in air vs σ-matched", lambda r: f"{100 * float(r['alpha_change_vs_sigma_matched']):+.1f} %"),
                                  ("r/R at the end, free / σ-matched / air", lambda r: f"{r['r_end_free_surface']} / {r['r_end_sigma_matched']} / {r['r_end_air']}"),
                                  ("r(t) RMS, air vs free / vs σ-matched", lambda r: f"{100 * float(r['r_t_rms_air_vs_free']):.1f} / {100 * float(r['r_t_rms_air_vs_sigma_matched']):.1f} %"),
-                                 ("particles free / air", lambda r: f"{r['particles_free_surface']} / {r['particles_air']}"),
-                                 ("wall time [s] free / air", lambda r: f"{r['wall_seconds_free_surface']} / {r['wall_seconds_air']}"),
-                                 ("cost ratio", "cost_ratio"),
-                                 ("air changes the result", lambda r: "yes" if r["air_changes_result"] == "1" else "no")])
+                                 *air_cost_columns("air changes the result")])
 
 
 def crown_air_table(out):
@@ -141,10 +143,7 @@ def crown_air_table(out):
                                  ("n free / σ-matched / air", lambda r: f"{r['n_free_surface']} / {r['n_sigma_matched']} / {r['n_air']}"),
                                  ("C free / σ-matched / air", lambda r: f"{r['C_free_surface']} / {r['C_sigma_matched']} / {r['C_air']}"),
                                  ("r_c(t) RMS, air vs free / vs σ-matched", lambda r: f"{100 * float(r['rc_rms_air_vs_free']):.1f} / {100 * float(r['rc_rms_air_vs_sigma_matched']):.1f} %"),
-                                 ("particles free / air", lambda r: f"{r['particles_free_surface']} / {r['particles_air']}"),
-                                 ("wall time [s] free / air", lambda r: f"{r['wall_seconds_free_surface']} / {r['wall_seconds_air']}"),
-                                 ("threads", "threads"), ("cost ratio", "cost_ratio"),
-                                 ("air changes the result", lambda r: "yes" if r["air_changes_result"] == "1" else "no")])
+                                 *air_cost_columns("air changes the result", threads=True)])
 
 
 def main():
