@@ -193,9 +193,9 @@ long long computeAccelerations(FluidState& s) {
   std::vector<unsigned char> pairwiseRow(phases, 0);
   for (int a = 0; a < phases; ++a) {
     viscosityOf[a] = s.materials[a].dynamicViscosity;
+    pairwiseRow[a] = s.pairwise.enabled() && s.pairwise.actsBetweenFluids(a);
     for (int b = 0; b < phases; ++b) {
       if (s.pairwise.enabled()) strength[a * phases + b] = s.pairwise.fluidFluid(a, b);
-      if (strength[a * phases + b] != 0) pairwiseRow[a] = 1;
       const Material &ma = s.materials[a], &mb = s.materials[b];
       const Real muSum = ma.dynamicViscosity + mb.dynamicViscosity;
       harmonicViscosity[a * phases + b] = muSum > 0 ? 4 * ma.dynamicViscosity * mb.dynamicViscosity / muSum : 0;
@@ -240,15 +240,15 @@ long long computeAccelerations(FluidState& s) {
     });
   }
 
-  // The entries evaluated (the bench's pair rates): every row's near part and wall entries, and the
-  // far parts of the rows that sum the pairwise force.
-  long long evaluated = 0;
-  for (Index i = 0; i < n; ++i) {
-    const auto& list = s.fluidNeighbours;
-    evaluated += static_cast<long long>(pairwise && pairwiseRow[f.phase[i]] ? list.of(i).size() : list.near(i).size());
-    for (const auto& w : s.walls) evaluated += static_cast<long long>(w.fluidToWall.of(i).size());
-  }
-  for (const auto& w : s.walls) evaluated += static_cast<long long>(w.wallToFluid.totalPairs());
+  // The entries evaluated (the bench's pair rates): every entry of the owned rows and of the wall rows,
+  // less the far parts that rows of a phase without pairwise strength skipped (counted only then).
+  const auto ownedEntries = [n](const NeighborList& list) { return static_cast<long long>(list.offsets[std::min(n, list.queryCount())]); };
+  long long evaluated = ownedEntries(s.fluidNeighbours);
+  for (const auto& w : s.walls) evaluated += ownedEntries(w.fluidToWall) + w.wallToFluid.totalPairs();
+  if (pairwise && std::find(pairwiseRow.begin(), pairwiseRow.end(), 0) != pairwiseRow.end())
+    for (Index i = 0; i < n; ++i)
+      if (!pairwiseRow[f.phase[i]])
+        evaluated -= static_cast<long long>(s.fluidNeighbours.of(i).size() - s.fluidNeighbours.near(i).size());
   return evaluated;
 }
 

@@ -42,6 +42,18 @@ void PairwiseForceTable::setFluidFluid(int a, int b, Real s) {
   fluidFluid_[static_cast<std::size_t>(b * phases_ + a)] = s;
 }
 
+bool PairwiseForceTable::actsBetweenFluids(int a) const {
+  for (int b = 0; b < phases_; ++b)
+    if (fluidFluid(a, b) != 0) return true;
+  return false;
+}
+
+bool PairwiseForceTable::acts(int a) const {
+  for (int surface = 0; surface < surfaces_; ++surface)
+    if (fluidWall(a, surface) != 0) return true;
+  return actsBetweenFluids(a);
+}
+
 void PairwiseForceTable::setFluidWall(int a, int surface, Real s) {
   checkPhase(a);
   if (surface < 0 || surface >= surfaces_)

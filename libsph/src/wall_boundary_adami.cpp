@@ -87,11 +87,8 @@ void pairAccelerationsNearWalls(const FluidState& s, std::vector<Vec3>& out) {
   const Index n = f.ownedCount();
   // A phase with no strength towards any fluid phase or wall surface (a gas under the default table)
   // gets an exact zero: skipped.
-  std::vector<unsigned char> interacts(static_cast<std::size_t>(s.pairwise.phases()), 0);
-  for (int a = 0; a < s.pairwise.phases(); ++a) {
-    for (int b = 0; b < s.pairwise.phases(); ++b) interacts[a] |= s.pairwise.fluidFluid(a, b) != 0;
-    for (int surface = 0; surface < s.pairwise.surfaces(); ++surface) interacts[a] |= s.pairwise.fluidWall(a, surface) != 0;
-  }
+  std::vector<unsigned char> interacts(static_cast<std::size_t>(s.pairwise.phases()));
+  for (int a = 0; a < s.pairwise.phases(); ++a) interacts[a] = s.pairwise.acts(a);
 #pragma omp parallel for schedule(dynamic, 64)
   for (Index i = 0; i < n; ++i) {
     if (!interacts[static_cast<std::size_t>(f.phase[i])]) continue;

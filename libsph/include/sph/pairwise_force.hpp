@@ -87,6 +87,11 @@ class PairwiseForceTable {
   Real fluidWall(int a, int surface) const {
     return surface < surfaces_ ? fluidWall_[static_cast<std::size_t>(a * surfaces_ + surface)] : Real(0);
   }
+  //! Whether fluid phase a has a non-zero strength with some fluid phase; without one (a gas under the
+  //! default table) its pair sums add exact zeros, which the passes skip.
+  bool actsBetweenFluids(int a) const;
+  //! Whether fluid phase a has a non-zero strength with some fluid phase or wall surface.
+  bool acts(int a) const;
 
  private:
   void checkPhase(int a) const;
