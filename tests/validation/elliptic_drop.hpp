@@ -14,6 +14,7 @@
 #include "sph/diagnostics.hpp"
 #include "sph/lattice.hpp"
 #include "sph/solver.hpp"
+#include "langevin_anneal.hpp"
 
 namespace elliptic_drop {
 
@@ -62,19 +63,14 @@ inline std::vector<AspectSample> runEllipticDrop(const EllipticDropOptions& o) {
     for (int k = 0; k < 2; ++k) p[k] = std::abs(p[k] + jitter(rng));
     s.fluid().add(p, Vec3::Zero(), latticeParticleMass(1000, dx, 2), 0, id++);
   }
-  std::normal_distribution<Real> normal(0, 1);
-  const Real capillarySpeed = std::sqrt(sigma / (1000 * R0)), tau = 5e-4;  // Langevin relaxation time
+  const Real capillarySpeed = std::sqrt(sigma / (1000 * R0));
+  anneal::LangevinAnneal shake{o.anneal * capillarySpeed, 0.5 * o.endTime};
   std::vector<AspectSample> out;
   Real next = o.endTime / 20;
   while (s.time() < o.endTime) {
     const Real dt = s.step();
-    const Real thermal = o.anneal * capillarySpeed * std::max(Real(0), 1 - s.time() / (0.5 * o.endTime));
     auto& f = s.fluid();
-    if (thermal > 0) {
-      const Real keep = 1 - dt / tau, kick = thermal * std::sqrt(2 * dt / tau);
-      for (Index i = 0; i < f.ownedCount(); ++i)
-        for (int k = 0; k < 2; ++k) f.velocity[i][k] = keep * f.velocity[i][k] + kick * normal(rng);
-    }
+    shake.apply(f, 2, s.time(), dt);
     if (s.time() < next) continue;
     next += o.endTime / 20;
     Real xx = 0, yy = 0;

@@ -32,6 +32,7 @@
 #include "sph/diagnostics.hpp"
 #include "sph/droplet_shape.hpp"
 #include "sph/lattice.hpp"
+#include "langevin_anneal.hpp"
 #include "mirrored_drop.hpp"
 #include "sph/solver.hpp"
 #include "wall/primitives.hpp"
@@ -77,6 +78,10 @@ struct SessileOptions {
   Real wallSpacingRatio = 1;
   //! The no-penetration guard on the plate (sph/wall_crossing.hpp).
   bool noPenetrationGuard = true;
+  //! Langevin anneal (langevin_anneal.hpp): thermal speed at the start / √(σ/(ρR0)), cooled to 0
+  //! at half the run; 0 runs without it.
+  Real annealSpeed = 0;
+  Real annealFrictionTime = 5e-4;  //!< the anneal's τ_L [s]
 };
 
 inline SessileResult runSessileDrop(Real targetDeg, Real radiusOverDx, Real endTime, const SessileOptions& options = {}) {
@@ -112,8 +117,11 @@ inline SessileResult runSessileDrop(Real targetDeg, Real radiusOverDx, Real endT
   Solver s(st, MaterialTable({water}), domain);
 
   const CapGeometry cap = equilibriumCap(R0, theta, dim);
+  const CapGeometry start = options.initialCapAngleDeg >= 180
+                                ? CapGeometry{R0, 0, 2 * R0}
+                                : equilibriumCap(R0, options.initialCapAngleDeg * std::numbers::pi / 180, dim);
   const int layers = static_cast<int>(std::ceil(std::max(cutoff, 2 * h) / wallDx)) + 1;
-  const Real reach = std::ceil((std::max(cap.baseRadius, R0) + cutoff) / dx + 3) * dx;
+  const Real reach = std::ceil((std::max({cap.baseRadius, start.baseRadius, R0}) + cutoff) / dx + 3) * dx;
   const Real margin = std::ceil(cutoff / dx + 1) * dx;
   wall::ParticleWall plate("plate");
   Vec3 plateLower(-margin, -margin, -margin), plateUpper(reach, reach, reach), normal = Vec3::Zero();
@@ -128,9 +136,6 @@ inline SessileResult runSessileDrop(Real targetDeg, Real radiusOverDx, Real endT
   std::mt19937 rng(3);
   std::uniform_real_distribution<Real> jitter(-0.1 * dx, 0.1 * dx);
   GlobalId id = 0;
-  const CapGeometry start = options.initialCapAngleDeg >= 180
-                                ? CapGeometry{R0, 0, 2 * R0}
-                                : equilibriumCap(R0, options.initialCapAngleDeg * std::numbers::pi / 180, dim);
   Vec3 centre = Vec3::Zero();
   centre[up] = start.height - start.sphereRadius;
   const Real extent = start.sphereRadius + dx;
@@ -150,8 +155,10 @@ inline SessileResult runSessileDrop(Real targetDeg, Real radiusOverDx, Real endT
   Real sumFit = 0, sumVolume = 0, sumBase = 0, sumFittedBase = 0, sumEquimolarBase = 0, sumOffset = 0;
   int samples = 0;
   Real nextSample = 0.75 * endTime;
+  anneal::LangevinAnneal shake(options.annealSpeed * capillarySpeed, 0.5 * endTime, options.annealFrictionTime);
   while (s.time() < endTime) {
-    s.step();
+    const Real dt = s.step();
+    shake.apply(s.fluid(), dim, s.time(), dt);
     if (s.time() < 0.75 * endTime) continue;
     r.maxSpeedLate = std::max(r.maxSpeedLate, maxSpeed(s.fluid()) / capillarySpeed);
     if (s.time() < nextSample) continue;

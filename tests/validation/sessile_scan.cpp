@@ -1,6 +1,6 @@
 // Scratch driver (not a ctest) for the contact-angle cases:
 //   one sessile drop: `sessile_scan θ0 R0/dx end_time pairForceInWallPressure(0|1) continuity(0|1)
-//                      [initial cap angle, deg] [dimension] [profile.csv] [viscosity, Pa s] [no-slip (0|1)] [wall spacing / dx] [c0, m/s] [guard (0|1)]`;
+//                      [initial cap angle, deg] [dimension] [profile.csv] [viscosity, Pa s] [no-slip (0|1)] [wall spacing / dx] [c0, m/s] [guard (0|1)] [anneal / √(σ/ρR0)] [anneal friction time, s]`;
 //   one ridge on a tube (tests/wall/part_wettability.hpp): `sessile_scan ridge θ0 R0/dx end_time`;
 //   a free 2D drop started as an ellipse (elliptic_drop.hpp):
 //     `sessile_scan ellipse e R0/dx end_time viscosity [anneal] [c0, m/s] [H_pf/dx] [continuity (0|1)]`;
@@ -68,6 +68,8 @@ int main(int argc, char** argv) {
   if (argc > 11) o.wallSpacingRatio = std::atof(argv[11]);
   if (argc > 12) o.soundSpeed = std::atof(argv[12]);
   if (argc > 13) o.noPenetrationGuard = std::atoi(argv[13]) != 0;
+  if (argc > 14) o.annealSpeed = std::atof(argv[14]);
+  if (argc > 15) o.annealFrictionTime = std::atof(argv[15]);
   const auto r = sessile::runSessileDrop(std::atof(argv[1]), std::atof(argv[2]), std::atof(argv[3]), o);
   std::cout << "theta0 " << argv[1] << " fit " << r.fittedAngleDeg << " volume " << r.volumeAngleDeg << " a/R0 "
             << r.baseRadius << " fitted a/R0 " << r.fittedBaseRadius << " equimolar a/R0 " << r.equimolarBaseRadius << " offset/dx " << r.surfaceOffset << " target " << r.targetBaseRadius << " fit centre " << r.fitCentreUp << " fit radius " << r.fitRadius << " umax " << r.maxSpeedLate << " N " << r.particles
