@@ -5,7 +5,9 @@
 // shakes the packing loose, like the vibration that experimenters use to reach a reproducible
 // equilibrium angle on a hysteretic surface (Della Volpe et al., Colloids Surf. A 206, 2002), and is
 // cooled linearly to zero by the end of the anneal; the drop then settles without it before anything
-// is measured.
+// is measured. Measured (session 20): it narrows the window between advancing and receding starts
+// but leaves the drop where the packing freezes, not at equilibrium, so the validation does not use
+// it; a research switch of sessile_scan and the elliptic probe.
 #pragma once
 #include <algorithm>
 #include <cmath>
