@@ -13,8 +13,9 @@ Fit: r_c/D = C (tU/D - t0)^n over tU/D in [1, 4] (t from the first contact with 
 (a grid over t0, least squares in log-log for C and n at each). Criteria (issue #7): n = 0.5 +- 0.05;
 C(H1)/C(H2) = (H1/H2)^(-1/4) within 10 %; C against Yarin-Weiss (2/(3 H/D))^(1/4) reported.
 
-Status: run at R/dx = 10 (820 and 917 s on one core; n = 0.33-0.35, a miss); R/dx = 20 is estimated
-at about 2 h per run on 2 cores, over the 1 h budget (docs/validation.md says what has been measured).
+Status: run at R/dx = 8-16 (R/dx = 16: 53 and 65 min on one core; n = 0.33 and 0.41, a miss that
+does not shrink with resolution; a weaker pair force raises n: docs/validation.md, section 3). R/dx =
+20 is estimated at 2.2-2.7 h per run on one core, over the 1 h budget.
 
 Usage: scripts/validation/crown.py [--resolutions 20] [--films 0.2 0.4] [--weber 500]
        scripts/validation/crown.py --air-comparison --resolutions 8 --films 0.4 --end 1.5 --compare-from 0.5 --out DIR
@@ -84,8 +85,16 @@ def scene(weber, film, per_radius, end_over, snapshots, wall_slip="no_slip", air
     return s
 
 
-def crown_radius(points, film_height, dx, span):
-    """r_c of one snapshot (see the module doc); nan if no crown stands."""
+# The column thickness that marks the crown's foot, in film thicknesses. 1.5 is the definition the
+# criteria are judged on; the others show how much n depends on that choice (a definition that moved n
+# by more than its tolerance would make the fit a reading of the threshold, not of the crown). The
+# column counted ends at H + 0.3 D, i.e. 1.75 H on the H/D = 0.4 film, which bounds the choice above.
+FOOT_THRESHOLD = 1.5
+FOOT_THRESHOLDS_REPORTED = (1.25, 1.6)
+
+
+def crown_radius(points, film_height, dx, span, threshold=FOOT_THRESHOLD):
+    """r_c of one snapshot (see the module doc; `threshold` in film thicknesses); nan if no crown stands."""
     import numpy as np
 
     # Below H + 0.3 D only: the crown's foot, not its rim, which leans outwards, nor the droplets it sheds.
@@ -95,17 +104,19 @@ def crown_radius(points, film_height, dx, span):
     counts = np.histogram(r, bins=edges)[0]
     area = 0.25 * math.pi * (edges[1:] ** 2 - edges[:-1] ** 2)
     h = counts * dx**3 / area
-    thick = h >= 1.5 * film_height
+    thick = h >= threshold * film_height
     for k in range(len(thick) - 1, 0, -1):
         if thick[k] and thick[k - 1]:
             return edges[k + 1]
     return math.nan
 
 
-def fit_crown(t, r, window=FIT_WINDOW):
+def fit_crown(t, r, window=FIT_WINDOW, with_range=False):
     """(C, n, t0) of r = C (t - t0)^n over the fit window, t0 on a grid in [-1, 0.9] (least squares in
-    log-log at each t0; the best residual wins)."""
-    best = None
+    log-log at each t0; the best residual wins). With `with_range`, also the n range over the t0 whose
+    residual exceeds the best by at most one residual variance (the one-sigma range of n with t0
+    profiled out): n and t0 trade off, and this says how well the data fix n."""
+    best, profile = None, []
     for k in range(191):
         t0 = -1.0 + 0.01 * k
         pts = [(math.log(a - t0), math.log(b)) for a, b in zip(t, r)
@@ -119,9 +130,16 @@ def fit_crown(t, r, window=FIT_WINDOW):
         n = sum((p[0] - mx) * (p[1] - my) for p in pts) / sxx
         c = my - n * mx
         residual = sum((p[1] - c - n * p[0]) ** 2 for p in pts)
+        profile.append((residual, n, m))
         if best is None or residual < best[0]:
             best = (residual, math.exp(c), n, t0)
-    return (math.nan, math.nan, math.nan) if best is None else best[1:]
+    if best is None:
+        return (math.nan,) * (5 if with_range else 3)
+    if not with_range:
+        return best[1:]
+    variance = best[0] / max(profile[0][2] - 3, 1)
+    near = [n for residual, n, _ in profile if residual - best[0] <= variance]
+    return (*best[1:], min(near), max(near))
 
 
 def analyse(record, directory, weber, film, per_radius, wall_slip, window=FIT_WINDOW):
@@ -144,13 +162,21 @@ def analyse(record, directory, weber, film, per_radius, wall_slip, window=FIT_WI
             points = fluid["position"][:]
             if "phase" in fluid:
                 points = points[fluid["phase"][:].reshape(-1) == 0]  # the liquid; a modelled gas is phase 1
-            rc = crown_radius(points, H, dx, span)
-            rows.append({"film": film, "weber": weber, "particles_per_radius": per_radius, "wall_slip": wall_slip,
-                         "tU_over_D": round((t - t_contact) * U / DIAMETER, 5), "rc_over_D": round(rc / DIAMETER, 5)})
-    C, n, t0 = fit_crown([r["tU_over_D"] for r in rows], [r["rc_over_D"] for r in rows], window)
+            row = {"film": film, "weber": weber, "particles_per_radius": per_radius, "wall_slip": wall_slip,
+                   "tU_over_D": round((t - t_contact) * U / DIAMETER, 5),
+                   "rc_over_D": round(crown_radius(points, H, dx, span) / DIAMETER, 5)}
+            for threshold in FOOT_THRESHOLDS_REPORTED:
+                row[f"rc_over_D_at_{threshold:g}H"] = round(crown_radius(points, H, dx, span, threshold) / DIAMETER, 5)
+            rows.append(row)
+    times = [r["tU_over_D"] for r in rows]
+    C, n, t0, n_low, n_high = fit_crown(times, [r["rc_over_D"] for r in rows], window, with_range=True)
     fit = {"film": film, "weber": weber, "particles_per_radius": per_radius, "wall_slip": wall_slip, "C": round(C, 4), "n": round(n, 4),
+           "n_low": round(n_low, 4), "n_high": round(n_high, 4),
            "t0": round(t0, 3), "yarin_weiss_C": round(yarin_weiss(film), 4), "C_over_yarin_weiss": round(C / yarin_weiss(film), 4),
            "wall_seconds": round(record["wall_seconds"], 1), "threads": record["threads"]}
+    for threshold in FOOT_THRESHOLDS_REPORTED:
+        C_t, n_t, t0_t = fit_crown(times, [r[f"rc_over_D_at_{threshold:g}H"] for r in rows], window)
+        fit[f"n_at_{threshold:g}H"], fit[f"C_at_{threshold:g}H"] = round(n_t, 4), round(C_t, 4)
     return fit, rows
 
 
@@ -282,8 +308,11 @@ def main():
         fit, rows = analyse(record, directory, args.weber, film, n, slip)
         fits.append(fit)
         histories.extend(rows)
-        print(f"  H/D {film:g}, R/dx {n:g}, {slip}: C = {fit['C']} (Yarin-Weiss {fit['yarin_weiss_C']}), n = {fit['n']}, "
+        print(f"  H/D {film:g}, R/dx {n:g}, {slip}: C = {fit['C']} (Yarin-Weiss {fit['yarin_weiss_C']}), n = {fit['n']} "
+              f"(one sigma {fit['n_low']}-{fit['n_high']}), "
               f"t0 = {fit['t0']}, {fit['wall_seconds']} s")
+        print("    n with the foot at " + ", ".join(f"{t:g} H: {fit[f'n_at_{t:g}H']}" for t in FOOT_THRESHOLDS_REPORTED)
+              + f" (judged: {FOOT_THRESHOLD:g} H)")
     if not fits:
         return
     # The film-thickness scaling: C(H1)/C(H2) against (H1/H2)^(-1/4), per resolution.

@@ -58,13 +58,16 @@ def impact_table(out, tag=""):
 
 
 def crown_table(out):
-    # crown_R12: R/dx = 12, run on its own (campaign.sh: 23 and 26 min on one core).
-    rows = (read(os.path.join(out, "crown", "crown_fits.csv")) or []) + (read(os.path.join(out, "crown_R12", "crown_fits.csv")) or [])
+    # crown_R12 and crown_R16: R/dx = 12 and 16, run on their own (campaign.sh).
+    rows = [row for tag in ("crown", "crown_R12", "crown_R16") for row in read(os.path.join(out, tag, "crown_fits.csv")) or []]
     if not rows:
         return "(not run yet: scripts/validation/crown.py)"
     rows.sort(key=lambda r: (r.get("wall_slip", "no_slip"), float(r["particles_per_radius"]), float(r["film"])))
     return markdown_table(rows, [("R/dx", "particles_per_radius"), ("H/D", "film"), ("We", "weber"),
-                                 ("plate", lambda r: r.get("wall_slip", "no_slip").replace("_", "-")), ("n", "n"), ("C", "C"),
+                                 ("plate", lambda r: r.get("wall_slip", "no_slip").replace("_", "-")), ("n", "n"),
+                                 ("n, one σ", lambda r: f"{r['n_low']}–{r['n_high']}" if r.get("n_low") else "–"),
+                                 ("n, foot at 1.25 H / 1.6 H", lambda r: f"{r['n_at_1.25H']} / {r['n_at_1.6H']}" if r.get("n_at_1.6H") else "–"),
+                                 ("C", "C"),
                                  ("t0", "t0"), ("Yarin–Weiss C", "yarin_weiss_C"), ("C / Yarin–Weiss", "C_over_yarin_weiss"),
                                  ("wall time [s]", "wall_seconds"), ("threads", "threads")])
 
