@@ -111,11 +111,11 @@ def crown_radius(points, film_height, dx, span, threshold=FOOT_THRESHOLD):
     return math.nan
 
 
-def fit_crown(t, r, window=FIT_WINDOW, with_range=False):
-    """(C, n, t0) of r = C (t - t0)^n over the fit window, t0 on a grid in [-1, 0.9] (least squares in
-    log-log at each t0; the best residual wins). With `with_range`, also the n range over the t0 whose
-    residual exceeds the best by at most one residual variance (the one-sigma range of n with t0
-    profiled out): n and t0 trade off, and this says how well the data fix n."""
+def fit_crown(t, r, window=FIT_WINDOW):
+    """(C, n, t0, n_low, n_high) of r = C (t - t0)^n over the fit window, t0 on a grid in [-1, 0.9]
+    (least squares in log-log at each t0; the best residual wins). n_low..n_high is the n range over the
+    t0 whose residual exceeds the best by at most one residual variance (the one-sigma range of n with
+    t0 profiled out): n and t0 trade off, and this says how well the data fix n."""
     best, profile = None, []
     for k in range(191):
         t0 = -1.0 + 0.01 * k
@@ -130,16 +130,14 @@ def fit_crown(t, r, window=FIT_WINDOW, with_range=False):
         n = sum((p[0] - mx) * (p[1] - my) for p in pts) / sxx
         c = my - n * mx
         residual = sum((p[1] - c - n * p[0]) ** 2 for p in pts)
-        profile.append((residual, n, m))
+        profile.append((residual, n))
         if best is None or residual < best[0]:
-            best = (residual, math.exp(c), n, t0)
+            best = (residual, math.exp(c), n, t0, m)
     if best is None:
-        return (math.nan,) * (5 if with_range else 3)
-    if not with_range:
-        return best[1:]
-    variance = best[0] / max(profile[0][2] - 3, 1)
-    near = [n for residual, n, _ in profile if residual - best[0] <= variance]
-    return (*best[1:], min(near), max(near))
+        return (math.nan,) * 5
+    variance = best[0] / max(best[4] - 3, 1)  # three fitted parameters: C, n, t0
+    near = [n for residual, n in profile if residual - best[0] <= variance]
+    return (*best[1:4], min(near), max(near))
 
 
 def analyse(record, directory, weber, film, per_radius, wall_slip, window=FIT_WINDOW):
@@ -169,13 +167,13 @@ def analyse(record, directory, weber, film, per_radius, wall_slip, window=FIT_WI
                 row[f"rc_over_D_at_{threshold:g}H"] = round(crown_radius(points, H, dx, span, threshold) / DIAMETER, 5)
             rows.append(row)
     times = [r["tU_over_D"] for r in rows]
-    C, n, t0, n_low, n_high = fit_crown(times, [r["rc_over_D"] for r in rows], window, with_range=True)
+    C, n, t0, n_low, n_high = fit_crown(times, [r["rc_over_D"] for r in rows], window)
     fit = {"film": film, "weber": weber, "particles_per_radius": per_radius, "wall_slip": wall_slip, "C": round(C, 4), "n": round(n, 4),
            "n_low": round(n_low, 4), "n_high": round(n_high, 4),
            "t0": round(t0, 3), "yarin_weiss_C": round(yarin_weiss(film), 4), "C_over_yarin_weiss": round(C / yarin_weiss(film), 4),
            "wall_seconds": round(record["wall_seconds"], 1), "threads": record["threads"]}
     for threshold in FOOT_THRESHOLDS_REPORTED:
-        C_t, n_t, t0_t = fit_crown(times, [r[f"rc_over_D_at_{threshold:g}H"] for r in rows], window)
+        C_t, n_t, *_ = fit_crown(times, [r[f"rc_over_D_at_{threshold:g}H"] for r in rows], window)
         fit[f"n_at_{threshold:g}H"], fit[f"C_at_{threshold:g}H"] = round(n_t, 4), round(C_t, 4)
     return fit, rows
 

@@ -11,6 +11,7 @@ import os
 import shutil
 
 from common import ROOT
+from crown import FOOT_THRESHOLDS_REPORTED
 
 
 def read(path):
@@ -66,7 +67,9 @@ def crown_table(out):
     return markdown_table(rows, [("R/dx", "particles_per_radius"), ("H/D", "film"), ("We", "weber"),
                                  ("plate", lambda r: r.get("wall_slip", "no_slip").replace("_", "-")), ("n", "n"),
                                  ("n, one σ", lambda r: f"{r['n_low']}–{r['n_high']}" if r.get("n_low") else "–"),
-                                 ("n, foot at 1.25 H / 1.6 H", lambda r: f"{r['n_at_1.25H']} / {r['n_at_1.6H']}" if r.get("n_at_1.6H") else "–"),
+                                 ("n, foot at " + " / ".join(f"{t:g} H" for t in FOOT_THRESHOLDS_REPORTED),
+                                  lambda r: " / ".join(r[f"n_at_{t:g}H"] for t in FOOT_THRESHOLDS_REPORTED)
+                                  if r.get(f"n_at_{FOOT_THRESHOLDS_REPORTED[0]:g}H") else "–"),
                                  ("C", "C"),
                                  ("t0", "t0"), ("Yarin–Weiss C", "yarin_weiss_C"), ("C / Yarin–Weiss", "C_over_yarin_weiss"),
                                  ("wall time [s]", "wall_seconds"), ("threads", "threads")])
