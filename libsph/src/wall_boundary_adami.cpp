@@ -5,6 +5,8 @@
 #include <array>
 #include <stdexcept>
 
+#include "fluid_rows_simd.hpp"
+
 namespace sph {
 
 namespace {
@@ -85,32 +87,79 @@ void pairAccelerationsNearWalls(const FluidState& s, std::vector<Vec3>& out) {
   if (!s.pairwise.enabled()) return;
   const Real cutoff = s.pairwise.cutoff();
   const Index n = f.ownedCount();
+  const int phases = s.pairwise.phases();
   // A phase with no strength towards any fluid phase or wall surface (a gas under the default table)
   // gets an exact zero: skipped.
-  std::vector<unsigned char> interacts(static_cast<std::size_t>(s.pairwise.phases()));
-  for (int a = 0; a < s.pairwise.phases(); ++a) interacts[a] = s.pairwise.acts(a);
+  std::vector<unsigned char> interacts(static_cast<std::size_t>(phases));
+  for (int a = 0; a < phases; ++a) interacts[a] = s.pairwise.acts(a);
+  // The rows of most particles of a sessile drop or a film reach a wall, so this pass costs about as
+  // much as the force pass's pairwise sums: it takes the same four-pair rows where the processor has
+  // AVX2 and FMA (a wall's surface ids stand for the fluid's phases there, indexing a strength row per
+  // fluid phase that covers every id the wall carries; ids beyond the table read 0, as fluidWall does).
+  const bool vectorised = s.vectorisedRows && simd::fluidRowsAvailable();
+  std::vector<Real> fluidStrength(static_cast<std::size_t>(phases * phases));
+  for (int a = 0; a < phases; ++a)
+    for (int b = 0; b < phases; ++b) fluidStrength[a * phases + b] = s.pairwise.fluidFluid(a, b);
+  std::vector<std::vector<Real>> wallStrength(s.walls.size());
+  std::vector<int> wallIds(s.walls.size(), 0);
+  for (std::size_t w = 0; w < s.walls.size() && vectorised; ++w) {
+    const auto surfaces = s.walls[w].view.surface;
+    const int ids = surfaces.empty() ? 1 : *std::max_element(surfaces.begin(), surfaces.end()) + 1;
+    wallIds[w] = ids;
+    wallStrength[w].resize(static_cast<std::size_t>(phases * ids));
+    for (int a = 0; a < phases; ++a)
+      for (int id = 0; id < ids; ++id) wallStrength[w][a * ids + id] = s.pairwise.fluidWall(a, id);
+  }
+  simd::FluidRowArrays fluidArrays{};
+  fluidArrays.position = reinterpret_cast<const double*>(f.position.data());
+  fluidArrays.phase = f.phase.data();
+  fluidArrays.pairwiseCutoff = cutoff;
+  for (int k = 0; k < 3; ++k)
+    fluidArrays.periodicLength[k] = s.domain.periodic[k] ? s.domain.upper[k] - s.domain.lower[k] : 0;
+  const bool periodic = s.domain.anyPeriodic();
+  auto pairSum = [periodic](const simd::FluidRowArrays& arrays, const simd::FluidRowQuery& query, std::span<const Index> row) {
+    const auto sum = periodic ? simd::sumPairwiseRow<true>(arrays, query, row.data(), static_cast<std::int32_t>(row.size()))
+                              : simd::sumPairwiseRow<false>(arrays, query, row.data(), static_cast<std::int32_t>(row.size()));
+    return Vec3(sum.force[0], sum.force[1], sum.force[2]);
+  };
 #pragma omp parallel for schedule(dynamic, 64)
   for (Index i = 0; i < n; ++i) {
-    if (!interacts[static_cast<std::size_t>(f.phase[i])]) continue;
+    const int phi = f.phase[i];
+    if (!interacts[static_cast<std::size_t>(phi)]) continue;
     bool nearWall = false;
     // Only particles within the kernel support of a wall particle enter the wall's extrapolation.
     for (const auto& w : s.walls) nearWall = nearWall || !w.fluidToWall.near(i).empty();
     if (!nearWall) continue;
     Vec3 force = Vec3::Zero();
     const Vec3 xi = f.position[i];
-    for (const Index j : s.fluidNeighbours.of(i)) {
-      const Vec3 rij = s.domain.displacement(xi, f.position[j]);
-      const Real r = rij.norm();
-      const Real strength = s.pairwise.fluidFluid(f.phase[i], f.phase[j]);
-      if (strength != 0 && r > 0 && r < cutoff) force += (strength * pairwiseForceShape(r, cutoff) / r) * rij;
-    }
-    for (const auto& w : s.walls)
-      for (const Index k : w.fluidToWall.of(i)) {
-        const Vec3 rik = s.domain.displacement(xi, w.view.position[k]);
-        const Real r = rik.norm();
-        const Real strength = s.pairwise.fluidWall(f.phase[i], w.view.surface[k]);
-        if (strength != 0 && r > 0 && r < cutoff) force += (strength * pairwiseForceShape(r, cutoff) / r) * rik;
+    if (vectorised) {
+      simd::FluidRowQuery query{};
+      query.position = xi.data();
+      query.strength = fluidStrength.data() + static_cast<std::size_t>(phi) * phases;
+      force += pairSum(fluidArrays, query, s.fluidNeighbours.of(i));
+      for (std::size_t w = 0; w < s.walls.size(); ++w) {
+        const auto& wall = s.walls[w];
+        simd::FluidRowArrays wallArrays = fluidArrays;
+        wallArrays.position = reinterpret_cast<const double*>(wall.view.position.data());
+        wallArrays.phase = wall.view.surface.data();
+        query.strength = wallStrength[w].data() + static_cast<std::size_t>(phi) * wallIds[w];
+        force += pairSum(wallArrays, query, wall.fluidToWall.of(i));
       }
+    } else {
+      for (const Index j : s.fluidNeighbours.of(i)) {
+        const Vec3 rij = s.domain.displacement(xi, f.position[j]);
+        const Real r = rij.norm();
+        const Real strength = s.pairwise.fluidFluid(phi, f.phase[j]);
+        if (strength != 0 && r > 0 && r < cutoff) force += (strength * pairwiseForceShape(r, cutoff) / r) * rij;
+      }
+      for (const auto& w : s.walls)
+        for (const Index k : w.fluidToWall.of(i)) {
+          const Vec3 rik = s.domain.displacement(xi, w.view.position[k]);
+          const Real r = rik.norm();
+          const Real strength = s.pairwise.fluidWall(phi, w.view.surface[k]);
+          if (strength != 0 && r > 0 && r < cutoff) force += (strength * pairwiseForceShape(r, cutoff) / r) * rik;
+        }
+    }
     out[static_cast<std::size_t>(i)] = force / f.mass[i];
   }
 }

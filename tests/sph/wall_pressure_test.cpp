@@ -123,6 +123,42 @@ TEST(WallPressure, PairAccelerationsNearWallsAreTheForcePassPairwiseTerms) {
   EXPECT_LT(deviation, 1e-12 * largest);
 }
 
+TEST(WallPressure, VectorisedPairAccelerationsNearWallsMatchTheScalarPass) {
+  // The near-wall pass takes the force pass's four-pair rows on AVX2 + FMA; the scalar loop is the
+  // reference. Three surface ids on the wall, one beyond the table (no pairwise force, as fluidWall
+  // says), so that the per-surface strength rows are exercised.
+  if (!vectorisedRowsAvailable()) GTEST_SKIP() << "no AVX2 + FMA on this processor";
+  FilmOnWall film;
+  for (std::size_t k = 0; k < film.wallSurface.size(); ++k)
+    film.wallSurface[k] = film.wallPosition[k].x() < 3 * FilmOnWall::dx ? 0 : (film.wallPosition[k].x() < 6 * FilmOnWall::dx ? 1 : 2);
+  film.lattice.pairwise = PairwiseForceTable(FilmOnWall::cutoff, 1, 2);
+  film.lattice.pairwise.setFluidFluid(0, 0, 2e-6);
+  film.lattice.pairwise.setFluidWall(0, 0, 0.7e-6);
+  film.lattice.pairwise.setFluidWall(0, 1, 1.6e-6);
+  FluidState state = film.lattice.state(Vec3::Zero());
+  std::vector<Vec3> scalar, vectorised;
+  state.vectorisedRows = false;
+  pairAccelerationsNearWalls(state, scalar);
+  state.vectorisedRows = true;
+  pairAccelerationsNearWalls(state, vectorised);
+  ASSERT_EQ(scalar.size(), vectorised.size());
+  Real largest = 0, deviation = 0;
+  for (std::size_t i = 0; i < scalar.size(); ++i) {
+    largest = std::max(largest, scalar[i].norm());
+    deviation = std::max(deviation, (vectorised[i] - scalar[i]).norm());
+  }
+  EXPECT_GT(largest, 0);
+  EXPECT_LT(deviation, 1e-12 * largest);
+  // The surfaces matter: with every wall particle on surface 0 the accelerations differ well beyond
+  // round-off, so the strength rows of surfaces 1 and 2 (beyond the table) were read.
+  for (auto& id : film.wallSurface) id = 0;
+  std::vector<Vec3> oneSurface;
+  pairAccelerationsNearWalls(state, oneSurface);
+  Real change = 0;
+  for (std::size_t i = 0; i < scalar.size(); ++i) change = std::max(change, (oneSurface[i] - vectorised[i]).norm());
+  EXPECT_GT(change, 1e-3 * largest);
+}
+
 }  // namespace
 
 TEST(WallVelocity, FreeSlipGhostsKeepTheTangentialFlowAndReverseTheNormalOne) {
