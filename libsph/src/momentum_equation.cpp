@@ -55,6 +55,22 @@ inline Vec3 wallPairAcceleration(const FluidState& s, const Kernel& kernel, cons
   return a;
 }
 
+// The owned entries of w.fluidToWall (rows 0 .. owned) grouped by wall particle, each as (entry,
+// fluid particle), in row order within a group: a counting sort, one pass to count and one to place.
+void groupPairsByWall(WallNeighbourhood& w, Index owned) {
+  const auto& list = w.fluidToWall;
+  const Index nw = static_cast<Index>(w.view.size());
+  w.pairsByWallOffsets.assign(static_cast<std::size_t>(nw) + 1, 0);
+  const Index entries = list.offsets[static_cast<std::size_t>(owned)];
+  for (Index e = 0; e < entries; ++e) ++w.pairsByWallOffsets[static_cast<std::size_t>(list.indices[e]) + 1];
+  for (Index k = 0; k < nw; ++k) w.pairsByWallOffsets[k + 1] += w.pairsByWallOffsets[k];
+  w.pairsByWall.resize(static_cast<std::size_t>(entries));
+  std::vector<Index> next(w.pairsByWallOffsets.begin(), w.pairsByWallOffsets.end() - 1);
+  for (Index i = 0; i < owned; ++i)
+    for (Index e = list.offsets[i]; e < list.offsets[i + 1]; ++e)
+      w.pairsByWall[static_cast<std::size_t>(next[static_cast<std::size_t>(list.indices[e])]++)] = {e, i};
+}
+
 // What the fluid–fluid rows read of the materials, per pair of phases (a, b) at [a * phases + b], and
 // the volumes V_j = m_j/ρ_j of all particles.
 struct FluidPairTables {
@@ -173,8 +189,14 @@ void accelerateFluidRows(FluidState& s, const FluidPairTables& t) {
     Vec3 a = s.gravity + artificialSum;
     a += pressureSum * (-1 / (rhoi * s.pressureScale)) + viscousSum * (1 / (rhoi * s.viscousScale));
     if constexpr (Pairwise) a += pairForce / mass[i];
-    for (const auto& w : s.walls)
-      for (const Index k : w.fluidToWall.of(i)) a += wallPairAcceleration(s, kernel, w, i, k, t.viscosityOf[phi]);
+    for (auto& w : s.walls) {
+      const auto wallRow = w.fluidToWall.of(i);
+      Vec3* const kept = w.pairAcceleration.data() + w.fluidToWall.offsets[static_cast<std::size_t>(i)];
+      for (std::size_t e = 0; e < wallRow.size(); ++e) {
+        kept[e] = wallPairAcceleration(s, kernel, w, i, wallRow[e], t.viscosityOf[phi]);
+        a += kept[e];
+      }
+    }
     f.acceleration[i] = a;
   });
 }
@@ -209,6 +231,9 @@ long long computeAccelerations(FluidState& s) {
   volume.resize(static_cast<std::size_t>(f.size()));
 #pragma omp parallel for schedule(static)
   for (Index j = 0; j < f.size(); ++j) volume[j] = f.mass[j] / f.density[j];
+  // Room for every fluid–wall pair of the owned rows (each row writes its own entries).
+  for (auto& w : s.walls)
+    w.pairAcceleration.resize(static_cast<std::size_t>(w.fluidToWall.offsets[std::min(n, w.fluidToWall.queryCount())]));
   const FluidPairTables tables{phases, harmonicViscosity.data(), alphaSoundH.data(), viscosityOf.data(), strength.data(),
                                pairwiseRow.data(), volume.data()};
   // One instantiation of the row loop per combination of the switches that change its inner loop
@@ -225,26 +250,32 @@ long long computeAccelerations(FluidState& s) {
   else if (periodic) run.template operator()<false, true>();
   else run.template operator()<false, false>();
 
-  // Reaction on each wall particle: gathered over its fluid neighbours with the same pair
-  // expression, so fluid and wall momentum balance to round-off and no thread writes shared data.
+  // Reaction on each wall particle: −Σ m_i a_ik over the pairs the fluid rows evaluated, grouped by
+  // wall particle in the order of the fluid rows, so fluid and wall momentum balance to round-off, no
+  // thread writes shared data and the sums do not depend on the thread count. Evaluating the pairs
+  // again from the wall's side (wallToFluid) cost as much as the fluid's side: a quarter of a sessile
+  // drop's step.
   for (auto& w : s.walls) {
+    groupPairsByWall(w, std::min(n, w.fluidToWall.queryCount()));
     const Index nw = static_cast<Index>(w.view.size());
-    w.force.resize(static_cast<std::size_t>(nw));  // every row writes its own entry
-    forEachRowBalanced(w.wallToFluid, nw, [&](Index k) {
+    w.force.resize(static_cast<std::size_t>(nw));
+#pragma omp parallel for schedule(static)
+    for (Index k = 0; k < nw; ++k) {
       Vec3 F = Vec3::Zero();
-      for (const Index i : w.wallToFluid.of(k)) {
-        if (i >= n) continue;  // halo copies are another owner's to account for
-        F -= f.mass[i] * wallPairAcceleration(s, kernel, w, i, k, viscosityOf[f.phase[i]]);
+      for (Index q = w.pairsByWallOffsets[k]; q < w.pairsByWallOffsets[k + 1]; ++q) {
+        const auto [entry, i] = w.pairsByWall[static_cast<std::size_t>(q)];
+        F -= f.mass[i] * w.pairAcceleration[static_cast<std::size_t>(entry)];
       }
       w.force[k] = F;
-    });
+    }
   }
 
-  // The entries evaluated (the bench's pair rates): every entry of the owned rows and of the wall rows,
+  // The entries evaluated (the bench's pair rates): every entry of the owned rows (the wall's reaction
+  // re-sums the fluid-side pairs and evaluates none),
   // less the far parts that rows of a phase without pairwise strength skipped (counted only then).
   const auto ownedEntries = [n](const NeighborList& list) { return static_cast<long long>(list.offsets[std::min(n, list.queryCount())]); };
   long long evaluated = ownedEntries(s.fluidNeighbours);
-  for (const auto& w : s.walls) evaluated += ownedEntries(w.fluidToWall) + w.wallToFluid.totalPairs();
+  for (const auto& w : s.walls) evaluated += ownedEntries(w.fluidToWall);
   if (pairwise && std::find(pairwiseRow.begin(), pairwiseRow.end(), 0) != pairwiseRow.end())
     for (Index i = 0; i < n; ++i)
       if (!pairwiseRow[f.phase[i]])

@@ -1,6 +1,7 @@
 #pragma once
 //! What the fluid keeps about one wall during a force evaluation: the wall's particles, their
 //! neighbour lists with the fluid, the fluid-side boundary values and the force on each particle.
+#include <utility>
 #include <vector>
 
 #include "sph/cell_grid.hpp"
@@ -30,6 +31,13 @@ struct WallNeighbourhood {
   //! to a wall.
   std::vector<Real> volumeForPhase;
   std::vector<Vec3> force;       //!< force of the fluid on each wall particle [N]
+  //! Scratch of the force pass (momentum_equation.cpp): the acceleration of the fluid particle of each
+  //! owned row entry of fluidToWall due to its wall particle, evaluated once, and the same entries
+  //! grouped by wall particle (entry, fluid particle), so that the reaction on a wall particle sums the
+  //! very numbers the fluid got and fluid and wall balance by construction.
+  std::vector<Vec3> pairAcceleration;
+  std::vector<Index> pairsByWallOffsets;
+  std::vector<std::pair<Index, Index>> pairsByWall;
 
   //! Each wall particle's pressure as fluid phase `phase` sees it; 0 before the first evaluation.
   //! Outputs show the liquid's (phase 0): the load on the wall.
