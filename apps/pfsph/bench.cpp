@@ -90,9 +90,11 @@ BenchScene damBreak(Real dx, sph::DensityUpdate density) {
 // A water droplet (R = 1 mm, 1 m/s down, We = 28) on a wetting wall (60 degrees), PF-SPH surface
 // tension (sigma = 0.072 N/m, H_pf = 4 dx, h = 1.4 dx), summation density (the paper's scheme). Free
 // surface: the drop and a plate 4R x 4R. With air: air fills a closed box 4R x 4R x 3R around the drop
-// (equal Tait stiffness, gamma 1.4), so the gas sound speed sets the time step.
-BenchScene droplet(int radiusOverDx, bool withAir) {
-  const Real R = 1e-3, dx = R / radiusOverDx, H = 4 * dx, sigma = 0.072, U = 1;
+// (equal Tait stiffness, gamma 1.4), so the gas sound speed sets the time step. Resting (free surface
+// only): the drop is a hemisphere of radius R at rest on the plate, so that a large share of it lies
+// within H_pf of the wall, as in a sessile drop, a spreading drop or a film (the wall passes' share).
+BenchScene droplet(int radiusOverDx, bool withAir, bool resting = false) {
+  const Real R = 1e-3, dx = R / radiusOverDx, H = 4 * dx, sigma = 0.072, U = resting ? 0 : 1;
   sph::SolverSettings settings;
   settings.dimension = 3;
   settings.particleSpacing = dx;
@@ -137,7 +139,7 @@ BenchScene droplet(int radiusOverDx, bool withAir) {
   BenchScene scene;
   scene.solver = std::make_unique<sph::Solver>(settings, sph::MaterialTable(phases), sph::Domain{});
   const Real half = 2 * R, top = 3 * R;
-  const Vec3 centre(0, 0, R + 2 * dx);
+  const Vec3 centre(0, 0, resting ? 0 : R + 2 * dx);
   const int layers = 4;  // ceil(max(support 2.8 dx, H 4 dx) / dx)
   sph::GlobalId id = 0;
   for (const auto& x : sph::latticePoints(Vec3(-half, -half, 0), Vec3(half, half, top), dx, 3)) {
@@ -153,8 +155,9 @@ BenchScene droplet(int radiusOverDx, bool withAir) {
     wall::addSlab(*box, Vec3(-half, -half, -layers * dx), Vec3(half, half, 0), Vec3::UnitZ(), dx, 3, 0);
   scene.solver->addWall(*box);
   scene.walls.push_back(std::move(box));
-  scene.description = fmt::format("droplet impact, PF-SPH, R/dx = {}, 60 degree wall, {}, summation density, h = 1.4 dx, "
-                                  "H_pf = 4 dx", radiusOverDx, withAir ? "in air" : "free surface");
+  scene.description = fmt::format("droplet {}, PF-SPH, R/dx = {}, 60 degree wall, {}, summation density, h = 1.4 dx, "
+                                  "H_pf = 4 dx", resting ? "resting as a hemisphere" : "impact", radiusOverDx,
+                                  withAir ? "in air" : "free surface");
   return scene;
 }
 
@@ -169,6 +172,8 @@ std::vector<SceneRecipe> recipes() {
       {"droplet_free_R15", 50, [] { return droplet(15, false); }},
       {"droplet_air_R10", 20, [] { return droplet(10, true); }},
       {"droplet_air_R15", 20, [] { return droplet(15, true); }},
+      {"droplet_resting_R10", 50, [] { return droplet(10, false, true); }},
+      {"droplet_resting_R15", 50, [] { return droplet(15, false, true); }},
   };
 }
 

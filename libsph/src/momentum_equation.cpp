@@ -14,11 +14,11 @@ inline Vec3 pairwiseDirection(const Vec3& rij, Real r, Real cutoff) {
   return (pairwiseForceShape(r, cutoff) / r) * rij;
 }
 
-// Acceleration of fluid particle i due to wall particle k: one expression for action and reaction.
-// The wall particle carries fluid i's own properties (mass ρref V_w, its EOS density, viscosity), so
-// the terms of pair_terms.hpp simplify: the harmonic viscosity is 2 μ_i, and the wall's density is
-// needed only for the artificial viscosity of an approaching pair. Written out here with one shared
-// 1/(r² + η²) because the fluid–wall pairs are evaluated twice (fluid side and reaction).
+// Acceleration of fluid particle i due to wall particle k, evaluated once per pair: the reaction on k
+// re-sums it (groupPairsByWall). The wall particle carries fluid i's own properties (mass ρref V_w,
+// its EOS density, viscosity), so the terms of pair_terms.hpp simplify: the harmonic viscosity is
+// 2 μ_i, and the wall's density is needed only for the artificial viscosity of an approaching pair.
+// Written out here with one shared 1/(r² + η²).
 inline Vec3 wallPairAcceleration(const FluidState& s, const Kernel& kernel, const WallNeighbourhood& w, Index i,
                                  Index k, Real mui) {
   const auto& f = s.fluid;
@@ -55,19 +55,21 @@ inline Vec3 wallPairAcceleration(const FluidState& s, const Kernel& kernel, cons
   return a;
 }
 
-// The owned entries of w.fluidToWall (rows 0 .. owned) grouped by wall particle, each as (entry,
-// fluid particle), in row order within a group: a counting sort, one pass to count and one to place.
-void groupPairsByWall(WallNeighbourhood& w, Index owned) {
+// The entries of w.fluidToWall that the fluid rows 0 .. owned evaluated (a whole row, or its near
+// part where `wholeRow` of the particle's phase is 0) grouped by wall particle, each as (entry, fluid
+// particle), in row order within a group: a counting sort, one pass to count and one to place.
+void groupPairsByWall(WallNeighbourhood& w, Index owned, const FluidState& s, const unsigned char* wholeRow) {
   const auto& list = w.fluidToWall;
   const Index nw = static_cast<Index>(w.view.size());
+  auto rowEnd = [&](Index i) { return wholeRow[s.fluid.phase[i]] ? list.offsets[i + 1] : list.offsets[i] + static_cast<Index>(list.near(i).size()); };
   w.pairsByWallOffsets.assign(static_cast<std::size_t>(nw) + 1, 0);
-  const Index entries = list.offsets[static_cast<std::size_t>(owned)];
-  for (Index e = 0; e < entries; ++e) ++w.pairsByWallOffsets[static_cast<std::size_t>(list.indices[e]) + 1];
+  for (Index i = 0; i < owned; ++i)
+    for (Index e = list.offsets[i], end = rowEnd(i); e < end; ++e) ++w.pairsByWallOffsets[static_cast<std::size_t>(list.indices[e]) + 1];
   for (Index k = 0; k < nw; ++k) w.pairsByWallOffsets[k + 1] += w.pairsByWallOffsets[k];
-  w.pairsByWall.resize(static_cast<std::size_t>(entries));
+  w.pairsByWall.resize(static_cast<std::size_t>(w.pairsByWallOffsets[nw]));
   std::vector<Index> next(w.pairsByWallOffsets.begin(), w.pairsByWallOffsets.end() - 1);
   for (Index i = 0; i < owned; ++i)
-    for (Index e = list.offsets[i]; e < list.offsets[i + 1]; ++e)
+    for (Index e = list.offsets[i], end = rowEnd(i); e < end; ++e)
       w.pairsByWall[static_cast<std::size_t>(next[static_cast<std::size_t>(list.indices[e])]++)] = {e, i};
 }
 
@@ -80,6 +82,7 @@ struct FluidPairTables {
   const Real* viscosityOf;        //!< μ_a, for the wall pairs
   const Real* strength;           //!< s_ab of seed eq. (7)
   const unsigned char* pairwiseRow;  //!< per phase a: some s_ab ≠ 0 (else a's rows skip the pairwise force)
+  const unsigned char* wallPairwise; //!< per phase a: some s towards a wall surface ≠ 0 (else a's wall rows stop at the near part)
   const Real* volume;             //!< V_j
 };
 
@@ -190,7 +193,9 @@ void accelerateFluidRows(FluidState& s, const FluidPairTables& t) {
     a += pressureSum * (-1 / (rhoi * s.pressureScale)) + viscousSum * (1 / (rhoi * s.viscousScale));
     if constexpr (Pairwise) a += pairForce / mass[i];
     for (auto& w : s.walls) {
-      const auto wallRow = w.fluidToWall.of(i);
+      // Beyond the near part only the pairwise force reaches: a phase without strength towards any
+      // wall surface (a gas under the default table) adds exact zeros there, skipped (wallPairRow).
+      const auto wallRow = t.wallPairwise[phi] ? w.fluidToWall.of(i) : w.fluidToWall.near(i);
       Vec3* const kept = w.pairAcceleration.data() + w.fluidToWall.offsets[static_cast<std::size_t>(i)];
       for (std::size_t e = 0; e < wallRow.size(); ++e) {
         kept[e] = wallPairAcceleration(s, kernel, w, i, wallRow[e], t.viscosityOf[phi]);
@@ -212,10 +217,12 @@ long long computeAccelerations(FluidState& s) {
   // no table arithmetic: the harmonic-mean viscosity factor 4 μ_a μ_b / (μ_a + μ_b) of
   // viscousAcceleration and α c̄ h of artificialViscosityAcceleration (sph/pair_terms.hpp).
   std::vector<Real> viscosityOf(phases), harmonicViscosity(phases * phases), alphaSoundH(phases * phases), strength(phases * phases, 0);
-  std::vector<unsigned char> pairwiseRow(phases, 0);
+  std::vector<unsigned char> pairwiseRow(phases, 0), wallPairwise(phases, 0);
   for (int a = 0; a < phases; ++a) {
     viscosityOf[a] = s.materials[a].dynamicViscosity;
     pairwiseRow[a] = s.pairwise.enabled() && s.pairwise.actsBetweenFluids(a);
+    for (int surface = 0; surface < s.pairwise.surfaces(); ++surface)
+      wallPairwise[a] = wallPairwise[a] || (s.pairwise.enabled() && s.pairwise.fluidWall(a, surface) != 0);
     for (int b = 0; b < phases; ++b) {
       if (s.pairwise.enabled()) strength[a * phases + b] = s.pairwise.fluidFluid(a, b);
       const Material &ma = s.materials[a], &mb = s.materials[b];
@@ -235,7 +242,7 @@ long long computeAccelerations(FluidState& s) {
   for (auto& w : s.walls)
     w.pairAcceleration.resize(static_cast<std::size_t>(w.fluidToWall.offsets[std::min(n, w.fluidToWall.queryCount())]));
   const FluidPairTables tables{phases, harmonicViscosity.data(), alphaSoundH.data(), viscosityOf.data(), strength.data(),
-                               pairwiseRow.data(), volume.data()};
+                               pairwiseRow.data(), wallPairwise.data(), volume.data()};
   // One instantiation of the row loop per combination of the switches that change its inner loop
   // (pairwise force, periodic axes, artificial viscosity), so that it carries none of the tests per pair.
   const bool pairwise = s.pairwise.enabled();
@@ -256,7 +263,7 @@ long long computeAccelerations(FluidState& s) {
   // again from the wall's side (wallToFluid) cost as much as the fluid's side: a quarter of a sessile
   // drop's step.
   for (auto& w : s.walls) {
-    groupPairsByWall(w, std::min(n, w.fluidToWall.queryCount()));
+    groupPairsByWall(w, std::min(n, w.fluidToWall.queryCount()), s, wallPairwise.data());
     const Index nw = static_cast<Index>(w.view.size());
     w.force.resize(static_cast<std::size_t>(nw));
 #pragma omp parallel for schedule(static)
@@ -270,12 +277,12 @@ long long computeAccelerations(FluidState& s) {
     }
   }
 
-  // The entries evaluated (the bench's pair rates): every entry of the owned rows (the wall's reaction
-  // re-sums the fluid-side pairs and evaluates none),
-  // less the far parts that rows of a phase without pairwise strength skipped (counted only then).
+  // The entries evaluated (the bench's pair rates): every entry of the owned fluid rows, less the far
+  // parts that rows of a phase without pairwise strength skipped (counted only then), and the
+  // fluid–wall pairs the rows evaluated (the wall's reaction re-sums them and evaluates none).
   const auto ownedEntries = [n](const NeighborList& list) { return static_cast<long long>(list.offsets[std::min(n, list.queryCount())]); };
   long long evaluated = ownedEntries(s.fluidNeighbours);
-  for (const auto& w : s.walls) evaluated += ownedEntries(w.fluidToWall);
+  for (const auto& w : s.walls) evaluated += static_cast<long long>(w.pairsByWall.size());
   if (pairwise && std::find(pairwiseRow.begin(), pairwiseRow.end(), 0) != pairwiseRow.end())
     for (Index i = 0; i < n; ++i)
       if (!pairwiseRow[f.phase[i]])
