@@ -135,7 +135,9 @@ void accelerateFluidRows(FluidState& s, const FluidPairTables& t) {
     // the pressure and viscous terms are exact zeros and only the pairwise force is summed.
     // A phase with no pairwise strength (a gas under the default table) adds only exact zeros there:
     // its rows skip the pairwise force and the far part altogether.
-    const bool rowPairwise = Pairwise && t.pairwiseRow[phi];
+    // The near-wall pass may have summed this row's fluid pairwise force already (FluidState::fluidPairForce).
+    const bool pairForceKnown = Pairwise && t.pairwiseRow[phi] && s.fluidPairForceKnown && (*s.fluidPairForceKnown)[i];
+    const bool rowPairwise = Pairwise && t.pairwiseRow[phi] && !pairForceKnown;
     const auto row = s.fluidNeighbours.near(i);
     const auto farRow = rowPairwise ? s.fluidNeighbours.of(i).subspan(row.size()) : std::span<const Index>();
     const Real* strengthRow = t.strength + static_cast<std::size_t>(phi) * t.phases;
@@ -189,6 +191,7 @@ void accelerateFluidRows(FluidState& s, const FluidPairTables& t) {
         if (r < cutoff && strength != 0 && r > 0) pairForce += (strength * pairwiseForceShape(r, cutoff) / r) * rij;
       }
     }
+    if (pairForceKnown) pairForce = (*s.fluidPairForce)[static_cast<std::size_t>(i)];
     Vec3 a = s.gravity + artificialSum;
     a += pressureSum * (-1 / (rhoi * s.pressureScale)) + viscousSum * (1 / (rhoi * s.viscousScale));
     if constexpr (Pairwise) a += pairForce / mass[i];

@@ -290,9 +290,11 @@ FluidState Solver::prepareFields(Real t) {
   refreshHalo(fluid_.pressure);
   const double start = omp_get_wtime();
   if (settings_.pairForceInWallPressure && settings_.pairwise.enabled() && !walls_.empty()) {
-    pairAccelerationsNearWalls(s, pairAcceleration_);
+    pairAccelerationsNearWalls(s, pairAcceleration_, &fluidPairForce_, &fluidPairForceKnown_);
     refreshMirrorVectors(pairAcceleration_);
     s.pairAcceleration = &pairAcceleration_;
+    s.fluidPairForce = &fluidPairForce_;
+    s.fluidPairForceKnown = &fluidPairForceKnown_;
   }
   extrapolateWallValues(s);
   if (!walls_.empty()) account(Stage::WallValues, start, wallSidePairs(true));

@@ -81,9 +81,15 @@ void extrapolateWallValues(FluidState& s) {
   }
 }
 
-void pairAccelerationsNearWalls(const FluidState& s, std::vector<Vec3>& out) {
+void pairAccelerationsNearWalls(const FluidState& s, std::vector<Vec3>& out, std::vector<Vec3>* fluidPairForce,
+                                std::vector<unsigned char>* known) {
   const auto& f = s.fluid;
   out.assign(static_cast<std::size_t>(f.size()), Vec3::Zero());
+  const bool keepFluidPart = fluidPairForce != nullptr && known != nullptr;
+  if (keepFluidPart) {
+    fluidPairForce->resize(static_cast<std::size_t>(f.size()));
+    known->assign(static_cast<std::size_t>(f.size()), 0);
+  }
   if (!s.pairwise.enabled()) return;
   const Real cutoff = s.pairwise.cutoff();
   const Index n = f.ownedCount();
@@ -130,13 +136,14 @@ void pairAccelerationsNearWalls(const FluidState& s, std::vector<Vec3>& out) {
     // Only particles within the kernel support of a wall particle enter the wall's extrapolation.
     for (const auto& w : s.walls) nearWall = nearWall || !w.fluidToWall.near(i).empty();
     if (!nearWall) continue;
-    Vec3 force = Vec3::Zero();
+    Vec3 force = Vec3::Zero(), fluidPart = Vec3::Zero();
     const Vec3 xi = f.position[i];
     if (vectorised) {
       simd::FluidRowQuery query{};
       query.position = xi.data();
       query.strength = fluidStrength.data() + static_cast<std::size_t>(phi) * phases;
       force += pairSum(fluidArrays, query, s.fluidNeighbours.of(i));
+      fluidPart = force;
       for (std::size_t w = 0; w < s.walls.size(); ++w) {
         const auto& wall = s.walls[w];
         simd::FluidRowArrays wallArrays = fluidArrays;
@@ -152,6 +159,7 @@ void pairAccelerationsNearWalls(const FluidState& s, std::vector<Vec3>& out) {
         const Real strength = s.pairwise.fluidFluid(phi, f.phase[j]);
         if (strength != 0 && r > 0 && r < cutoff) force += (strength * pairwiseForceShape(r, cutoff) / r) * rij;
       }
+      fluidPart = force;
       for (const auto& w : s.walls)
         for (const Index k : w.fluidToWall.of(i)) {
           const Vec3 rik = s.domain.displacement(xi, w.view.position[k]);
@@ -161,6 +169,10 @@ void pairAccelerationsNearWalls(const FluidState& s, std::vector<Vec3>& out) {
         }
     }
     out[static_cast<std::size_t>(i)] = force / f.mass[i];
+    if (keepFluidPart) {
+      (*fluidPairForce)[static_cast<std::size_t>(i)] = fluidPart;
+      (*known)[static_cast<std::size_t>(i)] = 1;
+    }
   }
 }
 

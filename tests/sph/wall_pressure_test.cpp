@@ -3,6 +3,7 @@
 // pass that computes it near walls gives the force pass's own pairwise accelerations.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -157,6 +158,45 @@ TEST(WallPressure, VectorisedPairAccelerationsNearWallsMatchTheScalarPass) {
   Real change = 0;
   for (std::size_t i = 0; i < scalar.size(); ++i) change = std::max(change, (oneSurface[i] - vectorised[i]).norm());
   EXPECT_GT(change, 1e-3 * largest);
+}
+
+TEST(WallPressure, ForcePassTakesTheNearWallPassFluidPairForcesUnchanged) {
+  // The near-wall pass's fluid part of each pair force, handed to the force pass, replaces that row's
+  // own pairwise sums: the accelerations and the wall's reaction are those of the force pass alone.
+  FilmOnWall film;
+  auto& wall = film.lattice.walls[0];
+  wall.pressureForPhase.assign(film.wallPosition.size(), 50);
+  wall.velocityForPhase.assign(film.wallPosition.size(), Vec3::Zero());
+  wall.volumeForPhase = film.wallVolume;
+  FluidState alone = film.lattice.state(Vec3::Zero());
+  computeAccelerations(alone);
+  const std::vector<Vec3> expected = film.lattice.fluid.acceleration;
+  const std::vector<Vec3> expectedWallForce = wall.force;
+
+  FluidState reused = film.lattice.state(Vec3::Zero());
+  std::vector<Vec3> nearWall, fluidPart;
+  std::vector<unsigned char> known;
+  pairAccelerationsNearWalls(reused, nearWall, &fluidPart, &known);
+  reused.fluidPairForce = &fluidPart;
+  reused.fluidPairForceKnown = &known;
+  computeAccelerations(reused);
+  const auto& f = film.lattice.fluid;
+  EXPECT_GT(std::count(known.begin(), known.end(), 1), 100);
+  EXPECT_LT(std::count(known.begin(), known.end(), 1), f.size());
+  Real largest = 0, deviation = 0;
+  for (Index i = 0; i < f.size(); ++i) {
+    largest = std::max(largest, expected[i].norm());
+    deviation = std::max(deviation, (f.acceleration[i] - expected[i]).norm());
+  }
+  EXPECT_GT(largest, 0);
+  EXPECT_LT(deviation, 1e-12 * largest);
+  Real largestForce = 0, forceDeviation = 0;
+  for (std::size_t k = 0; k < expectedWallForce.size(); ++k) {
+    largestForce = std::max(largestForce, expectedWallForce[k].norm());
+    forceDeviation = std::max(forceDeviation, (wall.force[k] - expectedWallForce[k]).norm());
+  }
+  EXPECT_GT(largestForce, 0);
+  EXPECT_EQ(forceDeviation, 0);  // the wall pairs are evaluated as before
 }
 
 }  // namespace

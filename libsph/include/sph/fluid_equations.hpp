@@ -67,6 +67,11 @@ struct FluidState {
   //! Pairwise acceleration a_f^pf of each fluid particle (owned and halo; zero far from walls), which
   //! extrapolateWallValues counts as a body force when set. Null: only gravity and the wall's motion.
   const std::vector<Vec3>* pairAcceleration = nullptr;
+  //! Per particle, the fluid part of its pairwise force, Σ_j s_ij cos(…) r_ij / r over its fluid
+  //! neighbours [N], where `fluidPairForceKnown` is 1: the near-wall pass computed it at this state,
+  //! and the force pass takes it rather than summing the same pairs again. Null: every row sums its own.
+  const std::vector<Vec3>* fluidPairForce = nullptr;
+  const std::vector<unsigned char>* fluidPairForceKnown = nullptr;
   //! No-slip walls (Adami's ghost velocity 2 u_w − ũ) or free-slip ones, whose ghost velocity keeps
   //! only the no-penetration part, 2 u_w·n − ũ·n along the normal and ũ along the wall.
   bool wallNoSlip = true;
@@ -127,7 +132,10 @@ void extrapolateWallValues(FluidState& s);
 
 //! 3'. Pairwise acceleration (seed eq. 7, fluid and wall neighbours) of the owned fluid particles that
 //!     have a wall neighbour, into `out` (sized to the particles, halo included); zero for the rest.
-void pairAccelerationsNearWalls(const FluidState& s, std::vector<Vec3>& out);
+//!     With `fluidPairForce` and `known`, also each such particle's fluid part as a force, flagged 1 in
+//!     `known` (0 for the rest), for FluidState::fluidPairForce.
+void pairAccelerationsNearWalls(const FluidState& s, std::vector<Vec3>& out, std::vector<Vec3>* fluidPairForce = nullptr,
+                                std::vector<unsigned char>* known = nullptr);
 
 //! 4. Accelerations of the owned fluid particles (pressure, viscosity, pairwise force, gravity) and
 //!    the equal and opposite force on each wall particle. Returns the list entries it evaluated: all

@@ -246,6 +246,8 @@ class Solver {
   std::vector<Index> mirrorSource_;     //!< owned particle each halo entry is the image of
   std::vector<unsigned> mirrorPlanes_;  //!< bit p set: reflected across symmetry plane p
   std::vector<Vec3> pairAcceleration_;  //!< SolverSettings::pairForceInWallPressure's body force
+  std::vector<Vec3> fluidPairForce_;    //!< its fluid part near walls, which the force pass reuses
+  std::vector<unsigned char> fluidPairForceKnown_;
   long long lastReorderStep_ = -1;
   long long neighbourBuilds_ = 0;
   long long removed_ = 0;
