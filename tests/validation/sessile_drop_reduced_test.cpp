@@ -1,0 +1,39 @@
+// Static contact angles, reduced runs for the default suite (issue #3, validation 2: "reduced runs:
+// ≤ 10°"), label `physics`: quarter drops at R0/dx = 10 started as a sphere touching the wall, gravity
+// off, the protocol of sessile_drop_test.cpp (sphere fit for θ0 ≥ 60°, volume and footprint for 30°).
+// The angle is asserted at the issue's reduced tolerance; the base radius (the equimolar cap's for
+// θ0 ≥ 60°, the footprint for 30°) is printed and recorded: the issue's 5 % is a full-resolution
+// criterion (sessile_drop_test.cpp, R0/dx = 16). Measured (session 22, one thread): 35.0° (footprint
+// −5.3 %, 116 s: the flat cap needs 60 ms to spread), 58.0° (+0.4 %), 80.8° (+7.8 %), 115.0° (+9.8 %),
+// 151.6° (+21 %: near 180° one dx of radius moves the base by about 12 %), 28–49 s each.
+#include <gtest/gtest.h>
+
+#include <iostream>
+#include <string>
+
+#include "sessile_drop.hpp"
+
+namespace {
+
+void checkReducedAngle(double target) {
+  constexpr double radiusOverDx = 10, toleranceDeg = 10;
+  const bool flatCap = target < 45;
+  const auto r = sessile::runSessileDrop(target, radiusOverDx, flatCap ? 0.06 : 0.03);
+  const double angle = flatCap ? r.volumeAngleDeg : r.fittedAngleDeg;
+  const double base = flatCap ? r.baseRadius : r.equimolarBaseRadius;
+  std::cout << "sessile drop theta0 = " << target << " deg, R0/dx = " << radiusOverDx << " (" << r.particles
+            << " particles): " << (flatCap ? "volume/base " : "fit ") << angle << " deg, base a/R0 = " << base
+            << " against " << r.targetBaseRadius << " (" << 100 * (base / r.targetBaseRadius - 1)
+            << " %), max |u|/sqrt(sigma/(rho R0)) late = " << r.maxSpeedLate << "\n";
+  testing::Test::RecordProperty("angle_deg", std::to_string(angle));
+  testing::Test::RecordProperty("base_over_equilibrium", std::to_string(base / r.targetBaseRadius));
+  EXPECT_NEAR(angle, target, toleranceDeg);
+}
+
+TEST(SessileDropReduced, ThirtyDegreeWallByVolumeAndBase) { checkReducedAngle(30); }
+TEST(SessileDropReduced, SixtyDegreeWall) { checkReducedAngle(60); }
+TEST(SessileDropReduced, NinetyDegreeWall) { checkReducedAngle(90); }
+TEST(SessileDropReduced, HundredTwentyDegreeWall) { checkReducedAngle(120); }
+TEST(SessileDropReduced, HundredFiftyDegreeWall) { checkReducedAngle(150); }
+
+}  // namespace
