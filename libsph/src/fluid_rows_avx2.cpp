@@ -36,7 +36,8 @@ inline V minimumImage(V d, double length) {
 }
 
 // dW/dr / r of sph::Kernel::derivativeOverR, 0 at q ≥ 2.
-inline V derivativeOverR(const FluidRowArrays& a, V r) {
+template <class Arrays>
+inline V derivativeOverR(const Arrays& a, V r) {
   const V q = _mm256_mul_pd(r, splat(a.inverseH));
   const V inside = _mm256_cmp_pd(q, splat(2), _CMP_LT_OQ);
   const double scale2 = a.kernelNorm * a.inverseH * a.inverseH;
@@ -202,6 +203,70 @@ PairwiseRowSum sumPairwiseRow(const FluidRowArrays& a, const FluidRowQuery& q, c
 }
 
 template <bool Periodic>
+void wallPairAccelerations(const WallRowArrays& a, const WallRowQuery& q, const std::int32_t* neighbours,
+                           std::int32_t count, double* out) {
+  const V xi = splat(q.position[0]), yi = splat(q.position[1]), zi = splat(q.position[2]);
+  const V ux = splat(q.velocity[0]), uy = splat(q.velocity[1]), uz = splat(q.velocity[2]);
+  const V zero = _mm256_setzero_pd();
+  for (std::int32_t start = 0; start < count; start += 4) {
+    const PairGroup g = loadGroup<Periodic>(a.position, a.periodicLength, xi, yi, zi, neighbours, count, start);
+    const V r2 = _mm256_fmadd_pd(g.dx, g.dx, _mm256_fmadd_pd(g.dy, g.dy, _mm256_mul_pd(g.dz, g.dz)));
+    const V r = _mm256_sqrt_pd(r2);
+    V ax = zero, ay = zero, az = zero;
+    if (q.strength) {
+      const V within = _mm256_and_pd(g.valid, _mm256_and_pd(_mm256_cmp_pd(r, splat(a.pairwiseCutoff), _CMP_LT_OQ),
+                                                            _mm256_cmp_pd(r, zero, _CMP_GT_OQ)));
+      const V safeR = _mm256_blendv_pd(splat(1), r, within);
+      const V strength = _mm256_set_pd(q.strength[a.surface[g.j[3]]], q.strength[a.surface[g.j[2]]],
+                                       q.strength[a.surface[g.j[1]]], q.strength[a.surface[g.j[0]]]);
+      // (s / m_i) cos(…) / r, in the scalar expression's order: (s / m_i) first.
+      const V c = _mm256_and_pd(within, _mm256_div_pd(_mm256_mul_pd(_mm256_mul_pd(strength, splat(q.inverseMass)),
+                                                                    pairwiseShape(safeR, a.pairwiseCutoff)), safeR));
+      ax = _mm256_mul_pd(c, g.dx);
+      ay = _mm256_mul_pd(c, g.dy);
+      az = _mm256_mul_pd(c, g.dz);
+    }
+    const V dW = _mm256_and_pd(g.valid, derivativeOverR(a, r));
+    // The boundary values phase(i) sees: entry k * phases + phase of each lane's wall particle k.
+    std::int32_t seen[4];
+    for (int l = 0; l < 4; ++l) seen[l] = g.j[l] * a.phases + q.phase;
+    const V Vk = _mm256_set_pd(a.seenVolume[seen[3]], a.seenVolume[seen[2]], a.seenVolume[seen[1]], a.seenVolume[seen[0]]);
+    const V pk = _mm256_set_pd(a.seenPressure[seen[3]], a.seenPressure[seen[2]], a.seenPressure[seen[1]], a.seenPressure[seen[0]]);
+    const V uxk = _mm256_sub_pd(ux, load4(a.seenVelocity, seen, 3, 0));
+    const V uyk = _mm256_sub_pd(uy, load4(a.seenVelocity, seen, 3, 1));
+    const V uzk = _mm256_sub_pd(uz, load4(a.seenVelocity, seen, 3, 2));
+    const V inverseSoftR2 = _mm256_div_pd(splat(1), _mm256_add_pd(r2, splat(a.eta2)));
+    // −V_k (p_i + p_k) / (ρ_i S_p) ∇W + V_k 2 μ_i (dW/dr / r) r² / (r² + η²) / (ρ_i S_v) u_ik
+    const V pressureTerm = _mm256_mul_pd(_mm256_mul_pd(splat(-q.pressureFactor), Vk), _mm256_add_pd(splat(q.pressure), pk));
+    const V gradScale = _mm256_mul_pd(pressureTerm, dW);
+    V viscous = _mm256_mul_pd(_mm256_mul_pd(splat(q.viscousFactor), Vk), _mm256_mul_pd(dW, _mm256_mul_pd(r2, inverseSoftR2)));
+    V grad = gradScale;
+    if (q.alphaSoundH > 0) {
+      // Monaghan's Π for approaching pairs, ρ̄ = (ρ_i + ρ_w)/2, ρ_w = ρref V_w / V_k: a −= m_w Π ∇W.
+      const V approach = _mm256_min_pd(_mm256_fmadd_pd(uxk, g.dx, _mm256_fmadd_pd(uyk, g.dy, _mm256_mul_pd(uzk, g.dz))), zero);
+      const V wallMass = _mm256_mul_pd(splat(q.referenceDensity), load4(a.volume, g.j, 1, 0));
+      const V safeVk = _mm256_blendv_pd(splat(1), Vk, g.valid);
+      const V wallDensity = _mm256_div_pd(wallMass, safeVk);
+      const V Pi = _mm256_div_pd(_mm256_mul_pd(splat(-q.alphaSoundH), _mm256_mul_pd(approach, inverseSoftR2)),
+                                 _mm256_mul_pd(splat(0.5), _mm256_add_pd(splat(q.density), wallDensity)));
+      grad = _mm256_sub_pd(grad, _mm256_and_pd(g.valid, _mm256_mul_pd(_mm256_mul_pd(wallMass, Pi), dW)));
+    }
+    ax = _mm256_fmadd_pd(grad, g.dx, _mm256_fmadd_pd(viscous, uxk, ax));
+    ay = _mm256_fmadd_pd(grad, g.dy, _mm256_fmadd_pd(viscous, uyk, ay));
+    az = _mm256_fmadd_pd(grad, g.dz, _mm256_fmadd_pd(viscous, uzk, az));
+    alignas(32) double bx[4], by[4], bz[4];
+    _mm256_store_pd(bx, ax);
+    _mm256_store_pd(by, ay);
+    _mm256_store_pd(bz, az);
+    for (int l = 0; l < 4 && start + l < count; ++l) {
+      out[3 * (start + l)] = bx[l];
+      out[3 * (start + l) + 1] = by[l];
+      out[3 * (start + l) + 2] = bz[l];
+    }
+  }
+}
+
+template <bool Periodic>
 double sumKernelWeighted(const KernelSumArrays& a, const double* x, const std::int32_t* neighbours, std::int32_t count) {
   const V xi = splat(x[0]), yi = splat(x[1]), zi = splat(x[2]);
   V sum = _mm256_setzero_pd();
@@ -231,6 +296,8 @@ template <bool Periodic>
 double sumKernelWeighted(const KernelSumArrays&, const double*, const std::int32_t*, std::int32_t) {
   return 0;
 }
+template <bool Periodic>
+void wallPairAccelerations(const WallRowArrays&, const WallRowQuery&, const std::int32_t*, std::int32_t, double*) {}
 }  // namespace sph::simd
 
 #endif
@@ -249,6 +316,8 @@ PFSPH_FLUID_ROW(true, true, true)
 #undef PFSPH_FLUID_ROW
 template PairwiseRowSum sumPairwiseRow<false>(const FluidRowArrays&, const FluidRowQuery&, const std::int32_t*, std::int32_t);
 template PairwiseRowSum sumPairwiseRow<true>(const FluidRowArrays&, const FluidRowQuery&, const std::int32_t*, std::int32_t);
+template void wallPairAccelerations<false>(const WallRowArrays&, const WallRowQuery&, const std::int32_t*, std::int32_t, double*);
+template void wallPairAccelerations<true>(const WallRowArrays&, const WallRowQuery&, const std::int32_t*, std::int32_t, double*);
 template double sumKernelWeighted<false>(const KernelSumArrays&, const double*, const std::int32_t*, std::int32_t);
 template double sumKernelWeighted<true>(const KernelSumArrays&, const double*, const std::int32_t*, std::int32_t);
 }  // namespace sph::simd

@@ -61,6 +61,41 @@ FluidRowSums sumFluidRow(const FluidRowArrays& arrays, const FluidRowQuery& quer
 template <bool Periodic>
 PairwiseRowSum sumPairwiseRow(const FluidRowArrays& arrays, const FluidRowQuery& query, const std::int32_t* j, std::int32_t count);
 
+//! What the fluid–wall pairs of a fluid row read: the wall's particles and the boundary values each
+//! fluid phase sees, at [k * phases + phase] (sph::WallNeighbourhood).
+struct WallRowArrays {
+  const double* position;      //!< 3 per wall particle
+  const int* surface;          //!< surface id per wall particle
+  const double* volume;        //!< V_w of each wall particle
+  const double* seenVolume;    //!< m_w / ρ_w per (particle, phase)
+  const double* seenPressure;  //!< p_w per (particle, phase)
+  const double* seenVelocity;  //!< ghost velocity per (particle, phase), 3 each
+  int phases;
+  bool wendland;
+  double inverseH, kernelNorm, eta2, pairwiseCutoff;
+  double periodicLength[3];
+};
+
+//! Fluid particle i of the row and the factors of momentum_equation.cpp's wallPairAcceleration.
+struct WallRowQuery {
+  const double* position;  //!< x_i (3)
+  const double* velocity;  //!< u_i (3)
+  double pressure, density;
+  int phase;
+  const double* strength;          //!< s(phase, surface) per surface id (null: no pairwise force)
+  double inverseMass;              //!< 1 / m_i
+  double pressureFactor;           //!< 1 / (ρ_i × pressure scale)
+  double viscousFactor;            //!< 2 μ_i / (ρ_i × viscous scale)
+  double alphaSoundH;              //!< α c0 h of the fluid's material (0: no artificial viscosity)
+  double referenceDensity;         //!< ρref of the fluid's material (the wall particle's mass ρref V_w)
+};
+
+//! a_ik of fluid particle i due to each wall neighbour k = j[0 .. count), as x, y, z triples in `out`
+//! (3 × count): the pressure, viscous, artificial-viscosity and pairwise terms of wallPairAcceleration.
+template <bool Periodic>
+void wallPairAccelerations(const WallRowArrays& arrays, const WallRowQuery& query, const std::int32_t* j,
+                           std::int32_t count, double* out);
+
 //! What a kernel-weighted sum over a row reads: the points (x, y, z triples), one weight per point,
 //! the kernel and the box.
 struct KernelSumArrays {

@@ -115,9 +115,34 @@ void accelerateFluidRows(FluidState& s, const FluidPairTables& t) {
                               pressure, density, mass, volume, phase, kernel.type() == KernelType::WendlandC2,
                               1 / kernel.smoothingLength(), kernel.normalisationFactor(), eta2, cutoff, {0, 0, 0}};
   for (int k = 0; k < 3; ++k) arrays.periodicLength[k] = domain.periodic[k] ? domain.upper[k] - domain.lower[k] : 0;
-  // Rows split by cost: a fluid pair, a fluid–wall pair (scalar, several table lookups) and the row
-  // itself, in fluid pairs; with the vectorised fluid pairs the wall pairs were most of the imbalance.
-  const long long wallPairCost = vectorised ? 4 : 2;
+  // The fluid–wall pairs in the same four-pair form (simd::wallPairAccelerations): per wall its arrays
+  // and, per fluid phase, a strength row over every surface id the wall carries.
+  struct WallRows {
+    std::vector<simd::WallRowArrays> arrays;
+    std::vector<std::vector<Real>> strength;
+    std::vector<int> surfaceIds;
+  } walls;
+  if (vectorised) {
+    for (const auto& w : s.walls) {
+      simd::WallRowArrays wa{reinterpret_cast<const double*>(w.view.position.data()), w.view.surface.data(), w.view.volume.data(),
+                             w.volumeForPhase.data(), w.pressureForPhase.data(), reinterpret_cast<const double*>(w.velocityForPhase.data()),
+                             s.materials.size(), kernel.type() == KernelType::WendlandC2, 1 / kernel.smoothingLength(),
+                             kernel.normalisationFactor(), eta2, cutoff, {0, 0, 0}};
+      for (int k = 0; k < 3; ++k) wa.periodicLength[k] = arrays.periodicLength[k];
+      walls.arrays.push_back(wa);
+      const auto surfaces = w.view.surface;
+      const int ids = surfaces.empty() ? 1 : *std::max_element(surfaces.begin(), surfaces.end()) + 1;
+      walls.surfaceIds.push_back(ids);
+      std::vector<Real> row(static_cast<std::size_t>(t.phases * ids), 0);
+      if (s.pairwise.enabled())
+        for (int a = 0; a < t.phases; ++a)
+          for (int id = 0; id < ids; ++id) row[static_cast<std::size_t>(a * ids + id)] = s.pairwise.fluidWall(a, id);
+      walls.strength.push_back(std::move(row));
+    }
+  }
+  // Rows split by cost: a fluid pair, a fluid–wall pair (several table lookups, and its value kept for
+  // the reaction) and the row itself, in fluid pairs.
+  const long long wallPairCost = 2;  // both kinds of pair vectorised, or both scalar
   auto costBefore = [&](Index i) {
     long long cost = s.fluidNeighbours.offsets[static_cast<std::size_t>(i)] + 4LL * i;
     for (const auto& w : s.walls) cost += wallPairCost * w.fluidToWall.offsets[static_cast<std::size_t>(i)];
@@ -195,11 +220,25 @@ void accelerateFluidRows(FluidState& s, const FluidPairTables& t) {
     Vec3 a = s.gravity + artificialSum;
     a += pressureSum * (-1 / (rhoi * s.pressureScale)) + viscousSum * (1 / (rhoi * s.viscousScale));
     if constexpr (Pairwise) a += pairForce / mass[i];
-    for (auto& w : s.walls) {
+    for (std::size_t wi = 0; wi < s.walls.size(); ++wi) {
+      auto& w = s.walls[wi];
       // Beyond the near part only the pairwise force reaches: a phase without strength towards any
       // wall surface (a gas under the default table) adds exact zeros there, skipped (wallPairRow).
       const auto wallRow = t.wallPairwise[phi] ? w.fluidToWall.of(i) : w.fluidToWall.near(i);
       Vec3* const kept = w.pairAcceleration.data() + w.fluidToWall.offsets[static_cast<std::size_t>(i)];
+      if (vectorised) {
+        const Material& m = s.materials[phi];
+        const simd::WallRowQuery query{xi.data(), ui.data(), pi, rhoi, phi,
+                                       s.pairwise.enabled() ? walls.strength[wi].data() + static_cast<std::size_t>(phi) * walls.surfaceIds[wi] : nullptr,
+                                       1 / mass[i], 1 / (rhoi * s.pressureScale), 2 * t.viscosityOf[phi] / (rhoi * s.viscousScale),
+                                       m.artificialViscosity > 0 ? m.artificialViscosity * m.soundSpeed * kernel.smoothingLength() : 0,
+                                       m.referenceDensity};
+        const auto count = static_cast<std::int32_t>(wallRow.size());
+        if (Periodic) simd::wallPairAccelerations<true>(walls.arrays[wi], query, wallRow.data(), count, kept->data());
+        else simd::wallPairAccelerations<false>(walls.arrays[wi], query, wallRow.data(), count, kept->data());
+        for (std::size_t e = 0; e < wallRow.size(); ++e) a += kept[e];
+        continue;
+      }
       for (std::size_t e = 0; e < wallRow.size(); ++e) {
         kept[e] = wallPairAcceleration(s, kernel, w, i, wallRow[e], t.viscosityOf[phi]);
         a += kept[e];

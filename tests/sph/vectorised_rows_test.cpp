@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <random>
+#include <string>
 
 #include "../support/lattice_fixture.hpp"
 #include "sph/pairwise_force.hpp"
@@ -196,4 +197,92 @@ TEST(VectorisedRows, DensitySumsMatchTheScalarLoop) {
       EXPECT_LT(deviation, 1e-13) << "kernel " << (kernelType == KernelType::WendlandC2 ? "Wendland" : "cubic") << " periodic " << periodic;
       EXPECT_GT(deviation, 0) << "bit-identical: the vectorised rows did not run";
     }
+}
+
+// The fluid–wall pairs of the force pass (simd::wallPairAccelerations) against the scalar
+// wallPairAcceleration: a two-phase jittered lattice over a wall slab of three surface ids (the third
+// beyond the pairwise table), random boundary values per (wall particle, phase) and a moving wall, for
+// both kernels, with and without periodic axes, artificial viscosity and the pairwise force. The fluid
+// accelerations and the force on every wall particle to 1e-12 of the largest.
+TEST(VectorisedRows, WallPairsMatchTheScalarLoop) {
+  if (!vectorisedRowsAvailable()) GTEST_SKIP() << "no AVX2 + FMA on this processor";
+  for (const KernelType kernelType : {KernelType::WendlandC2, KernelType::CubicSpline})
+    for (const bool periodic : {false, true})
+      for (const bool artificial : {false, true})
+        for (const bool pairwise : {false, true}) {
+          const Real dx = 0.01, cutoff = 3.5 * dx;
+          Domain domain;
+          domain.lower = Vec3(0, 0, -4 * dx);
+          domain.upper = Vec3(12 * dx, 12 * dx, 8 * dx);
+          if (periodic) domain.periodic = {true, true, false};
+          Material water = testsupport::enclosedWater();
+          water.artificialViscosity = artificial ? 0.3 : 0;
+          LatticeFluid lattice(3, dx, Vec3(0.5 * dx, 0.5 * dx, 0.5 * dx), Vec3(12 * dx, 12 * dx, 6 * dx), domain, water,
+                               kernelType);
+          Material air = water;
+          air.name = "air";
+          air.referenceDensity = 1.2;
+          air.dynamicViscosity = 1.8e-5;
+          lattice.materials.add(air);
+          lattice.restDensity.push_back(air.referenceDensity);
+          lattice.jitter(0.15 * dx, 4);
+          std::mt19937 rng(8);
+          std::uniform_real_distribution<Real> unit(-1, 1);
+          auto& f = lattice.fluid;
+          for (Index i = 0; i < f.size(); ++i) {
+            f.phase[i] = f.position[i].x() > 8 * dx ? 1 : 0;
+            const Real rho0 = lattice.materials[f.phase[i]].referenceDensity;
+            f.velocity[i] = 0.3 * Vec3(unit(rng), unit(rng), unit(rng));
+            f.density[i] = rho0 * (1 + 0.02 * unit(rng));
+            f.mass[i] = rho0 * dx * dx * dx;
+            f.pressure[i] = 200 * unit(rng);
+          }
+          std::vector<Vec3> wallPosition, wallNormal, wallVelocity;
+          std::vector<Real> wallVolume;
+          std::vector<int> wallSurface;
+          for (const auto& p : latticePoints(Vec3(0.5 * dx, 0.5 * dx, -3.5 * dx), Vec3(12 * dx, 12 * dx, 0), dx, 3)) {
+            wallPosition.push_back(p);
+            wallNormal.emplace_back(0, 0, 1);
+            wallVelocity.emplace_back(0.1, -0.05, 0.02);
+            wallVolume.push_back(dx * dx * dx * (1 + 0.1 * std::sin(100 * p.x())));
+            wallSurface.push_back(p.y() < 4 * dx ? 0 : (p.y() < 8 * dx ? 1 : 2));
+          }
+          if (pairwise) {
+            lattice.pairwise = PairwiseForceTable(cutoff, 2, 2);
+            lattice.pairwise.setFluidFluid(0, 0, 2e-6);
+            lattice.pairwise.setFluidWall(0, 0, 0.7e-6);
+            lattice.pairwise.setFluidWall(0, 1, 1.5e-6);
+          }
+          const Real radius = pairwise ? cutoff : lattice.kernel.supportRadius();
+          const Real nearRadius = pairwise ? lattice.kernel.supportRadius() : 0;
+          lattice.grid.build(f.position, radius, domain, 3);
+          lattice.neighbours.build(lattice.grid, f.position, f.position, true, nearRadius);
+          WallNeighbourhood wall;
+          wall.view = WallParticlesView{wallPosition, wallVelocity, {}, wallNormal, wallVolume, wallSurface};
+          wall.grid.build(wallPosition, radius, domain, 3);
+          wall.fluidToWall.build(wall.grid, wallPosition, f.position, false, nearRadius);
+          const std::size_t entries = wallPosition.size() * 2;
+          for (std::size_t e = 0; e < entries; ++e) {
+            wall.pressureForPhase.push_back(150 * unit(rng));
+            wall.velocityForPhase.push_back(0.2 * Vec3(unit(rng), unit(rng), unit(rng)));
+            wall.volumeForPhase.push_back(dx * dx * dx * (1 + 0.02 * unit(rng)));
+          }
+          lattice.walls.push_back(std::move(wall));
+
+          FluidState state = lattice.state(Vec3(0, 0, -9.81));
+          state.vectorisedRows = false;
+          computeAccelerations(state);
+          const std::vector<Vec3> scalar = f.acceleration, scalarWallForce = lattice.walls[0].force;
+          state.vectorisedRows = true;
+          computeAccelerations(state);
+          const std::string label = std::string(kernelType == KernelType::WendlandC2 ? "Wendland" : "cubic") +
+                                    (periodic ? " periodic" : "") + (artificial ? " artificial" : "") +
+                                    (pairwise ? " pairwise" : "");
+          const Real deviation = relativeDeviation(f.acceleration, scalar);
+          EXPECT_LT(deviation, 1e-12) << label;
+          EXPECT_GT(deviation, 0) << label << ": bit-identical, the vectorised rows did not run";
+          const Real wallDeviation = relativeDeviation(lattice.walls[0].force, scalarWallForce);
+          EXPECT_LT(wallDeviation, 1e-12) << label;
+          EXPECT_GT(wallDeviation, 0) << label << ": bit-identical wall forces, the vectorised wall pairs did not run";
+        }
 }
