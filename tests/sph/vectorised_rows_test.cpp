@@ -32,6 +32,30 @@ struct GasTable {
   Real gasSelfStrength = 0;
   long long* evaluated = nullptr;  //!< the list entries the force pass evaluated
 };
+// Adds an air phase to the lattice (its artificial viscosity `airArtificial`), jitters it, and gives
+// every particle right of x = splitX phase 1 and random velocities, densities and pressures.
+void makeTwoPhaseState(LatticeFluid& lattice, Real dx, Real splitX, Real airArtificial, unsigned jitterSeed, unsigned seed) {
+  Material air = lattice.materials[0];
+  air.name = "air";
+  air.referenceDensity = 1.2;
+  air.dynamicViscosity = 1.8e-5;
+  air.artificialViscosity = airArtificial;
+  lattice.materials.add(air);
+  lattice.restDensity.push_back(air.referenceDensity);
+  lattice.jitter(0.15 * dx, jitterSeed);
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<Real> unit(-1, 1);
+  auto& f = lattice.fluid;
+  for (Index i = 0; i < f.size(); ++i) {
+    f.phase[i] = f.position[i].x() > splitX ? 1 : 0;
+    const Real rho0 = lattice.materials[f.phase[i]].referenceDensity;
+    f.velocity[i] = 0.3 * Vec3(unit(rng), unit(rng), unit(rng));
+    f.density[i] = rho0 * (1 + 0.02 * unit(rng));
+    f.mass[i] = rho0 * dx * dx * dx;
+    f.pressure[i] = 200 * unit(rng);
+  }
+}
+
 std::vector<Vec3> accelerations(const Case& c, bool vectorised, bool splitRows, Index* farEntries = nullptr,
                                 GasTable gas = {}) {
   const Real dx = 0.01;
@@ -42,26 +66,8 @@ std::vector<Vec3> accelerations(const Case& c, bool vectorised, bool splitRows, 
   Material water = testsupport::enclosedWater();
   water.artificialViscosity = c.artificial ? 0.3 : 0;
   LatticeFluid lattice(3, dx, domain.lower + Vec3::Constant(0.5 * dx), domain.upper, domain, water, c.kernel);
-  Material air = water;
-  air.name = "air";
-  air.referenceDensity = 1.2;
-  air.dynamicViscosity = 1.8e-5;
-  air.artificialViscosity = c.artificial ? 0.1 : 0;
-  lattice.materials.add(air);
-  lattice.restDensity.push_back(air.referenceDensity);
-  lattice.jitter(0.15 * dx, 11);
-
-  std::mt19937 rng(5);
-  std::uniform_real_distribution<Real> unit(-1, 1);
+  makeTwoPhaseState(lattice, dx, 7 * dx, c.artificial ? 0.1 : 0, 11, 5);
   auto& f = lattice.fluid;
-  for (Index i = 0; i < f.size(); ++i) {
-    f.phase[i] = f.position[i].x() > 7 * dx ? 1 : 0;
-    const Real rho0 = lattice.materials[f.phase[i]].referenceDensity;
-    f.velocity[i] = 0.3 * Vec3(unit(rng), unit(rng), unit(rng));
-    f.density[i] = rho0 * (1 + 0.02 * unit(rng));
-    f.mass[i] = rho0 * dx * dx * dx;
-    f.pressure[i] = 200 * unit(rng);
-  }
   // The pairwise cutoff reaches beyond the kernel support: the lists must reach it too.
   const Real cutoff = 3.5 * dx;
   if (c.pairwise) {
@@ -219,24 +225,10 @@ TEST(VectorisedRows, WallPairsMatchTheScalarLoop) {
           water.artificialViscosity = artificial ? 0.3 : 0;
           LatticeFluid lattice(3, dx, Vec3(0.5 * dx, 0.5 * dx, 0.5 * dx), Vec3(12 * dx, 12 * dx, 6 * dx), domain, water,
                                kernelType);
-          Material air = water;
-          air.name = "air";
-          air.referenceDensity = 1.2;
-          air.dynamicViscosity = 1.8e-5;
-          lattice.materials.add(air);
-          lattice.restDensity.push_back(air.referenceDensity);
-          lattice.jitter(0.15 * dx, 4);
-          std::mt19937 rng(8);
+          makeTwoPhaseState(lattice, dx, 8 * dx, water.artificialViscosity, 4, 8);
+          std::mt19937 rng(9);
           std::uniform_real_distribution<Real> unit(-1, 1);
           auto& f = lattice.fluid;
-          for (Index i = 0; i < f.size(); ++i) {
-            f.phase[i] = f.position[i].x() > 8 * dx ? 1 : 0;
-            const Real rho0 = lattice.materials[f.phase[i]].referenceDensity;
-            f.velocity[i] = 0.3 * Vec3(unit(rng), unit(rng), unit(rng));
-            f.density[i] = rho0 * (1 + 0.02 * unit(rng));
-            f.mass[i] = rho0 * dx * dx * dx;
-            f.pressure[i] = 200 * unit(rng);
-          }
           std::vector<Vec3> wallPosition, wallNormal, wallVelocity;
           std::vector<Real> wallVolume;
           std::vector<int> wallSurface;
