@@ -61,7 +61,7 @@ pfsph_add_test(NAME physics_tests LABEL physics TIMEOUT 900 SOURCES
   wall/wettability_reduced_test.cpp
 )
 target_compile_definitions(physics_tests PRIVATE PFSPH_MESH_DIR="${PROJECT_SOURCE_DIR}/meshes")
-pfsph_add_test(NAME validation_tests LABEL validation TIMEOUT 3600 SOURCES
+pfsph_add_test(NAME validation_tests LABEL validation TIMEOUT 7200 SOURCES
   validation/static_droplet_test.cpp
   validation/flat_slab_test.cpp
   validation/sessile_drop_test.cpp

@@ -27,7 +27,8 @@ struct Tolerances {
   double baseRadius;
 };
 
-void runContactAngles(double radiusOverDx, const Tolerances& tol) {
+// `only`: run just that target (0: all five); `endTime` > 0 replaces the end time below.
+void runContactAngles(double radiusOverDx, const Tolerances& tol, double only = 0, double endTimeOverride = 0) {
   // Appended rather than "R" + to_string(...): GCC 12's -Wrestrict misfires on that concatenation.
   std::string resolution = "R";
   resolution += std::to_string(static_cast<int>(radiusOverDx));
@@ -38,10 +39,11 @@ void runContactAngles(double radiusOverDx, const Tolerances& tol) {
   const double targets[5] = {30, 60, 90, 120, 150};
   for (int n = 0; n < 5; ++n) {
     const double target = targets[n];
+    if (only != 0 && target != only) continue;
     // The 30° cap spreads to twice the drop's radius and is still moving at 30 ms (R0/dx = 8:
     // a/R0 = 2.01 and rising, max |u| 0.37 √(σ/ρR0)); 60 ms settles it at R0/dx = 8, but not at 12
     // (38.8° by volume, max |u| 0.35 √(σ/ρR0)), so finer runs get 120 ms.
-    const double endTime = target < 45 ? (radiusOverDx > 10 ? 0.12 : 0.06) : 0.03;
+    const double endTime = endTimeOverride > 0 ? endTimeOverride : (target < 45 ? (radiusOverDx > 10 ? 0.12 : 0.06) : 0.03);
     sessile::SessileOptions options;
     options.profileCsv = "sessile_profile_";
     options.profileCsv += resolution + "_" + std::to_string(static_cast<int>(target)) + ".csv";
@@ -62,6 +64,15 @@ void runContactAngles(double radiusOverDx, const Tolerances& tol) {
 
 TEST(SessileDrop, ContactAnglesFollowYoungAtFullResolution) {
   runContactAngles(16, {{4.5, 5, 5, 5, 8}, 0.05});
+}
+
+// Near 180° the base is a small difference of nearly equal lengths (a ≈ √(2R(R − z_c))): at 150° one
+// dx of radius moves it by about 12 % at R0/dx = 16. Its equimolar base converges (session 22: +32,
+// +13.6, +5.9, +3.9 % at R0/dx = 8, 16, 24, 28; fit 148.4, 151.6, 152.5, 152.7°), so the 150° drop
+// is checked at the resolution where the base resolves, R0/dx = 28 (23,024 particles, 60 ms as the
+// series was run, about 1 h on one core). Writes contact_angles_R28.csv.
+TEST(SessileDrop, HundredFiftyDegreeDropAtTwentyEightParticlesPerRadius) {
+  runContactAngles(28, {{4.5, 5, 5, 5, 8}, 0.05}, 150, 0.06);
 }
 
 }  // namespace
