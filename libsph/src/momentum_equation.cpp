@@ -234,8 +234,10 @@ void accelerateFluidRows(FluidState& s, const FluidPairTables& t) {
                                        m.artificialViscosity > 0 ? m.artificialViscosity * m.soundSpeed * kernel.smoothingLength() : 0,
                                        m.referenceDensity};
         const auto count = static_cast<std::int32_t>(wallRow.size());
-        if (Periodic) simd::wallPairAccelerations<true>(walls.arrays[wi], query, wallRow.data(), count, kept->data());
-        else simd::wallPairAccelerations<false>(walls.arrays[wi], query, wallRow.data(), count, kept->data());
+        // An empty row may sit at the start of an empty buffer (a null `kept`): nothing to evaluate.
+        double* const out = reinterpret_cast<double*>(kept);
+        if (count > 0 && Periodic) simd::wallPairAccelerations<true>(walls.arrays[wi], query, wallRow.data(), count, out);
+        else if (count > 0) simd::wallPairAccelerations<false>(walls.arrays[wi], query, wallRow.data(), count, out);
         for (std::size_t e = 0; e < wallRow.size(); ++e) a += kept[e];
         continue;
       }
