@@ -3,9 +3,9 @@
 // radius for 30° (physics.md §3). Tolerances are the issue's:
 // - full resolution, R0/dx = 16: |θ − θ0| ≤ 5° at 60°, 90°, 120°, ≤ 8° at 150°, ≤ 4.5° at 30°; base
 //   radius within 5 % of the equilibrium cap.
-// The reduced runs (≤ 10°) are in the default suite, at R0/dx = 10 (sessile_drop_reduced_test.cpp). At
-// R0/dx = 8 (session 22) the 90° drop reads 79.9° (10.1° off) and the equimolar bases +8.6 % (90°),
-// +13 % (120°) and +32 % (150°).
+// - reduced, R0/dx = 8: |θ − θ0| ≤ 10°, base radius within 10 % (misses, session 22: the 90° drop
+//   reads 79.9°, 10.1° off, and the equimolar bases +8.6 % (90°), +13 % (120°) and +32 % (150°)).
+// The default suite's reduced runs (≤ 10°) are at R0/dx = 10 (sessile_drop_reduced_test.cpp).
 // Base radius: where the equimolar cap (concentric with the fit, holding the drop's volume) meets the
 // wall plane for θ0 ≥ 60°; the first fluid layer's footprint for 30° (the figure its angle comes
 // from). The footprint is the cross-section of the layer 0 < z < dx, widest at its top above 90°, so
@@ -60,6 +60,12 @@ void runContactAngles(double radiusOverDx, const Tolerances& tol, double only = 
     EXPECT_NEAR(flatCap ? r.volumeAngleDeg : r.fittedAngleDeg, target, tol.angleDeg[n]) << target;
     EXPECT_NEAR((flatCap ? r.baseRadius : r.equimolarBaseRadius) / r.targetBaseRadius, 1.0, tol.baseRadius) << target;
   }
+}
+
+// The earlier reduced set at R0/dx = 8 (10°, base 10 %), kept as it stands: it misses at 90° (79.9°)
+// and on the bases above 90°. The default suite's reduced runs are at R0/dx = 10.
+TEST(SessileDrop, ContactAnglesFollowYoungAtReducedResolution) {
+  runContactAngles(8, {{10, 10, 10, 10, 10}, 0.10});
 }
 
 TEST(SessileDrop, ContactAnglesFollowYoungAtFullResolution) {
