@@ -1,6 +1,74 @@
 #include "sph/neighbor_list.hpp"
 
+#include <algorithm>
+#include <stdexcept>
+
 namespace sph {
+
+namespace {
+
+//! The distance tests of one query against a grid that visits runs (CellGrid::visitsRuns): each run of
+//! candidates is read from the grid's coordinate arrays in cell order, consecutive in memory, and
+//! classified without a branch on the outcome (about half the candidates are hits, which a branch
+//! mispredicts; a gather of each candidate's point by index was the other half of the cost). The
+//! distance is formed as Eigen's squaredNorm forms it, (dx² + dy²) + dz², so that the lists hold the
+//! same pairs in the same order as those of `forEachNeighbour`.
+class RunScan {
+ public:
+  RunScan(const CellGrid& grid, Real nearRadius)
+      : x_(grid.sortedCoordinates(0).data()), y_(grid.sortedCoordinates(1).data()), z_(grid.sortedCoordinates(2).data()),
+        order_(grid.pointsInCellOrder().data()), radius2_(grid.radius() * grid.radius()),
+        near2_(nearRadius > 0 ? nearRadius * nearRadius : radius2_) {}
+
+  //! Counts the candidates of run [k0, k1) within the radius (all) and within the near radius (near),
+  //! leaving out the point `self` (an index, or −1 for none).
+  void count(const Vec3& q, Index self, Index k0, Index k1, Index& all, Index& near) const {
+    Index a = 0, n = 0;
+    for (Index k = k0; k < k1; ++k) {
+      const Real dx = q[0] - x_[k], dy = q[1] - y_[k], dz = q[2] - z_[k];
+      const Real d2 = dx * dx + dy * dy + dz * dz;
+      const Index in = (d2 < radius2_) & (order_[k] != self);
+      a += in;
+      n += in & (d2 < near2_);
+    }
+    all += a;
+    near += n;
+  }
+
+  //! Writes the candidates of run [k0, k1) within the near radius at nearAt and the other hits at
+  //! farAt, each in run order; advances both. Hits go through two small buffers first, written on
+  //! every candidate and advanced only on a hit, so the row's own end is never overrun.
+  void fill(const Vec3& q, Index self, Index k0, Index k1, Index* out, Index& nearAt, Index& farAt) const {
+    constexpr Index kChunk = 64;
+    Index nearHits[kChunk], farHits[kChunk];
+    for (Index start = k0; start < k1; start += kChunk) {
+      const Index stop = std::min(k1, start + kChunk);
+      Index n = 0, f = 0;
+      for (Index k = start; k < stop; ++k) {
+        const Real dx = q[0] - x_[k], dy = q[1] - y_[k], dz = q[2] - z_[k];
+        const Real d2 = dx * dx + dy * dy + dz * dz;
+        const Index j = order_[k];
+        const Index in = (d2 < radius2_) & (j != self);
+        const Index isNear = in & (d2 < near2_);
+        nearHits[n] = j;
+        farHits[f] = j;
+        n += isNear;
+        f += in & (1 - isNear);
+      }
+      std::copy_n(nearHits, n, out + nearAt);
+      std::copy_n(farHits, f, out + farAt);
+      nearAt += n;
+      farAt += f;
+    }
+  }
+
+ private:
+  const Real *x_, *y_, *z_;
+  const Index* order_;
+  Real radius2_, near2_;
+};
+
+}  // namespace
 
 void NeighborList::build(const CellGrid& grid, std::span<const Vec3> targets, std::span<const Vec3> queries,
                          bool excludeSelf, Real nearRadius) {
@@ -10,17 +78,26 @@ void NeighborList::build(const CellGrid& grid, std::span<const Vec3> targets, st
   offsets.assign(static_cast<std::size_t>(n) + 1, 0);
   if (split) nearCount.assign(static_cast<std::size_t>(n), 0);
   else nearCount.clear();
+  const bool runs = grid.visitsRuns();
+  if (runs && targets.size() != grid.pointsInCellOrder().size())
+    throw std::invalid_argument("NeighborList::build: the targets are not the points the grid was built over");
+  const RunScan scan(grid, split ? nearRadius : 0);
   // Two passes, count then fill, each query on its own: the list is written once, in place, so a
   // rebuild needs no second copy of it (a per-thread buffer concatenated afterwards held every list
   // twice at its peak), and the rows do not depend on the thread count or the schedule.
 #pragma omp parallel for schedule(static)
   for (Index i = 0; i < n; ++i) {
     Index count = 0, nearPart = 0;
-    grid.forEachNeighbour(queries[i], targets, [&](Index j, const Vec3& d) {
-      if (excludeSelf && j == i) return;
-      ++count;
-      if (split && d.squaredNorm() < near2) ++nearPart;
-    });
+    const Index self = excludeSelf ? i : -1;
+    if (runs) {
+      grid.forEachRunInReach(queries[i], [&](Index k0, Index k1) { scan.count(queries[i], self, k0, k1, count, nearPart); });
+    } else {
+      grid.forEachNeighbour(queries[i], targets, [&](Index j, const Vec3& d) {
+        if (j == self) return;
+        ++count;
+        if (split && d.squaredNorm() < near2) ++nearPart;
+      });
+    }
     offsets[i + 1] = count;
     if (split) nearCount[i] = nearPart;
   }
@@ -31,11 +108,17 @@ void NeighborList::build(const CellGrid& grid, std::span<const Vec3> targets, st
 #pragma omp parallel for schedule(static)
   for (Index i = 0; i < n; ++i) {
     Index nearAt = offsets[i], farAt = offsets[i] + (split ? nearCount[i] : 0);
-    grid.forEachNeighbour(queries[i], targets, [&](Index j, const Vec3& d) {
-      if (excludeSelf && j == i) return;
-      if (!split || d.squaredNorm() < near2) indices[static_cast<std::size_t>(nearAt++)] = j;
-      else indices[static_cast<std::size_t>(farAt++)] = j;
-    });
+    const Index self = excludeSelf ? i : -1;
+    if (runs) {
+      grid.forEachRunInReach(queries[i],
+                             [&](Index k0, Index k1) { scan.fill(queries[i], self, k0, k1, indices.data(), nearAt, farAt); });
+    } else {
+      grid.forEachNeighbour(queries[i], targets, [&](Index j, const Vec3& d) {
+        if (j == self) return;
+        if (!split || d.squaredNorm() < near2) indices[static_cast<std::size_t>(nearAt++)] = j;
+        else indices[static_cast<std::size_t>(farAt++)] = j;
+      });
+    }
   }
 }
 

@@ -137,6 +137,7 @@ void Solver::updateNeighbourhoods() {
     // at the last build, less than half the skin away, which the list radius covers.
     const double start = omp_get_wtime();
     std::span<const Vec3> x = fluid_.position;
+    fluidGrid_.refreshCoordinates(x);  // the wall's rows test the fluid where it is now
     long long built = 0;
     for (WallNeighbourhood* w : movedWalls) {
       w->fluidToWall.build(w->grid, w->view.position, x, /*excludeSelf=*/false, nearRadius);

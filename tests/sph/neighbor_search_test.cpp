@@ -103,6 +103,76 @@ INSTANTIATE_TEST_SUITE_P(
                     SearchCase{2, {true, false, false}, false}),
     searchCaseName);
 
+// The rows exactly as the grid's per-neighbour visit makes them: near part first, each part in
+// visiting order. NeighborList::build scans runs of cell-ordered coordinates instead; its rows must
+// hold the same entries in the same order, or sums over them would change in the last bits.
+NeighborList visitOrderReference(const CellGrid& grid, std::span<const Vec3> targets, std::span<const Vec3> queries,
+                                 bool excludeSelf, Real nearRadius) {
+  NeighborList ref;
+  ref.offsets.assign(queries.size() + 1, 0);
+  std::vector<Index> entries;
+  for (std::size_t i = 0; i < queries.size(); ++i) {
+    std::vector<Index> nearPart, farPart;
+    grid.forEachNeighbour(queries[i], targets, [&](Index j, const Vec3& d) {
+      if (excludeSelf && j == static_cast<Index>(i)) return;
+      (d.squaredNorm() < nearRadius * nearRadius ? nearPart : farPart).push_back(j);
+    });
+    entries.insert(entries.end(), nearPart.begin(), nearPart.end());
+    entries.insert(entries.end(), farPart.begin(), farPart.end());
+    ref.nearCount.push_back(static_cast<Index>(nearPart.size()));
+    ref.offsets[i + 1] = static_cast<Index>(entries.size());
+  }
+  ref.indices.assign(entries.begin(), entries.end());
+  return ref;
+}
+
+TEST(NeighborList, RunScanKeepsTheVisitOrderAndTheNearSplit) {
+  // A jittered lattice at the PF-SPH list radius (H_pf + skin = 4.42 dx) with the near part at the
+  // kernel support + skin (3.22 dx), and queries partly outside the grid (as wall particles are).
+  Domain domain;
+  const Real dx = 0.01, radius = 4.42 * dx, nearRadius = 3.22 * dx;
+  auto points = latticePoints(Vec3::Zero(), Vec3(0.16, 0.12, 0.1), dx, 3);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<Real> jitter(-0.2 * dx, 0.2 * dx);
+  for (auto& p : points)
+    for (int k = 0; k < 3; ++k) p[k] += jitter(rng);
+  CellGrid grid;
+  grid.build(points, radius, domain, 3);
+  ASSERT_TRUE(grid.visitsRuns());
+  auto queries = randomPoints(400, Vec3(-0.03, -0.03, -0.03), Vec3(0.19, 0.15, 0.13), 9, 3);
+  for (const bool excludeSelf : {true, false}) {
+    const std::span<const Vec3> q = excludeSelf ? std::span<const Vec3>(points) : std::span<const Vec3>(queries);
+    for (const Real split : {nearRadius, Real(0)}) {
+      NeighborList list;
+      list.build(grid, points, q, excludeSelf, split);
+      const auto ref = visitOrderReference(grid, points, q, excludeSelf, split > 0 ? split : radius);
+      ASSERT_EQ(list.offsets, ref.offsets) << "self " << excludeSelf << ", split " << split;
+      EXPECT_TRUE(std::equal(list.indices.begin(), list.indices.end(), ref.indices.begin()));
+      if (split > 0) EXPECT_EQ(list.nearCount, ref.nearCount);
+      else EXPECT_TRUE(list.nearCount.empty());
+      EXPECT_GT(list.totalPairs(), 100 * static_cast<Index>(q.size()));
+    }
+  }
+  // Between two rebuilds the points move; refreshed coordinates give the rows of the moved points.
+  for (auto& p : points) p.x() += 0.3 * dx;
+  grid.refreshCoordinates(points);
+  NeighborList moved;
+  moved.build(grid, points, points, true, nearRadius);
+  const auto ref = visitOrderReference(grid, points, points, true, nearRadius);
+  EXPECT_EQ(moved.offsets, ref.offsets);
+  EXPECT_TRUE(std::equal(moved.indices.begin(), moved.indices.end(), ref.indices.begin()));
+}
+
+TEST(NeighborList, RejectsTargetsThatAreNotTheGridsPoints) {
+  Domain domain;
+  auto points = latticePoints(Vec3::Zero(), Vec3(0.1, 0.1, 0.1), 0.01, 3);
+  CellGrid grid;
+  grid.build(points, 0.03, domain, 3);
+  const std::vector<Vec3> fewer(points.begin(), points.begin() + 10);
+  NeighborList list;
+  EXPECT_THROW(list.build(grid, fewer, fewer, true), std::invalid_argument);
+}
+
 TEST(CellGrid, RejectsPeriodicAxisShorterThanThreeRadii) {
   Domain domain;
   domain.upper = Vec3(0.2, 1, 1);

@@ -27,6 +27,22 @@ class CellGrid {
 
   //! Points in cell order: binning order, used to reorder particles for cache locality.
   std::span<const Index> pointsInCellOrder() const { return sorted_; }
+
+  //! True when every query's candidates come as runs of consecutive entries in cell order
+  //! (`forEachRunInReach`): grids without a periodic axis. A periodic grid wraps its stencil and
+  //! needs the minimum-image displacement of `forEachNeighbour`.
+  bool visitsRuns() const { return halfCells_; }
+  //! The candidates of a query at x, as runs [k0, k1) of positions in cell order (`pointsInCellOrder`,
+  //! `sortedCoordinates`), visited in the order `forEachNeighbour` visits them. A run may hold points
+  //! beyond the radius; the caller tests the distance. Only for a grid that `visitsRuns()`.
+  template <class F>
+  void forEachRunInReach(const Vec3& x, F&& f) const;
+  //! Coordinate `axis` of the points in cell order: one contiguous array per axis, so that a run's
+  //! distance tests read consecutive memory instead of gathering the points by index.
+  std::span<const Real> sortedCoordinates(int axis) const { return sortedCoordinates_[static_cast<std::size_t>(axis)]; }
+  //! Copies the points' current coordinates into the cell-order arrays without rebinning them (the
+  //! points have moved less than the lists' skin since `build`, as between two Verlet rebuilds).
+  void refreshCoordinates(std::span<const Vec3> points);
   Real radius() const { return radius_; }
   const Domain& domain() const { return domain_; }
   std::array<int, 3> cellCounts() const { return n_; }
@@ -50,13 +66,50 @@ class CellGrid {
   bool halfCells_ = false;  //!< no periodic axis: cells of half the radius, pruned by reach
   std::vector<Index> cellStart_;  //!< size cells+1; points of cell c are sorted_[cellStart_[c] .. cellStart_[c+1])
   std::vector<Index> sorted_;
+  std::array<std::vector<Real>, 3> sortedCoordinates_;
 };
+
+inline int CellGrid::cellCoordinate(Real x, int axis) const {
+  // floor, then clamped to the grid: the clamp comes first, so the truncation that stands for floor
+  // sees only [0, n) (baseline x86-64 has no rounding instruction, and std::floor was a library call
+  // on each of the ~40 column bounds of a query: 7 % of a film impact's run time).
+  const Real v = (x - origin_[axis]) * invCell_[axis];
+  if (!(v >= 0)) return 0;
+  const int last = n_[axis] - 1;
+  return v >= last ? last : static_cast<int>(v);
+}
+
+inline std::array<int, 3> CellGrid::cellOf(const Vec3& x) const {
+  return {cellCoordinate(x[0], 0), cellCoordinate(x[1], 1), cellCoordinate(x[2], 2)};
+}
 
 inline Real CellGrid::slabGap(Real v, int g, int axis) const {
   if (invCell_[axis] == 0) return 0;  // a flat axis: one cell holds everything
   const Real margin = 1e-9 * cellWidth_[axis];
   const Real lower = origin_[axis] + g * cellWidth_[axis] - margin, upper = lower + cellWidth_[axis] + 2 * margin;
   return v < lower ? lower - v : (v > upper ? v - upper : 0);
+}
+
+template <class F>
+void CellGrid::forEachRunInReach(const Vec3& x, F&& f) const {
+  // Cells outside the box are clamped to its edge cells, which hold only points inside the box; the
+  // gaps are measured to the cells' own slabs, so a query outside the box finds what is in reach.
+  const int x0 = cellCoordinate(x[0] - radius_, 0), x1 = cellCoordinate(x[0] + radius_, 0);
+  const int y0 = cellCoordinate(x[1] - radius_, 1), y1 = cellCoordinate(x[1] + radius_, 1);
+  for (int gx = x0; gx <= x1; ++gx) {
+    const Real ax = slabGap(x[0], gx, 0);
+    if (ax >= radius_) continue;
+    for (int gy = y0; gy <= y1; ++gy) {
+      const Real ay = slabGap(x[1], gy, 1);
+      const Real left = radius2_ - ax * ax - ay * ay;
+      if (left <= 0) continue;
+      // The sphere's z-span over this column; cells (gx, gy, z0 .. z1) are one run in binning order.
+      const Real reach = std::sqrt(left) + 1e-9 * cellWidth_[2];
+      const int z0 = cellCoordinate(x[2] - reach, 2), z1 = cellCoordinate(x[2] + reach, 2);
+      const Index begin = cellStart_[flatten(gx, gy, z0)], end = cellStart_[flatten(gx, gy, z1) + 1];
+      if (begin < end) f(begin, end);
+    }
+  }
 }
 
 template <class F>
