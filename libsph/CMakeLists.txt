@@ -5,6 +5,7 @@ add_library(pfsph_sph
   src/particles.cpp
   src/cell_grid.cpp
   src/neighbor_list.cpp
+  src/neighbour_scan_avx2.cpp
   src/lattice.cpp
   src/density_summation.cpp
   src/density_continuity.cpp
@@ -34,6 +35,8 @@ pfsph_project_options(pfsph_sph)
 # only on a processor that has both (sph::simd::fluidRowsAvailable), so the build runs on any x86-64.
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|amd64")
   set_source_files_properties(src/fluid_rows_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma")
+  # The list build's distance tests: AVX2 without FMA, so that they round as the scalar scan does.
+  set_source_files_properties(src/neighbour_scan_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2")
 endif()
 
 install(TARGETS pfsph_sph EXPORT pfsphTargets

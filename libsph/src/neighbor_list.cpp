@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "neighbour_scan_simd.hpp"
+
 namespace sph {
 
 namespace {
@@ -15,14 +17,19 @@ namespace {
 //! same pairs in the same order as those of `forEachNeighbour`.
 class RunScan {
  public:
-  RunScan(const CellGrid& grid, Real nearRadius)
+  RunScan(const CellGrid& grid, Real nearRadius, ListScan scan)
       : x_(grid.sortedCoordinates(0).data()), y_(grid.sortedCoordinates(1).data()), z_(grid.sortedCoordinates(2).data()),
         order_(grid.pointsInCellOrder().data()), radius2_(grid.radius() * grid.radius()),
-        near2_(nearRadius > 0 ? nearRadius * nearRadius : radius2_) {}
+        near2_(nearRadius > 0 ? nearRadius * nearRadius : radius2_),
+        vectorised_(scan == ListScan::Fastest && simd::neighbourScanAvailable()) {}
 
   //! Counts the candidates of run [k0, k1) within the radius (all) and within the near radius (near),
   //! leaving out the point `self` (an index, or −1 for none).
   void count(const Vec3& q, Index self, Index k0, Index k1, Index& all, Index& near) const {
+    if (vectorised_) {
+      simd::countRun(arrays(), q.data(), self, k0, k1, all, near);
+      return;
+    }
     Index a = 0, n = 0;
     for (Index k = k0; k < k1; ++k) {
       const Real dx = q[0] - x_[k], dy = q[1] - y_[k], dz = q[2] - z_[k];
@@ -39,6 +46,10 @@ class RunScan {
   //! farAt, each in run order; advances both. Hits go through two small buffers first, written on
   //! every candidate and advanced only on a hit, so the row's own end is never overrun.
   void fill(const Vec3& q, Index self, Index k0, Index k1, Index* out, Index& nearAt, Index& farAt) const {
+    if (vectorised_) {
+      simd::fillRun(arrays(), q.data(), self, k0, k1, out, nearAt, farAt);
+      return;
+    }
     constexpr Index kChunk = 64;
     Index nearHits[kChunk], farHits[kChunk];
     for (Index start = k0; start < k1; start += kChunk) {
@@ -63,15 +74,18 @@ class RunScan {
   }
 
  private:
+  simd::RunScanArrays arrays() const { return {x_, y_, z_, order_, radius2_, near2_}; }
+
   const Real *x_, *y_, *z_;
   const Index* order_;
   Real radius2_, near2_;
+  bool vectorised_;
 };
 
 }  // namespace
 
 void NeighborList::build(const CellGrid& grid, std::span<const Vec3> targets, std::span<const Vec3> queries,
-                         bool excludeSelf, Real nearRadius) {
+                         bool excludeSelf, Real nearRadius, ListScan scanKind) {
   const Index n = static_cast<Index>(queries.size());
   const bool split = nearRadius > 0 && nearRadius < grid.radius();
   const Real near2 = nearRadius * nearRadius;
@@ -81,7 +95,7 @@ void NeighborList::build(const CellGrid& grid, std::span<const Vec3> targets, st
   const bool runs = grid.visitsRuns();
   if (runs && targets.size() != grid.pointsInCellOrder().size())
     throw std::invalid_argument("NeighborList::build: the targets are not the points the grid was built over");
-  const RunScan scan(grid, split ? nearRadius : 0);
+  const RunScan scan(grid, split ? nearRadius : 0, scanKind);
   // Two passes, count then fill, each query on its own: the list is written once, in place, so a
   // rebuild needs no second copy of it (a per-thread buffer concatenated afterwards held every list
   // twice at its peak), and the rows do not depend on the thread count or the schedule.

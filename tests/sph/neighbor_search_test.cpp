@@ -142,16 +142,17 @@ TEST(NeighborList, RunScanKeepsTheVisitOrderAndTheNearSplit) {
   auto queries = randomPoints(400, Vec3(-0.03, -0.03, -0.03), Vec3(0.19, 0.15, 0.13), 9, 3);
   for (const bool excludeSelf : {true, false}) {
     const std::span<const Vec3> q = excludeSelf ? std::span<const Vec3>(points) : std::span<const Vec3>(queries);
-    for (const Real split : {nearRadius, Real(0)}) {
-      NeighborList list;
-      list.build(grid, points, q, excludeSelf, split);
-      const auto ref = visitOrderReference(grid, points, q, excludeSelf, split > 0 ? split : radius);
-      ASSERT_EQ(list.offsets, ref.offsets) << "self " << excludeSelf << ", split " << split;
-      EXPECT_TRUE(std::equal(list.indices.begin(), list.indices.end(), ref.indices.begin()));
-      if (split > 0) EXPECT_EQ(list.nearCount, ref.nearCount);
-      else EXPECT_TRUE(list.nearCount.empty());
-      EXPECT_GT(list.totalPairs(), 100 * static_cast<Index>(q.size()));
-    }
+    for (const Real split : {nearRadius, Real(0)})
+      for (const ListScan kind : {ListScan::Fastest, ListScan::Scalar}) {
+        NeighborList list;
+        list.build(grid, points, q, excludeSelf, split, kind);
+        const auto ref = visitOrderReference(grid, points, q, excludeSelf, split > 0 ? split : radius);
+        ASSERT_EQ(list.offsets, ref.offsets) << "self " << excludeSelf << ", split " << split << ", scalar " << (kind == ListScan::Scalar);
+        EXPECT_TRUE(std::equal(list.indices.begin(), list.indices.end(), ref.indices.begin()));
+        if (split > 0) EXPECT_EQ(list.nearCount, ref.nearCount);
+        else EXPECT_TRUE(list.nearCount.empty());
+        EXPECT_GT(list.totalPairs(), 100 * static_cast<Index>(q.size()));
+      }
   }
   // Between two rebuilds the points move; refreshed coordinates give the rows of the moved points.
   for (auto& p : points) p.x() += 0.3 * dx;

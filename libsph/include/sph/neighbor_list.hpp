@@ -36,6 +36,11 @@ struct UninitialisedOnResize : std::allocator<T> {
   }
 };
 
+//! How `NeighborList::build` tests the candidates of a grid that visits runs: four at a time with
+//! AVX2 where the processor has it (the default), or the scalar loop (the reference, for tests).
+//! Both give the same lists.
+enum class ListScan { Fastest, Scalar };
+
 struct NeighborList {
   std::vector<Index> offsets{0};
   std::vector<Index, UninitialisedOnResize<Index>> indices;
@@ -60,7 +65,7 @@ struct NeighborList {
   //! `nearRadius` > 0 (below the grid's radius) each row is split as described above.
   //! OpenMP-parallel; the result does not depend on the thread count.
   void build(const CellGrid& grid, std::span<const Vec3> targets, std::span<const Vec3> queries, bool excludeSelf,
-             Real nearRadius = 0);
+             Real nearRadius = 0, ListScan scan = ListScan::Fastest);
 };
 
 }  // namespace sph
