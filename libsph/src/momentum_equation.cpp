@@ -130,13 +130,8 @@ void accelerateFluidRows(FluidState& s, const FluidPairTables& t) {
                              kernel.normalisationFactor(), eta2, cutoff, {0, 0, 0}};
       for (int k = 0; k < 3; ++k) wa.periodicLength[k] = arrays.periodicLength[k];
       walls.arrays.push_back(wa);
-      const auto surfaces = w.view.surface;
-      const int ids = surfaces.empty() ? 1 : *std::max_element(surfaces.begin(), surfaces.end()) + 1;
-      walls.surfaceIds.push_back(ids);
-      std::vector<Real> row(static_cast<std::size_t>(t.phases * ids), 0);
-      if (s.pairwise.enabled())
-        for (int a = 0; a < t.phases; ++a)
-          for (int id = 0; id < ids; ++id) row[static_cast<std::size_t>(a * ids + id)] = s.pairwise.fluidWall(a, id);
+      std::vector<Real> row;
+      walls.surfaceIds.push_back(s.pairwise.wallStrengthRows(t.phases, w.view.surface, row));
       walls.strength.push_back(std::move(row));
     }
   }

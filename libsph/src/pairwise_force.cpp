@@ -1,5 +1,6 @@
 #include "sph/pairwise_force.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 
@@ -52,6 +53,15 @@ bool PairwiseForceTable::acts(int a) const {
   for (int surface = 0; surface < surfaces_; ++surface)
     if (fluidWall(a, surface) != 0) return true;
   return actsBetweenFluids(a);
+}
+
+int PairwiseForceTable::wallStrengthRows(int phases, std::span<const int> surfaces, std::vector<Real>& rows) const {
+  const int ids = surfaces.empty() ? 1 : *std::max_element(surfaces.begin(), surfaces.end()) + 1;
+  rows.assign(static_cast<std::size_t>(phases) * ids, 0);
+  if (enabled())
+    for (int a = 0; a < phases; ++a)
+      for (int id = 0; id < ids; ++id) rows[static_cast<std::size_t>(a) * ids + id] = fluidWall(a, id);
+  return ids;
 }
 
 void PairwiseForceTable::setFluidWall(int a, int surface, Real s) {

@@ -108,14 +108,8 @@ void pairAccelerationsNearWalls(const FluidState& s, std::vector<Vec3>& out, std
     for (int b = 0; b < phases; ++b) fluidStrength[a * phases + b] = s.pairwise.fluidFluid(a, b);
   std::vector<std::vector<Real>> wallStrength(s.walls.size());
   std::vector<int> wallIds(s.walls.size(), 0);
-  for (std::size_t w = 0; w < s.walls.size() && vectorised; ++w) {
-    const auto surfaces = s.walls[w].view.surface;
-    const int ids = surfaces.empty() ? 1 : *std::max_element(surfaces.begin(), surfaces.end()) + 1;
-    wallIds[w] = ids;
-    wallStrength[w].resize(static_cast<std::size_t>(phases * ids));
-    for (int a = 0; a < phases; ++a)
-      for (int id = 0; id < ids; ++id) wallStrength[w][a * ids + id] = s.pairwise.fluidWall(a, id);
-  }
+  for (std::size_t w = 0; w < s.walls.size() && vectorised; ++w)
+    wallIds[w] = s.pairwise.wallStrengthRows(phases, s.walls[w].view.surface, wallStrength[w]);
   simd::FluidRowArrays fluidArrays{};
   fluidArrays.position = reinterpret_cast<const double*>(f.position.data());
   fluidArrays.phase = f.phase.data();

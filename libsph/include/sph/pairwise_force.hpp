@@ -8,6 +8,7 @@
 //! the contact-angle relation here is the one that follows from eq. 10 and Young's law).
 #include <cmath>
 #include <numbers>
+#include <span>
 #include <vector>
 
 #include "sph/types.hpp"
@@ -92,6 +93,11 @@ class PairwiseForceTable {
   bool actsBetweenFluids(int a) const;
   //! Whether fluid phase a has a non-zero strength with some fluid phase or wall surface.
   bool acts(int a) const;
+  //! The fluid–wall strengths of one wall as rows for the four-pair loops, which index a row by the
+  //! wall particle's surface id: row a (of `phases` rows) holds s(a, id) for id = 0 .. ids − 1, ids
+  //! one more than the largest of the wall's `surfaces` (1 without any); all zero when the table is
+  //! off. Returns ids; the rows go to `rows` (phases × ids, row-major).
+  int wallStrengthRows(int phases, std::span<const int> surfaces, std::vector<Real>& rows) const;
 
  private:
   void checkPhase(int a) const;
