@@ -84,13 +84,6 @@ void CellGrid::build(std::span<const Vec3> points, Real radius, const Domain& do
   for (std::size_t c = 1; c <= cells; ++c) cellStart_[c] += cellStart_[c - 1];
   sorted_.resize(points.size());
   for (std::size_t i = points.size(); i-- > 0;) sorted_[static_cast<std::size_t>(--cellStart_[cellIndex(points[i])])] = static_cast<Index>(i);
-  refreshCoordinates(points);
-}
-
-void CellGrid::refreshCoordinates(std::span<const Vec3> points) {
-  if (points.size() != sorted_.size())
-    throw std::invalid_argument("CellGrid::refreshCoordinates: " + std::to_string(points.size()) + " points for a grid of " +
-                                std::to_string(sorted_.size()));
   for (int k = 0; k < 3; ++k) {
     auto& coordinate = sortedCoordinates_[static_cast<std::size_t>(k)];
     coordinate.resize(points.size());

@@ -38,10 +38,32 @@ struct Block {
   int in, near;  // lane masks: within the radius (self left out), and of those within the near radius
 };
 
+// Domain::displacement on one axis of length L: d − L above L/2, d + L below −L/2 (both tested on d).
+// With L = 0 (an open axis) both blends return d itself.
+inline __m256d minimumImage(__m256d d, double L) {
+  const __m256d length = _mm256_set1_pd(L), half = _mm256_set1_pd(0.5 * L), minusHalf = _mm256_set1_pd(-0.5 * L);
+  const __m256d above = _mm256_cmp_pd(d, half, _CMP_GT_OQ), below = _mm256_cmp_pd(d, minusHalf, _CMP_LT_OQ);
+  const __m256d down = _mm256_blendv_pd(d, _mm256_sub_pd(d, length), above);
+  return _mm256_blendv_pd(down, _mm256_add_pd(d, length), below);
+}
+
+inline double minimumImage(double d, double L) {
+  if (!(L > 0)) return d;
+  if (d > 0.5 * L) return d - L;
+  if (d < -0.5 * L) return d + L;
+  return d;
+}
+
+template <bool Periodic>
 inline Block testFour(const RunScanArrays& a, __m256d qx, __m256d qy, __m256d qz, __m128i self, std::int32_t k) {
-  const __m256d dx = _mm256_sub_pd(qx, _mm256_loadu_pd(a.x + k));
-  const __m256d dy = _mm256_sub_pd(qy, _mm256_loadu_pd(a.y + k));
-  const __m256d dz = _mm256_sub_pd(qz, _mm256_loadu_pd(a.z + k));
+  __m256d dx = _mm256_sub_pd(qx, _mm256_loadu_pd(a.x + k));
+  __m256d dy = _mm256_sub_pd(qy, _mm256_loadu_pd(a.y + k));
+  __m256d dz = _mm256_sub_pd(qz, _mm256_loadu_pd(a.z + k));
+  if constexpr (Periodic) {
+    dx = minimumImage(dx, a.periodicLength[0]);
+    dy = minimumImage(dy, a.periodicLength[1]);
+    dz = minimumImage(dz, a.periodicLength[2]);
+  }
   const __m256d d2 = _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dy, dy)), _mm256_mul_pd(dz, dz));
   const int isSelf = _mm_movemask_ps(_mm_castsi128_ps(_mm_cmpeq_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(a.order + k)), self)));
   const int in = _mm256_movemask_pd(_mm256_cmp_pd(d2, _mm256_set1_pd(a.radius2), _CMP_LT_OQ)) & ~isSelf;
@@ -49,27 +71,30 @@ inline Block testFour(const RunScanArrays& a, __m256d qx, __m256d qy, __m256d qz
   return {in, near};
 }
 
+template <bool Periodic>
 inline double squaredDistance(const RunScanArrays& a, const double* q, std::int32_t k) {
-  const double dx = q[0] - a.x[k], dy = q[1] - a.y[k], dz = q[2] - a.z[k];
+  double dx = q[0] - a.x[k], dy = q[1] - a.y[k], dz = q[2] - a.z[k];
+  if constexpr (Periodic) {
+    dx = minimumImage(dx, a.periodicLength[0]);
+    dy = minimumImage(dy, a.periodicLength[1]);
+    dz = minimumImage(dz, a.periodicLength[2]);
+  }
   return dx * dx + dy * dy + dz * dz;
 }
 
-}  // namespace
-
-bool neighbourScanAvailable() { return __builtin_cpu_supports("avx2"); }
-
-void countRun(const RunScanArrays& a, const double* q, std::int32_t self, std::int32_t k0, std::int32_t k1,
-              std::int32_t& all, std::int32_t& near) {
+template <bool Periodic>
+void countRunImpl(const RunScanArrays& a, const double* q, std::int32_t self, std::int32_t k0, std::int32_t k1,
+                  std::int32_t& all, std::int32_t& near) {
   const __m256d qx = _mm256_set1_pd(q[0]), qy = _mm256_set1_pd(q[1]), qz = _mm256_set1_pd(q[2]);
   const __m128i selfLanes = _mm_set1_epi32(self);
   std::int32_t inCount = 0, nearCount = 0, k = k0;
   for (; k + 4 <= k1; k += 4) {
-    const Block b = testFour(a, qx, qy, qz, selfLanes, k);
+    const Block b = testFour<Periodic>(a, qx, qy, qz, selfLanes, k);
     inCount += kBits[static_cast<unsigned>(b.in)];
     nearCount += kBits[static_cast<unsigned>(b.near)];
   }
   for (; k < k1; ++k) {
-    const double d2 = squaredDistance(a, q, k);
+    const double d2 = squaredDistance<Periodic>(a, q, k);
     const std::int32_t in = (d2 < a.radius2) & (a.order[k] != self);
     inCount += in;
     nearCount += in & (d2 < a.near2);
@@ -78,8 +103,9 @@ void countRun(const RunScanArrays& a, const double* q, std::int32_t self, std::i
   near += nearCount;
 }
 
-void fillRun(const RunScanArrays& a, const double* q, std::int32_t self, std::int32_t k0, std::int32_t k1,
-             std::int32_t* out, std::int32_t& nearAt, std::int32_t& farAt) {
+template <bool Periodic>
+void fillRunImpl(const RunScanArrays& a, const double* q, std::int32_t self, std::int32_t k0, std::int32_t k1,
+                 std::int32_t* out, std::int32_t& nearAt, std::int32_t& farAt) {
   // Hits are packed into two small buffers (each block stores four lanes, of which the first
   // popcount are hits), then copied: a row's own end is never overrun.
   constexpr std::int32_t kChunk = 64;
@@ -90,7 +116,7 @@ void fillRun(const RunScanArrays& a, const double* q, std::int32_t self, std::in
     const std::int32_t stop = std::min(k1, start + kChunk);
     std::int32_t n = 0, f = 0, k = start;
     for (; k + 4 <= stop; k += 4) {
-      const Block b = testFour(a, qx, qy, qz, selfLanes, k);
+      const Block b = testFour<Periodic>(a, qx, qy, qz, selfLanes, k);
       const int far = b.in & ~b.near;
       const __m128i j = _mm_loadu_si128(reinterpret_cast<const __m128i*>(a.order + k));
       _mm_storeu_si128(reinterpret_cast<__m128i*>(nearHits + n),
@@ -101,7 +127,7 @@ void fillRun(const RunScanArrays& a, const double* q, std::int32_t self, std::in
       f += kBits[static_cast<unsigned>(far)];
     }
     for (; k < stop; ++k) {
-      const double d2 = squaredDistance(a, q, k);
+      const double d2 = squaredDistance<Periodic>(a, q, k);
       const std::int32_t j = a.order[k];
       const std::int32_t in = (d2 < a.radius2) & (j != self);
       const std::int32_t isNear = in & (d2 < a.near2);
@@ -115,6 +141,22 @@ void fillRun(const RunScanArrays& a, const double* q, std::int32_t self, std::in
     nearAt += n;
     farAt += f;
   }
+}
+
+}  // namespace
+
+bool neighbourScanAvailable() { return __builtin_cpu_supports("avx2"); }
+
+void countRun(const RunScanArrays& a, const double* q, std::int32_t self, std::int32_t k0, std::int32_t k1,
+              std::int32_t& all, std::int32_t& near) {
+  if (a.periodic) countRunImpl<true>(a, q, self, k0, k1, all, near);
+  else countRunImpl<false>(a, q, self, k0, k1, all, near);
+}
+
+void fillRun(const RunScanArrays& a, const double* q, std::int32_t self, std::int32_t k0, std::int32_t k1,
+             std::int32_t* out, std::int32_t& nearAt, std::int32_t& farAt) {
+  if (a.periodic) fillRunImpl<true>(a, q, self, k0, k1, out, nearAt, farAt);
+  else fillRunImpl<false>(a, q, self, k0, k1, out, nearAt, farAt);
 }
 
 }  // namespace sph::simd

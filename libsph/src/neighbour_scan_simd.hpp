@@ -16,6 +16,10 @@ struct RunScanArrays {
   const std::int32_t* order;
   double radius2;  //!< the list radius, squared
   double near2;    //!< the near part's radius, squared (radius2 when the rows are not split)
+  //! The box length of each periodic axis, 0 on an open one; with any periodic axis the distance is
+  //! taken with sph::Domain::displacement's minimum image, computed as it computes it.
+  double periodicLength[3];
+  bool periodic;
 };
 
 //! True when this processor runs AVX2 (and the library was built for x86-64).

@@ -137,11 +137,10 @@ void Solver::updateNeighbourhoods() {
     // at the last build, less than half the skin away, which the list radius covers.
     const double start = omp_get_wtime();
     std::span<const Vec3> x = fluid_.position;
-    fluidGrid_.refreshCoordinates(x);  // the wall's rows test the fluid where it is now
     long long built = 0;
     for (WallNeighbourhood* w : movedWalls) {
       w->fluidToWall.build(w->grid, w->view.position, x, /*excludeSelf=*/false, nearRadius);
-      w->wallToFluid.build(fluidGrid_, x, w->view.position, /*excludeSelf=*/false, nearRadius);
+      w->wallToFluid.transposeNear(w->fluidToWall, static_cast<Index>(w->view.size()));
       built += w->fluidToWall.totalPairs() + w->wallToFluid.totalPairs();
     }
     account(Stage::Neighbours, start, built);
@@ -158,7 +157,7 @@ void Solver::updateNeighbourhoods() {
   fluidNeighbours_.build(fluidGrid_, x, x, /*excludeSelf=*/true, nearRadius);
   for (auto& w : walls_) {
     w.fluidToWall.build(w.grid, w.view.position, x, /*excludeSelf=*/false, nearRadius);
-    w.wallToFluid.build(fluidGrid_, x, w.view.position, /*excludeSelf=*/false, nearRadius);
+    w.wallToFluid.transposeNear(w.fluidToWall, static_cast<Index>(w.view.size()));
   }
   rememberPositionsAtBuild();
   ++neighbourBuilds_;

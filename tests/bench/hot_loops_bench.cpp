@@ -94,7 +94,7 @@ struct Block {
     w.view = slab.wallParticles();
     w.grid.build(w.view.position, radius, domain, 3);
     w.fluidToWall.build(w.grid, w.view.position, fluid.position, false, nearRadius);
-    w.wallToFluid.build(grid, fluid.position, w.view.position, false, nearRadius);
+    w.wallToFluid.transposeNear(w.fluidToWall, static_cast<Index>(w.view.size()));
   }
 
   FluidState state() {

@@ -128,40 +128,72 @@ NeighborList visitOrderReference(const CellGrid& grid, std::span<const Vec3> tar
 
 TEST(NeighborList, RunScanKeepsTheVisitOrderAndTheNearSplit) {
   // A jittered lattice at the PF-SPH list radius (H_pf + skin = 4.42 dx) with the near part at the
-  // kernel support + skin (3.22 dx), and queries partly outside the grid (as wall particles are).
+  // kernel support + skin (3.22 dx), and queries partly outside the grid (as wall particles are); open
+  // (half cells, pruned columns) and with periodic axes (the wrapped 27-cell stencil, minimum image).
+  const Real dx = 0.01, radius = 4.42 * dx, nearRadius = 3.22 * dx;
+  for (const std::array<bool, 3> periodic : {std::array<bool, 3>{false, false, false}, std::array<bool, 3>{true, false, true},
+                                              std::array<bool, 3>{true, true, true}}) {
+    Domain domain;
+    domain.upper = Vec3(0.16, 0.14, 0.14);
+    domain.periodic = periodic;
+    auto points = latticePoints(Vec3::Zero(), domain.upper, dx, 3);
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<Real> jitter(-0.2 * dx, 0.2 * dx);
+    for (auto& p : points) {
+      for (int k = 0; k < 3; ++k) p[k] += jitter(rng);
+      p = domain.wrap(p);
+    }
+    CellGrid grid;
+    grid.build(points, radius, domain, 3);
+    auto queries = randomPoints(400, Vec3(-0.03, -0.03, -0.03), Vec3(0.19, 0.17, 0.17), 9, 3);
+    for (auto& q : queries) q = domain.wrap(q);
+    for (const bool excludeSelf : {true, false}) {
+      const std::span<const Vec3> q = excludeSelf ? std::span<const Vec3>(points) : std::span<const Vec3>(queries);
+      for (const Real split : {nearRadius, Real(0)})
+        for (const ListScan kind : {ListScan::Fastest, ListScan::Scalar}) {
+          NeighborList list;
+          list.build(grid, points, q, excludeSelf, split, kind);
+          const auto ref = visitOrderReference(grid, points, q, excludeSelf, split > 0 ? split : radius);
+          ASSERT_EQ(list.offsets, ref.offsets) << "periodic x " << periodic[0] << ", self " << excludeSelf << ", split "
+                                               << split << ", scalar " << (kind == ListScan::Scalar);
+          EXPECT_TRUE(std::equal(list.indices.begin(), list.indices.end(), ref.indices.begin()));
+          if (split > 0) EXPECT_EQ(list.nearCount, ref.nearCount);
+          else EXPECT_TRUE(list.nearCount.empty());
+          EXPECT_GT(list.totalPairs(), 100 * static_cast<Index>(q.size()));
+        }
+    }
+  }
+}
+
+TEST(NeighborList, TransposeOfTheNearPartsListsEachTargetsQueriesInOrder) {
+  // Wall-like targets (a slab) and fluid-like queries above it, rows split at a near radius: row t
+  // of the transpose must be exactly the queries whose near part holds t, ascending.
   Domain domain;
   const Real dx = 0.01, radius = 4.42 * dx, nearRadius = 3.22 * dx;
-  auto points = latticePoints(Vec3::Zero(), Vec3(0.16, 0.12, 0.1), dx, 3);
-  std::mt19937 rng(7);
-  std::uniform_real_distribution<Real> jitter(-0.2 * dx, 0.2 * dx);
-  for (auto& p : points)
-    for (int k = 0; k < 3; ++k) p[k] += jitter(rng);
+  const auto wall = latticePoints(Vec3(0, 0, -0.05), Vec3(0.12, 0.1, 0), dx, 3);
+  auto fluid = randomPoints(1500, Vec3(-0.01, -0.01, 0), Vec3(0.13, 0.11, 0.06), 4, 3);
   CellGrid grid;
-  grid.build(points, radius, domain, 3);
-  ASSERT_TRUE(grid.visitsRuns());
-  auto queries = randomPoints(400, Vec3(-0.03, -0.03, -0.03), Vec3(0.19, 0.15, 0.13), 9, 3);
-  for (const bool excludeSelf : {true, false}) {
-    const std::span<const Vec3> q = excludeSelf ? std::span<const Vec3>(points) : std::span<const Vec3>(queries);
-    for (const Real split : {nearRadius, Real(0)})
-      for (const ListScan kind : {ListScan::Fastest, ListScan::Scalar}) {
-        NeighborList list;
-        list.build(grid, points, q, excludeSelf, split, kind);
-        const auto ref = visitOrderReference(grid, points, q, excludeSelf, split > 0 ? split : radius);
-        ASSERT_EQ(list.offsets, ref.offsets) << "self " << excludeSelf << ", split " << split << ", scalar " << (kind == ListScan::Scalar);
-        EXPECT_TRUE(std::equal(list.indices.begin(), list.indices.end(), ref.indices.begin()));
-        if (split > 0) EXPECT_EQ(list.nearCount, ref.nearCount);
-        else EXPECT_TRUE(list.nearCount.empty());
-        EXPECT_GT(list.totalPairs(), 100 * static_cast<Index>(q.size()));
-      }
+  grid.build(wall, radius, domain, 3);
+  for (const Real split : {nearRadius, Real(0)}) {
+    NeighborList fluidToWall, wallToFluid;
+    fluidToWall.build(grid, wall, fluid, false, split);
+    wallToFluid.transposeNear(fluidToWall, static_cast<Index>(wall.size()));
+    std::vector<std::vector<Index>> expected(wall.size());
+    for (Index i = 0; i < fluidToWall.queryCount(); ++i)
+      for (const Index t : fluidToWall.near(i)) expected[static_cast<std::size_t>(t)].push_back(i);
+    ASSERT_EQ(wallToFluid.queryCount(), static_cast<Index>(wall.size()));
+    EXPECT_TRUE(wallToFluid.nearCount.empty());
+    std::size_t entries = 0;
+    for (std::size_t t = 0; t < wall.size(); ++t) {
+      const auto row = wallToFluid.near(static_cast<Index>(t));
+      EXPECT_TRUE(std::equal(row.begin(), row.end(), expected[t].begin(), expected[t].end())) << "target " << t;
+      // The rows hold the targets' neighbours within the near radius (within the radius unsplit).
+      const Real reach = split > 0 ? split : radius;
+      for (const Index i : row) EXPECT_LT((fluid[static_cast<std::size_t>(i)] - wall[t]).norm(), reach);
+      entries += row.size();
+    }
+    EXPECT_GT(entries, 10 * wall.size());
   }
-  // Between two rebuilds the points move; refreshed coordinates give the rows of the moved points.
-  for (auto& p : points) p.x() += 0.3 * dx;
-  grid.refreshCoordinates(points);
-  NeighborList moved;
-  moved.build(grid, points, points, true, nearRadius);
-  const auto ref = visitOrderReference(grid, points, points, true, nearRadius);
-  EXPECT_EQ(moved.offsets, ref.offsets);
-  EXPECT_TRUE(std::equal(moved.indices.begin(), moved.indices.end(), ref.indices.begin()));
 }
 
 TEST(NeighborList, RejectsTargetsThatAreNotTheGridsPoints) {

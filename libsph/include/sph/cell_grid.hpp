@@ -28,21 +28,14 @@ class CellGrid {
   //! Points in cell order: binning order, used to reorder particles for cache locality.
   std::span<const Index> pointsInCellOrder() const { return sorted_; }
 
-  //! True when every query's candidates come as runs of consecutive entries in cell order
-  //! (`forEachRunInReach`): grids without a periodic axis. A periodic grid wraps its stencil and
-  //! needs the minimum-image displacement of `forEachNeighbour`.
-  bool visitsRuns() const { return halfCells_; }
   //! The candidates of a query at x, as runs [k0, k1) of positions in cell order (`pointsInCellOrder`,
   //! `sortedCoordinates`), visited in the order `forEachNeighbour` visits them. A run may hold points
-  //! beyond the radius; the caller tests the distance. Only for a grid that `visitsRuns()`.
+  //! beyond the radius; the caller tests the distance (`domain().displacement` on periodic axes).
   template <class F>
-  void forEachRunInReach(const Vec3& x, F&& f) const;
+  void forEachRun(const Vec3& x, F&& f) const;
   //! Coordinate `axis` of the points in cell order: one contiguous array per axis, so that a run's
   //! distance tests read consecutive memory instead of gathering the points by index.
   std::span<const Real> sortedCoordinates(int axis) const { return sortedCoordinates_[static_cast<std::size_t>(axis)]; }
-  //! Copies the points' current coordinates into the cell-order arrays without rebinning them (the
-  //! points have moved less than the lists' skin since `build`, as between two Verlet rebuilds).
-  void refreshCoordinates(std::span<const Vec3> points);
   Real radius() const { return radius_; }
   const Domain& domain() const { return domain_; }
   std::array<int, 3> cellCounts() const { return n_; }
@@ -91,7 +84,40 @@ inline Real CellGrid::slabGap(Real v, int g, int axis) const {
 }
 
 template <class F>
-void CellGrid::forEachRunInReach(const Vec3& x, F&& f) const {
+void CellGrid::forEachRun(const Vec3& x, F&& f) const {
+  auto run = [&](Index begin, Index end) {
+    if (begin < end) f(begin, end);
+  };
+  if (!halfCells_) {
+    // The 27-cell stencil of forEachNeighbour, wrapped on periodic axes; on an open z axis the
+    // column's three cells are one run.
+    const auto c = cellOf(x);
+    for (int ox = -1; ox <= 1; ++ox) {
+      int gx = c[0] + ox;
+      if (gx < 0 || gx >= n_[0]) {
+        if (!domain_.periodic[0]) continue;
+        gx = (gx + n_[0]) % n_[0];
+      }
+      for (int oy = -1; oy <= 1; ++oy) {
+        int gy = c[1] + oy;
+        if (gy < 0 || gy >= n_[1]) {
+          if (!domain_.periodic[1]) continue;
+          gy = (gy + n_[1]) % n_[1];
+        }
+        if (!domain_.periodic[2]) {
+          const int z0 = std::max(0, c[2] - 1), z1 = std::min(n_[2] - 1, c[2] + 1);
+          run(cellStart_[flatten(gx, gy, z0)], cellStart_[flatten(gx, gy, z1) + 1]);
+          continue;
+        }
+        for (int oz = -1; oz <= 1; ++oz) {
+          const int gz = (c[2] + oz + n_[2]) % n_[2];
+          const int cell = flatten(gx, gy, gz);
+          run(cellStart_[cell], cellStart_[cell + 1]);
+        }
+      }
+    }
+    return;
+  }
   // Cells outside the box are clamped to its edge cells, which hold only points inside the box; the
   // gaps are measured to the cells' own slabs, so a query outside the box finds what is in reach.
   const int x0 = cellCoordinate(x[0] - radius_, 0), x1 = cellCoordinate(x[0] + radius_, 0);
@@ -106,8 +132,7 @@ void CellGrid::forEachRunInReach(const Vec3& x, F&& f) const {
       // The sphere's z-span over this column; cells (gx, gy, z0 .. z1) are one run in binning order.
       const Real reach = std::sqrt(left) + 1e-9 * cellWidth_[2];
       const int z0 = cellCoordinate(x[2] - reach, 2), z1 = cellCoordinate(x[2] + reach, 2);
-      const Index begin = cellStart_[flatten(gx, gy, z0)], end = cellStart_[flatten(gx, gy, z1) + 1];
-      if (begin < end) f(begin, end);
+      run(cellStart_[flatten(gx, gy, z0)], cellStart_[flatten(gx, gy, z1) + 1]);
     }
   }
 }

@@ -60,12 +60,19 @@ struct NeighborList {
   //! Memory the list holds [bytes] (capacities, which a rebuild keeps when the list shrinks).
   std::size_t bytes() const { return (offsets.capacity() + indices.capacity() + nearCount.capacity()) * sizeof(Index); }
 
-  //! Neighbours in `grid` (built over `targets`) of each of `queries`, within the grid's radius.
+  //! Neighbours in `grid` (built over `targets`; their coordinates are read from the grid, in cell
+  //! order) of each of `queries`, within the grid's radius.
   //! With `excludeSelf`, queries and targets are the same set and i is not its own neighbour. With
   //! `nearRadius` > 0 (below the grid's radius) each row is split as described above.
   //! OpenMP-parallel; the result does not depend on the thread count.
   void build(const CellGrid& grid, std::span<const Vec3> targets, std::span<const Vec3> queries, bool excludeSelf,
              Real nearRadius = 0, ListScan scan = ListScan::Fastest);
+
+  //! The transpose of `source`'s near parts: row t lists, in ascending order, each query i of `source`
+  //! whose near part holds t (`targetCount` rows, one per target point). The result has no split of
+  //! its own (near(t) is the whole row). A wall's fluid neighbours come so from the fluid's wall rows,
+  //! without a second search; the wall passes read only the near part.
+  void transposeNear(const NeighborList& source, Index targetCount);
 };
 
 }  // namespace sph
