@@ -15,6 +15,7 @@ $python impact.py --air-comparison --resolutions 6 8 --weber 20 --angles 160 120
 $python crown.py --resolutions 8 10 --films 0.2 0.4 --jobs 2 --threads 1
 $python crown.py --resolutions 12 --films 0.2 0.4 --jobs 1 --threads 1 --out ../../out/validation/crown_R12
 $python crown.py --resolutions 16 --films 0.2 0.4 --jobs 2 --threads 1 --out ../../out/validation/crown_R16
+$python crown.py --resolutions 20 --films 0.2 0.4 --jobs 1 --threads 2 --out ../../out/validation/crown_R20
 $python crown.py --air-comparison --resolutions 8 --films 0.4 --end 1.5 --compare-from 1 --jobs 1 --threads 1 --out ../../out/validation/crown_air
 $python stability.py --map dt_resolution
 $python stability.py --map speed_layers

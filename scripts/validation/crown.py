@@ -13,9 +13,8 @@ Fit: r_c/D = C (tU/D - t0)^n over tU/D in [1, 4] (t from the first contact with 
 (a grid over t0, least squares in log-log for C and n at each). Criteria (issue #7): n = 0.5 +- 0.05;
 C(H1)/C(H2) = (H1/H2)^(-1/4) within 10 %; C against Yarin-Weiss (2/(3 H/D))^(1/4) reported.
 
-Status: run at R/dx = 8-16 (R/dx = 16: 53 and 65 min on one core; n = 0.33 and 0.41, a miss that
-does not shrink with resolution; a weaker pair force raises n: docs/validation.md, section 3). R/dx =
-20 is estimated at 2.2-2.7 h per run on one core, over the 1 h budget.
+Status: run at R/dx = 8-20 (R/dx = 20: 34 and 43 min on 2 threads; n = 0.335 and 0.395, a miss that
+does not shrink with resolution; a weaker pair force raises n: docs/validation.md, section 3).
 
 Usage: scripts/validation/crown.py [--resolutions 20] [--films 0.2 0.4] [--weber 500]
        scripts/validation/crown.py --air-comparison --resolutions 8 --films 0.4 --end 1.5 --compare-from 0.5 --out DIR

@@ -59,8 +59,9 @@ def impact_table(out, tag=""):
 
 
 def crown_table(out):
-    # crown_R12 and crown_R16: R/dx = 12 and 16, run on their own (campaign.sh).
-    rows = [row for tag in ("crown", "crown_R12", "crown_R16") for row in read(os.path.join(out, tag, "crown_fits.csv")) or []]
+    # crown_R12, crown_R16 and crown_R20: R/dx = 12, 16 and 20, run on their own (campaign.sh).
+    rows = [row for tag in ("crown", "crown_R12", "crown_R16", "crown_R20")
+            for row in read(os.path.join(out, tag, "crown_fits.csv")) or []]
     if not rows:
         return "(not run yet: scripts/validation/crown.py)"
     rows.sort(key=lambda r: (r.get("wall_slip", "no_slip"), float(r["particles_per_radius"]), float(r["film"])))
