@@ -32,10 +32,8 @@ class RunScan {
   //! Counts the candidates of run [k0, k1) within the radius (all) and within the near radius (near),
   //! leaving out the point `self` (an index, or −1 for none).
   void count(const Vec3& q, Index self, Index k0, Index k1, Index& all, Index& near) const {
-    if (vectorised_) {
-      simd::countRun(arrays(), q.data(), self, k0, k1, all, near);
-      return;
-    }
+    // The vector scan takes the whole blocks of four; the loop below, the rest (or all of it).
+    if (vectorised_) k0 = simd::countRun(arrays(), q.data(), self, k0, k1, all, near);
     Index a = 0, n = 0;
     for (Index k = k0; k < k1; ++k) {
       const Real d2 = squaredDistance(q, k);
@@ -51,10 +49,7 @@ class RunScan {
   //! farAt, each in run order; advances both. Hits go through two small buffers first, written on
   //! every candidate and advanced only on a hit, so the row's own end is never overrun.
   void fill(const Vec3& q, Index self, Index k0, Index k1, Index* out, Index& nearAt, Index& farAt) const {
-    if (vectorised_) {
-      simd::fillRun(arrays(), q.data(), self, k0, k1, out, nearAt, farAt);
-      return;
-    }
+    if (vectorised_) k0 = simd::fillRun(arrays(), q.data(), self, k0, k1, out, nearAt, farAt);
     constexpr Index kChunk = 64;
     Index nearHits[kChunk], farHits[kChunk];
     for (Index start = k0; start < k1; start += kChunk) {

@@ -47,13 +47,6 @@ inline __m256d minimumImage(__m256d d, double L) {
   return _mm256_blendv_pd(down, _mm256_add_pd(d, length), below);
 }
 
-inline double minimumImage(double d, double L) {
-  if (!(L > 0)) return d;
-  if (d > 0.5 * L) return d - L;
-  if (d < -0.5 * L) return d + L;
-  return d;
-}
-
 template <bool Periodic>
 inline Block testFour(const RunScanArrays& a, __m256d qx, __m256d qy, __m256d qz, __m128i self, std::int32_t k) {
   __m256d dx = _mm256_sub_pd(qx, _mm256_loadu_pd(a.x + k));
@@ -72,19 +65,8 @@ inline Block testFour(const RunScanArrays& a, __m256d qx, __m256d qy, __m256d qz
 }
 
 template <bool Periodic>
-inline double squaredDistance(const RunScanArrays& a, const double* q, std::int32_t k) {
-  double dx = q[0] - a.x[k], dy = q[1] - a.y[k], dz = q[2] - a.z[k];
-  if constexpr (Periodic) {
-    dx = minimumImage(dx, a.periodicLength[0]);
-    dy = minimumImage(dy, a.periodicLength[1]);
-    dz = minimumImage(dz, a.periodicLength[2]);
-  }
-  return dx * dx + dy * dy + dz * dz;
-}
-
-template <bool Periodic>
-void countRunImpl(const RunScanArrays& a, const double* q, std::int32_t self, std::int32_t k0, std::int32_t k1,
-                  std::int32_t& all, std::int32_t& near) {
+std::int32_t countRunImpl(const RunScanArrays& a, const double* q, std::int32_t self, std::int32_t k0, std::int32_t k1,
+                          std::int32_t& all, std::int32_t& near) {
   const __m256d qx = _mm256_set1_pd(q[0]), qy = _mm256_set1_pd(q[1]), qz = _mm256_set1_pd(q[2]);
   const __m128i selfLanes = _mm_set1_epi32(self);
   std::int32_t inCount = 0, nearCount = 0, k = k0;
@@ -93,29 +75,25 @@ void countRunImpl(const RunScanArrays& a, const double* q, std::int32_t self, st
     inCount += kBits[static_cast<unsigned>(b.in)];
     nearCount += kBits[static_cast<unsigned>(b.near)];
   }
-  for (; k < k1; ++k) {
-    const double d2 = squaredDistance<Periodic>(a, q, k);
-    const std::int32_t in = (d2 < a.radius2) & (a.order[k] != self);
-    inCount += in;
-    nearCount += in & (d2 < a.near2);
-  }
   all += inCount;
   near += nearCount;
+  return k;
 }
 
 template <bool Periodic>
-void fillRunImpl(const RunScanArrays& a, const double* q, std::int32_t self, std::int32_t k0, std::int32_t k1,
-                 std::int32_t* out, std::int32_t& nearAt, std::int32_t& farAt) {
+std::int32_t fillRunImpl(const RunScanArrays& a, const double* q, std::int32_t self, std::int32_t k0, std::int32_t k1,
+                         std::int32_t* out, std::int32_t& nearAt, std::int32_t& farAt) {
   // Hits are packed into two small buffers (each block stores four lanes, of which the first
   // popcount are hits), then copied: a row's own end is never overrun.
-  constexpr std::int32_t kChunk = 64;
+  constexpr std::int32_t kChunk = 64;  // a multiple of four
   alignas(16) std::int32_t nearHits[kChunk + 4], farHits[kChunk + 4];
   const __m256d qx = _mm256_set1_pd(q[0]), qy = _mm256_set1_pd(q[1]), qz = _mm256_set1_pd(q[2]);
   const __m128i selfLanes = _mm_set1_epi32(self);
-  for (std::int32_t start = k0; start < k1; start += kChunk) {
-    const std::int32_t stop = std::min(k1, start + kChunk);
-    std::int32_t n = 0, f = 0, k = start;
-    for (; k + 4 <= stop; k += 4) {
+  const std::int32_t blocksEnd = k0 + (k1 - k0) / 4 * 4;
+  for (std::int32_t start = k0; start < blocksEnd; start += kChunk) {
+    const std::int32_t stop = std::min(blocksEnd, start + kChunk);
+    std::int32_t n = 0, f = 0;
+    for (std::int32_t k = start; k < stop; k += 4) {
       const Block b = testFour<Periodic>(a, qx, qy, qz, selfLanes, k);
       const int far = b.in & ~b.near;
       const __m128i j = _mm_loadu_si128(reinterpret_cast<const __m128i*>(a.order + k));
@@ -126,37 +104,27 @@ void fillRunImpl(const RunScanArrays& a, const double* q, std::int32_t self, std
       n += kBits[static_cast<unsigned>(b.near)];
       f += kBits[static_cast<unsigned>(far)];
     }
-    for (; k < stop; ++k) {
-      const double d2 = squaredDistance<Periodic>(a, q, k);
-      const std::int32_t j = a.order[k];
-      const std::int32_t in = (d2 < a.radius2) & (j != self);
-      const std::int32_t isNear = in & (d2 < a.near2);
-      nearHits[n] = j;
-      farHits[f] = j;
-      n += isNear;
-      f += in & (1 - isNear);
-    }
     std::copy_n(nearHits, n, out + nearAt);
     std::copy_n(farHits, f, out + farAt);
     nearAt += n;
     farAt += f;
   }
+  return blocksEnd;
 }
 
 }  // namespace
 
 bool neighbourScanAvailable() { return __builtin_cpu_supports("avx2"); }
 
-void countRun(const RunScanArrays& a, const double* q, std::int32_t self, std::int32_t k0, std::int32_t k1,
-              std::int32_t& all, std::int32_t& near) {
-  if (a.periodic) countRunImpl<true>(a, q, self, k0, k1, all, near);
-  else countRunImpl<false>(a, q, self, k0, k1, all, near);
+std::int32_t countRun(const RunScanArrays& a, const double* q, std::int32_t self, std::int32_t k0, std::int32_t k1,
+                      std::int32_t& all, std::int32_t& near) {
+  return a.periodic ? countRunImpl<true>(a, q, self, k0, k1, all, near) : countRunImpl<false>(a, q, self, k0, k1, all, near);
 }
 
-void fillRun(const RunScanArrays& a, const double* q, std::int32_t self, std::int32_t k0, std::int32_t k1,
-             std::int32_t* out, std::int32_t& nearAt, std::int32_t& farAt) {
-  if (a.periodic) fillRunImpl<true>(a, q, self, k0, k1, out, nearAt, farAt);
-  else fillRunImpl<false>(a, q, self, k0, k1, out, nearAt, farAt);
+std::int32_t fillRun(const RunScanArrays& a, const double* q, std::int32_t self, std::int32_t k0, std::int32_t k1,
+                     std::int32_t* out, std::int32_t& nearAt, std::int32_t& farAt) {
+  return a.periodic ? fillRunImpl<true>(a, q, self, k0, k1, out, nearAt, farAt)
+                    : fillRunImpl<false>(a, q, self, k0, k1, out, nearAt, farAt);
 }
 
 }  // namespace sph::simd
@@ -165,9 +133,14 @@ void fillRun(const RunScanArrays& a, const double* q, std::int32_t self, std::in
 
 namespace sph::simd {
 bool neighbourScanAvailable() { return false; }
-void countRun(const RunScanArrays&, const double*, std::int32_t, std::int32_t, std::int32_t, std::int32_t&, std::int32_t&) {}
-void fillRun(const RunScanArrays&, const double*, std::int32_t, std::int32_t, std::int32_t, std::int32_t*, std::int32_t&,
-             std::int32_t&) {}
+std::int32_t countRun(const RunScanArrays&, const double*, std::int32_t, std::int32_t k0, std::int32_t, std::int32_t&,
+                      std::int32_t&) {
+  return k0;
+}
+std::int32_t fillRun(const RunScanArrays&, const double*, std::int32_t, std::int32_t k0, std::int32_t, std::int32_t*,
+                     std::int32_t&, std::int32_t&) {
+  return k0;
+}
 }  // namespace sph::simd
 
 #endif

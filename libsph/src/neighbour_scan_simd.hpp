@@ -25,14 +25,16 @@ struct RunScanArrays {
 //! True when this processor runs AVX2 (and the library was built for x86-64).
 bool neighbourScanAvailable();
 
-//! Adds to `all` the candidates k0 .. k1 − 1 within the radius of q, and to `near` those also within
-//! the near radius, leaving out the point `self` (−1 for none).
-void countRun(const RunScanArrays& a, const double* q, std::int32_t self, std::int32_t k0, std::int32_t k1,
-              std::int32_t& all, std::int32_t& near);
+//! Adds to `all` the candidates of the whole blocks of four from k0 on (below k1) within the radius
+//! of q, and to `near` those also within the near radius, leaving out the point `self` (−1 for none).
+//! Returns where the blocks end: the caller's scalar loop takes the candidates from there to k1.
+std::int32_t countRun(const RunScanArrays& a, const double* q, std::int32_t self, std::int32_t k0, std::int32_t k1,
+                      std::int32_t& all, std::int32_t& near);
 
-//! Writes the candidates k0 .. k1 − 1 within the near radius at out[nearAt ...] and the other hits
-//! at out[farAt ...], each in run order, and advances both; `self` is left out.
-void fillRun(const RunScanArrays& a, const double* q, std::int32_t self, std::int32_t k0, std::int32_t k1,
-             std::int32_t* out, std::int32_t& nearAt, std::int32_t& farAt);
+//! Writes the hits of the same blocks, those within the near radius at out[nearAt ...] and the others
+//! at out[farAt ...], each in run order, and advances both; `self` is left out. Returns where the
+//! blocks end, as countRun.
+std::int32_t fillRun(const RunScanArrays& a, const double* q, std::int32_t self, std::int32_t k0, std::int32_t k1,
+                     std::int32_t* out, std::int32_t& nearAt, std::int32_t& farAt);
 
 }  // namespace sph::simd

@@ -46,8 +46,6 @@ class CellGrid {
   //! Distance along `axis` from coordinate v to the slab of cells g (0 inside it), widened by a
   //! rounding margin so that a point binned by rounding into a neighbouring cell is never pruned.
   Real slabGap(Real v, int g, int axis) const;
-  template <class F>
-  void forEachNeighbourInReach(const Vec3& x, std::span<const Vec3> points, F&& f) const;
   int flatten(int cx, int cy, int cz) const { return (cx * n_[1] + cy) * n_[2] + cz; }
 
   Domain domain_;
@@ -138,77 +136,16 @@ void CellGrid::forEachRun(const Vec3& x, F&& f) const {
 }
 
 template <class F>
-void CellGrid::forEachNeighbourInReach(const Vec3& x, std::span<const Vec3> points, F&& f) const {
-  // Cells outside the box are clamped to its edge cells, which hold only points inside the box; the
-  // gaps are measured to the cells' own slabs, so a query outside the box finds what is in reach.
-  const int x0 = cellCoordinate(x[0] - radius_, 0), x1 = cellCoordinate(x[0] + radius_, 0);
-  const int y0 = cellCoordinate(x[1] - radius_, 1), y1 = cellCoordinate(x[1] + radius_, 1);
-  for (int gx = x0; gx <= x1; ++gx) {
-    const Real ax = slabGap(x[0], gx, 0);
-    if (ax >= radius_) continue;
-    for (int gy = y0; gy <= y1; ++gy) {
-      const Real ay = slabGap(x[1], gy, 1);
-      const Real left = radius2_ - ax * ax - ay * ay;
-      if (left <= 0) continue;
-      // The sphere's z-span over this column; cells (gx, gy, z0 .. z1) are one run in binning order.
-      const Real reach = std::sqrt(left) + 1e-9 * cellWidth_[2];
-      const int z0 = cellCoordinate(x[2] - reach, 2), z1 = cellCoordinate(x[2] + reach, 2);
-      const Index end = cellStart_[flatten(gx, gy, z1) + 1];
-      for (Index k = cellStart_[flatten(gx, gy, z0)]; k < end; ++k) {
-        const Index j = sorted_[k];
-        const Vec3 d = x - points[j];  // no periodic axis: the plain difference
-        if (d.squaredNorm() < radius2_) f(j, d);
-      }
-    }
-  }
-}
-
-template <class F>
 void CellGrid::forEachNeighbour(const Vec3& x, std::span<const Vec3> points, F&& f) const {
-  if (halfCells_) {
-    forEachNeighbourInReach(x, points, f);
-    return;
-  }
-  const auto c = cellOf(x);
-  for (int ox = -1; ox <= 1; ++ox) {
-    int gx = c[0] + ox;
-    if (gx < 0 || gx >= n_[0]) {
-      if (!domain_.periodic[0]) continue;
-      gx = (gx + n_[0]) % n_[0];
+  // The runs of forEachRun, each candidate tested by the minimum-image displacement (the plain
+  // difference on a grid without periodic axes).
+  forEachRun(x, [&](Index begin, Index end) {
+    for (Index k = begin; k < end; ++k) {
+      const Index j = sorted_[k];
+      const Vec3 d = domain_.displacement(x, points[j]);
+      if (d.squaredNorm() < radius2_) f(j, d);
     }
-    for (int oy = -1; oy <= 1; ++oy) {
-      int gy = c[1] + oy;
-      if (gy < 0 || gy >= n_[1]) {
-        if (!domain_.periodic[1]) continue;
-        gy = (gy + n_[1]) % n_[1];
-      }
-      if (!domain_.periodic[2]) {
-        // The cells (gx, gy, z−1 .. z+1) are consecutive in the binning order (z varies fastest), so
-        // their points form one run: one loop instead of three, in the same order.
-        const int z0 = std::max(0, c[2] - 1), z1 = std::min(n_[2] - 1, c[2] + 1);
-        const Index end = cellStart_[flatten(gx, gy, z1) + 1];
-        for (Index k = cellStart_[flatten(gx, gy, z0)]; k < end; ++k) {
-          const Index j = sorted_[k];
-          const Vec3 d = domain_.displacement(x, points[j]);
-          if (d.squaredNorm() < radius2_) f(j, d);
-        }
-        continue;
-      }
-      for (int oz = -1; oz <= 1; ++oz) {
-        int gz = c[2] + oz;
-        if (gz < 0 || gz >= n_[2]) {
-          if (!domain_.periodic[2]) continue;
-          gz = (gz + n_[2]) % n_[2];
-        }
-        const int cell = flatten(gx, gy, gz);
-        for (Index k = cellStart_[cell]; k < cellStart_[cell + 1]; ++k) {
-          const Index j = sorted_[k];
-          const Vec3 d = domain_.displacement(x, points[j]);
-          if (d.squaredNorm() < radius2_) f(j, d);
-        }
-      }
-    }
-  }
+  });
 }
 
 }  // namespace sph
