@@ -31,6 +31,7 @@ struct EllipticDropOptions {
   DensityUpdate density = DensityUpdate::Summation;  //!< continuity runs without diffusion
   Real smoothingLengthRatio = 1.4;  //!< h / dx
   bool quarter = true;          //!< two mirror planes; false: the whole drop (do the planes hold it?)
+  int dimension = 2;            //!< 3: a spheroid, semi-axes R0 (1 + e), R0, R0 / (1 + e), in octant or whole
 };
 
 struct AspectSample {
@@ -41,7 +42,8 @@ struct AspectSample {
 inline std::vector<AspectSample> runEllipticDrop(const EllipticDropOptions& o) {
   const Real R0 = 1e-3, dx = R0 / o.radiusOverDx, sigma = 0.0728, cutoff = o.cutoffOverDx * dx;
   SolverSettings st;
-  st.dimension = 2;
+  const int dim = o.dimension, last = dim - 1;
+  st.dimension = dim;
   st.particleSpacing = dx;
   st.smoothingLengthRatio = o.smoothingLengthRatio;
   st.gravity = Vec3::Zero();
@@ -50,22 +52,25 @@ inline std::vector<AspectSample> runEllipticDrop(const EllipticDropOptions& o) {
   Material water;
   water.soundSpeed = o.soundSpeed;
   water.dynamicViscosity = o.viscosity;
-  const Real n = 1 / (dx * dx);
+  const Real n = 1 / std::pow(dx, dim);
   st.pairwise = PairwiseForceTable(cutoff, 1, 0);
-  st.pairwise.setFluidFluid(0, 0, sigma / (pairwiseForceLambda(2, cutoff) * n * n));
+  st.pairwise.setFluidFluid(0, 0, sigma / (pairwiseForceLambda(dim, cutoff) * n * n));
   st.pairwise.setSurfaceTension(sigma);
   Domain domain;
-  if (o.quarter) domain.symmetryPlanes = {{0, 0.0, +1}, {1, 0.0, +1}};
+  if (o.quarter)
+    for (int k = 0; k < dim; ++k) domain.symmetryPlanes.push_back({k, 0.0, +1});
   Solver s(st, MaterialTable({water}), domain);
   std::mt19937 rng(3);
   std::uniform_real_distribution<Real> jitter(-0.1 * dx, 0.1 * dx);
   const Real a = R0 * (1 + o.elongation), b = R0 / (1 + o.elongation);
   GlobalId id = 0;
-  const Vec3 lower = o.quarter ? Vec3::Zero() : Vec3(-a - dx, -a - dx, 0);
-  for (auto p : latticePoints(lower, Vec3(a + dx, a + dx, 0), dx, 2)) {
-    if ((p.x() / a) * (p.x() / a) + (p.y() / b) * (p.y() / b) >= 1) continue;
-    for (int k = 0; k < 2; ++k) p[k] = o.quarter ? std::abs(p[k] + jitter(rng)) : p[k] + jitter(rng);
-    s.fluid().add(p, Vec3::Zero(), latticeParticleMass(1000, dx, 2), 0, id++);
+  const Real reach = a + dx, depth = dim == 3 ? reach : 0;
+  const Vec3 lower = o.quarter ? Vec3::Zero() : Vec3(-reach, -reach, -depth);
+  for (auto p : latticePoints(lower, Vec3(reach, reach, depth), dx, dim)) {
+    const Real middle = dim == 3 ? p.y() / R0 : 0;
+    if ((p.x() / a) * (p.x() / a) + middle * middle + (p[last] / b) * (p[last] / b) >= 1) continue;
+    for (int k = 0; k < dim; ++k) p[k] = o.quarter ? std::abs(p[k] + jitter(rng)) : p[k] + jitter(rng);
+    s.fluid().add(p, Vec3::Zero(), latticeParticleMass(1000, dx, dim), 0, id++);
   }
   const Real capillarySpeed = std::sqrt(sigma / (1000 * R0));
   anneal::LangevinAnneal shake{o.anneal * capillarySpeed, 0.5 * o.endTime};
@@ -74,7 +79,7 @@ inline std::vector<AspectSample> runEllipticDrop(const EllipticDropOptions& o) {
   while (s.time() < o.endTime) {
     const Real dt = s.step();
     auto& f = s.fluid();
-    shake.apply(f, 2, s.time(), dt);
+    shake.apply(f, dim, s.time(), dt);
     if (s.time() < next) continue;
     next += o.endTime / 20;
     Vec3 mean = Vec3::Zero();
@@ -85,7 +90,7 @@ inline std::vector<AspectSample> runEllipticDrop(const EllipticDropOptions& o) {
     Real xx = 0, yy = 0;
     for (Index i = 0; i < f.ownedCount(); ++i) {
       const Vec3 d = f.position[i] - mean;
-      xx += d.x() * d.x(), yy += d.y() * d.y();
+      xx += d.x() * d.x(), yy += d[last] * d[last];
     }
     out.push_back({s.time(), std::sqrt(xx / yy), maxSpeed(f) / capillarySpeed});
   }

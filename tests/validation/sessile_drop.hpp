@@ -88,6 +88,7 @@ struct SessileOptions {
   //! resolution but fail at walls (docs/ARCHITECTURE.md, "Wider supports free the packing").
   Real cutoffOverDx = 4;
   Real smoothingOverDx = 1.4;
+  Real timeStepScale = 1;  //!< every time-step coefficient times this
 };
 
 inline SessileResult runSessileDrop(Real targetDeg, Real radiusOverDx, Real endTime, const SessileOptions& options = {}) {
@@ -101,6 +102,8 @@ inline SessileResult runSessileDrop(Real targetDeg, Real radiusOverDx, Real endT
   st.particleSpacing = dx;
   st.smoothingLengthRatio = h / dx;
   st.gravity = Vec3::Zero();
+  for (Real* c : {&st.timeStep.acoustic, &st.timeStep.viscous, &st.timeStep.force, &st.timeStep.capillary})
+    *c *= options.timeStepScale;
   Material water;
   water.soundSpeed = options.soundSpeed;
   water.dynamicViscosity = options.viscosity;
@@ -191,14 +194,15 @@ inline SessileResult runSessileDrop(Real targetDeg, Real radiusOverDx, Real endT
   r.surfaceOffset = sumOffset / samples;
   if (!options.profileCsv.empty()) {
     std::ofstream out(options.profileCsv);
-    out << "radial_over_R0,height_over_R0,interface\n";
+    out << "radial_over_R0,height_over_R0,interface,speed_over_capillary,density,pressure\n";
     const auto& f = s.fluid();
     std::vector<char> onInterface(f.ownedCount(), 0);
     for (const Index i : interfaceParticles(s.samePhaseInterfaceSums(), h)) onInterface[i] = 1;
     for (Index i = 0; i < f.ownedCount(); ++i) {
       const Vec3& x = f.position[i];
       const Real radial = dim == 3 ? std::hypot(x[0], x[1]) : std::abs(x[0]);
-      out << radial / R0 << ',' << x[up] / R0 << ',' << int(onInterface[i]) << '\n';
+      out << radial / R0 << ',' << x[up] / R0 << ',' << int(onInterface[i]) << ',' << f.velocity[i].norm() / capillarySpeed << ','
+          << f.density[i] << ',' << f.pressure[i] << '\n';
     }
     if (!out) throw std::runtime_error("cannot write " + options.profileCsv);
   }

@@ -1,9 +1,9 @@
 // Scratch driver (not a ctest) for the contact-angle cases:
 //   one sessile drop: `sessile_scan θ0 R0/dx end_time pairForceInWallPressure(0|1) continuity(0|1)
-//                      [initial cap angle, deg] [dimension] [profile.csv] [viscosity, Pa s] [no-slip (0|1)] [wall spacing / dx] [c0, m/s] [guard (0|1)] [anneal / √(σ/ρR0)] [anneal friction time, s] [H_pf/dx] [h/dx]`;
+//                      [initial cap angle, deg] [dimension] [profile.csv] [viscosity, Pa s] [no-slip (0|1)] [wall spacing / dx] [c0, m/s] [guard (0|1)] [anneal / √(σ/ρR0)] [anneal friction time, s] [H_pf/dx] [h/dx] [time-step scale]`;
 //   one ridge on a tube (tests/wall/part_wettability.hpp): `sessile_scan ridge θ0 R0/dx end_time [H_pf/dx h/dx]`;
-//   a free 2D drop started as an ellipse (elliptic_drop.hpp):
-//     `sessile_scan ellipse e R0/dx end_time viscosity [anneal] [c0, m/s] [H_pf/dx] [continuity (0|1)] [quarter (1) | whole drop (0)] [h/dx]`;
+//   a free drop started as an ellipse, or in 3D a spheroid (elliptic_drop.hpp):
+//     `sessile_scan ellipse e R0/dx end_time viscosity [anneal] [c0, m/s] [H_pf/dx] [continuity (0|1)] [quarter (1) | whole drop (0)] [h/dx] [dimension 2|3]`;
 //   a flat slab with the continuum λ (flat_slab.hpp), which measures λ_eff/λ for
 //   sph/pairwise_calibration.hpp: `sessile_scan slab dimension vacuum|gas H_pf/dx seed [summation (0|1)] [end time, s]`
 //   (a free-surface slab has continuity density unless summation is 1; with an end time every sample is printed).
@@ -29,6 +29,7 @@ int main(int argc, char** argv) {
     if (argc > 9 && std::atoi(argv[9]) != 0) o.density = sph::DensityUpdate::Continuity;
     if (argc > 10) o.quarter = std::atoi(argv[10]) != 0;
     if (argc > 11) o.smoothingLengthRatio = std::atof(argv[11]);
+    if (argc > 12) o.dimension = std::atoi(argv[12]);
     for (const auto& a : elliptic_drop::runEllipticDrop(o))
       std::cout << "t " << a.time << " aspect " << a.aspect << " umax " << a.maxSpeed << "\n";
     return 0;
@@ -77,6 +78,7 @@ int main(int argc, char** argv) {
   if (argc > 15) o.annealFrictionTime = std::atof(argv[15]);
   if (argc > 16) o.cutoffOverDx = std::atof(argv[16]);
   if (argc > 17) o.smoothingOverDx = std::atof(argv[17]);
+  if (argc > 18) o.timeStepScale = std::atof(argv[18]);
   const auto r = sessile::runSessileDrop(std::atof(argv[1]), std::atof(argv[2]), std::atof(argv[3]), o);
   std::cout << "theta0 " << argv[1] << " fit " << r.fittedAngleDeg << " volume " << r.volumeAngleDeg << " a/R0 "
             << r.baseRadius << " fitted a/R0 " << r.fittedBaseRadius << " equimolar a/R0 " << r.equimolarBaseRadius << " offset/dx " << r.surfaceOffset << " target " << r.targetBaseRadius << " fit centre " << r.fitCentreUp << " fit radius " << r.fitRadius << " umax " << r.maxSpeedLate << " N " << r.particles
