@@ -74,6 +74,7 @@ struct StaticDropletVariation {
   Real strengthFactor = 1;  //!< s (and so σ) times the water value: cohesion against the Tait stiffness
   Real cutoffOverDx = 4;    //!< H_pf/dx; λ_eff is measured only at 4, elsewhere the continuum λ
   DensityUpdate vacuumDensity = DensityUpdate::Continuity;  //!< a free-surface drop's density model (in air: summation)
+  unsigned jitterSeed = 3;  //!< the start lattice's ±0.1 dx jitter: another seed is another packing
 };
 
 //! The least distance between two particles of `phase` (brute force: the liquid of a validation drop
@@ -143,7 +144,7 @@ inline StaticDropletResult runStaticDroplet(int dim, Real radiusOverDx, Real end
     if (air) domain.symmetryPlanes.push_back({k, box, -1});
   }
   Solver s(st, materials, domain);
-  std::mt19937 rng(3);
+  std::mt19937 rng(vary.jitterSeed);
   std::uniform_real_distribution<Real> jitter(-0.1 * dx, 0.1 * dx);
   GlobalId id = 0;
   const Real extent = air ? box : radius + dx;

@@ -1,12 +1,13 @@
 // The static droplets of issue #7: two stability maps (scripts/validation/stability.py) and the
 // Laplace case of its report (scripts/validation/static.py), one run per call, as one CSV row on stdout:
-//   static_droplet_scan DIM R/dx END_TIME GAS_RATIO SUMMATION STRENGTH H_PF/DX [continuity|summation [PROFILE.csv]]
+//   static_droplet_scan DIM R/dx END_TIME GAS_RATIO SUMMATION STRENGTH H_PF/DX [continuity|summation [PROFILE.csv|- [SEED]]]
 // GAS_RATIO 0: a free surface (no gas), whose density model the last argument picks (default
 // continuity without diffusion); otherwise ρ_l/ρ_g of a light gas without pairwise force.
 // SUMMATION: eq4 (per-phase reference density, the default) or eq3 (mass-weighted). STRENGTH: s and σ
 // times water's. A run that the solver's stability guard stops prints its message as the outcome,
 // so a map never records a number from a run that went unstable. PROFILE.csv: the radial pressure
-// profile of a completed run (droplet::writeProfileCsv; scripts/validation/static.py draws it).
+// profile of a completed run (droplet::writeProfileCsv; scripts/validation/static.py draws it), "-" for
+// none. SEED: the start lattice's jitter (default 3), for the spread of σ_eff over packings.
 #include <cstdlib>
 #include <cstring>
 #include <iostream>
@@ -29,10 +30,10 @@ std::string csvQuoted(std::string text) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc < 8 || argc > 10 || (std::strcmp(argv[5], "eq3") != 0 && std::strcmp(argv[5], "eq4") != 0) ||
+  if (argc < 8 || argc > 11 || (std::strcmp(argv[5], "eq3") != 0 && std::strcmp(argv[5], "eq4") != 0) ||
       (argc >= 9 && std::strcmp(argv[8], "continuity") != 0 && std::strcmp(argv[8], "summation") != 0)) {
     std::cerr << "usage: static_droplet_scan DIM R/dx END_TIME GAS_RATIO eq3|eq4 STRENGTH H_PF/DX "
-                 "[continuity|summation [PROFILE.csv]]\n";
+                 "[continuity|summation [PROFILE.csv|- [SEED]]]\n";
     return 2;
   }
   const int dim = std::atoi(argv[1]);
@@ -44,6 +45,8 @@ int main(int argc, char** argv) {
   vary.strengthFactor = std::atof(argv[6]);
   vary.cutoffOverDx = std::atof(argv[7]);
   if (argc >= 9 && std::strcmp(argv[8], "summation") == 0) vary.vacuumDensity = sph::DensityUpdate::Summation;
+  if (argc == 11) vary.jitterSeed = static_cast<unsigned>(std::strtoul(argv[10], nullptr, 10));
+  const bool writeProfile = argc >= 10 && std::strcmp(argv[9], "-") != 0;
   if ((dim != 2 && dim != 3) || !(radiusOverDx >= 2) || !(endTime > 0) || (gasRatio < 1 && gasRatio != 0) ||
       !(vary.strengthFactor > 0) || !(vary.cutoffOverDx >= 2)) {
     std::cerr << "static_droplet_scan: DIM 2 or 3, R/dx >= 2, END_TIME > 0, GAS_RATIO 0 or >= 1, STRENGTH > 0, "
@@ -56,7 +59,7 @@ int main(int argc, char** argv) {
     const auto r = droplet::runStaticDroplet(dim, radiusOverDx, endTime, around, 1e-3, vary);
     std::cout << "completed," << r.laplaceRatio << ',' << r.relativeSpread << ',' << r.spuriousSpeed << ','
               << r.closestLiquidPair << ',' << r.worstGasDensityError << ',' << r.particles << ',' << r.steps << ",\"\"\n";
-    if (argc == 10) droplet::writeProfileCsv(r, argv[9]);
+    if (writeProfile) droplet::writeProfileCsv(r, argv[9]);
   } catch (const sph::UnstableRunError& e) {
     std::cout << "unstable,,,,,,," << e.step() << ',' << csvQuoted(e.what()) << "\n";
   }

@@ -1,5 +1,6 @@
 // Static droplet, 3D octant, free surface (issue #3, validation 1): label `validation`.
-// Tolerance: σ_eff within 10 % of σ at R/dx = 8 (the issue's reduced figure), 5 % at R/dx = 12.
+// Tolerance: σ_eff within 10 % of σ at R/dx = 8 (the issue's reduced figure), 5 % at R/dx = 10, 12 and
+// 16, the free surface's σ_eff as the mean over five start packings.
 // In air at density ratio 1 (s_gg = s_ll): R/dx = 10, 5 %. In air at density ratio 1000 (no pairwise
 // force on the gas): 3D octants at R/dx = 8 (10 %) and 10 (5 %); the 2D quarter at R/dx = 8 runs in
 // the default suite (static_droplet_reduced_test.cpp).
@@ -7,6 +8,7 @@
 
 #include <fstream>
 #include <iostream>
+#include <iterator>
 #include <string>
 
 #include "elliptic_drop.hpp"
@@ -21,12 +23,28 @@ void report(const std::string& what, const droplet::StaticDropletResult& r) {
 }
 }  // namespace
 
+// σ_eff of one run depends on its packing: five jitter seeds of the start lattice at R/dx = 12 read
+// 0.937–1.005 (session 26), a spread of ±0.03 about a mean of 0.963. A single packing is one sample
+// of that scatter, so the figure checked is the mean over five packings (seeds 1–5; seed 3 is the
+// drop the other tests and the report run), each run also reported. Measured (session 26), mean and
+// range: R/dx = 8: 1.004 (0.956–1.067); 10: 0.962 (0.927–0.979); 12: 0.963 (0.937–1.005);
+// 16: 0.984 (0.946–1.022). About 15 min on one core for the twenty runs.
 TEST(StaticDroplet, FreeSurfaceOctantFollowsLaplace) {
-  for (const double resolution : {8.0, 12.0}) {
-    const auto r = droplet::runStaticDroplet(3, resolution, 0.024);
-    report("3D octant, free surface, R/dx = " + std::to_string(resolution), r);
-    droplet::writeProfileCsv(r, "static_droplet_profile_R" + std::to_string(static_cast<int>(resolution)) + ".csv");
-    EXPECT_NEAR(r.laplaceRatio, 1.0, resolution >= 10 ? 0.05 : 0.10) << resolution;
+  for (const double resolution : {8.0, 10.0, 12.0, 16.0}) {
+    double sum = 0;
+    const unsigned seeds[] = {1, 2, 3, 4, 5};
+    for (const unsigned seed : seeds) {
+      droplet::StaticDropletVariation vary;
+      vary.jitterSeed = seed;
+      const auto r = droplet::runStaticDroplet(3, resolution, 0.024, droplet::Surroundings::Vacuum, 1e-3, vary);
+      report("3D octant, free surface, R/dx = " + std::to_string(resolution) + ", seed " + std::to_string(seed), r);
+      if (seed == 3)
+        droplet::writeProfileCsv(r, "static_droplet_profile_R" + std::to_string(static_cast<int>(resolution)) + ".csv");
+      sum += r.laplaceRatio;
+    }
+    const double mean = sum / std::size(seeds);
+    std::cout << "static droplet, free surface, R/dx = " << resolution << ": sigma_eff/sigma over five packings = " << mean << "\n";
+    EXPECT_NEAR(mean, 1.0, resolution >= 10 ? 0.05 : 0.10) << resolution;
   }
 }
 
