@@ -89,6 +89,7 @@ struct SessileOptions {
   Real cutoffOverDx = 4;
   Real smoothingOverDx = 1.4;
   Real timeStepScale = 1;  //!< every time-step coefficient times this
+  unsigned jitterSeed = 3;  //!< the start lattice's ±0.1 dx jitter: another seed is another packing
 };
 
 inline SessileResult runSessileDrop(Real targetDeg, Real radiusOverDx, Real endTime, const SessileOptions& options = {}) {
@@ -143,7 +144,7 @@ inline SessileResult runSessileDrop(Real targetDeg, Real radiusOverDx, Real endT
   if (!options.noPenetrationGuard) plate.forgetDepths();
   s.addWall(plate);
 
-  std::mt19937 rng(3);
+  std::mt19937 rng(options.jitterSeed);
   std::uniform_real_distribution<Real> jitter(-0.1 * dx, 0.1 * dx);
   GlobalId id = 0;
   Vec3 centre = Vec3::Zero();

@@ -1,6 +1,6 @@
 // Scratch driver (not a ctest) for the contact-angle cases:
 //   one sessile drop: `sessile_scan θ0 R0/dx end_time pairForceInWallPressure(0|1) continuity(0|1)
-//                      [initial cap angle, deg] [dimension] [profile.csv] [viscosity, Pa s] [no-slip (0|1)] [wall spacing / dx] [c0, m/s] [guard (0|1)] [anneal / √(σ/ρR0)] [anneal friction time, s] [H_pf/dx] [h/dx] [time-step scale]`;
+//                      [initial cap angle, deg] [dimension] [profile.csv] [viscosity, Pa s] [no-slip (0|1)] [wall spacing / dx] [c0, m/s] [guard (0|1)] [anneal / √(σ/ρR0)] [anneal friction time, s] [H_pf/dx] [h/dx] [time-step scale] [jitter seed]`;
 //   one ridge on a tube (tests/wall/part_wettability.hpp): `sessile_scan ridge θ0 R0/dx end_time [H_pf/dx h/dx]`;
 //   a free drop started as an ellipse, or in 3D a spheroid (elliptic_drop.hpp):
 //     `sessile_scan ellipse e R0/dx end_time viscosity [anneal] [c0, m/s] [H_pf/dx] [continuity (0|1)] [quarter (1) | whole drop (0)] [h/dx] [dimension 2|3]`;
@@ -79,6 +79,7 @@ int main(int argc, char** argv) {
   if (argc > 16) o.cutoffOverDx = std::atof(argv[16]);
   if (argc > 17) o.smoothingOverDx = std::atof(argv[17]);
   if (argc > 18) o.timeStepScale = std::atof(argv[18]);
+  if (argc > 19) o.jitterSeed = static_cast<unsigned>(std::strtoul(argv[19], nullptr, 10));
   const auto r = sessile::runSessileDrop(std::atof(argv[1]), std::atof(argv[2]), std::atof(argv[3]), o);
   std::cout << "theta0 " << argv[1] << " fit " << r.fittedAngleDeg << " volume " << r.volumeAngleDeg << " a/R0 "
             << r.baseRadius << " fitted a/R0 " << r.fittedBaseRadius << " equimolar a/R0 " << r.equimolarBaseRadius << " offset/dx " << r.surfaceOffset << " target " << r.targetBaseRadius << " fit centre " << r.fitCentreUp << " fit radius " << r.fitRadius << " umax " << r.maxSpeedLate << " N " << r.particles
