@@ -59,7 +59,8 @@ TEST(StaticDroplet, InAirAtDensityRatio1FollowsLaplace) {
 // Water/air at density ratio 1000 in 3D (the seed's Fig. 2 case): octants at R/dx = 8 (10 %) and 10
 // (5 %), air without pairwise force, summation density, the 3D λ_eff of a liquid in gas (measured at
 // density ratio 1; the ratio-1000 slab reads 1.021 with it). Measured: R/dx = 8, 0.976 (about 45 min
-// on one core); R/dx = 10, 0.957 (about 112 min).
+// on one core when first run); R/dx = 10, 0.957 (112 min then; 13 min in session 26, after the
+// neighbour-list and row speed-ups, the same 0.957 in 145,628 steps).
 namespace {
 void checkDropletInAirAtDensityRatio1000(double resolution, double tolerance) {
   const auto r = droplet::runStaticDroplet(3, resolution, 0.024, droplet::Surroundings::AirAtDensityRatio1000);
