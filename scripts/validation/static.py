@@ -141,7 +141,7 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--case", choices=["laplace", "contact_angles", "all"], default="all")
     parser.add_argument("--resolutions", type=float, nargs="+", default=[6, 8, 10, 12, 16])
-    parser.add_argument("--air-resolutions", type=float, nargs="+", default=[6, 8])
+    parser.add_argument("--air-resolutions", type=float, nargs="+", default=[6, 8, 10])
     parser.add_argument("--variant-resolution", type=float, default=10,
                         help="R/dx of the pairwise-cutoff variants of the Laplace case")
     parser.add_argument("--jobs", type=int, default=2)
