@@ -382,7 +382,8 @@ BuiltScene buildScene(const SceneDescription& s) {
           "H_pf/dx = {}): {} (docs/ARCHITECTURE.md, 'Surface tension')",
           s.gas ? "in gas" : "free surface", settings.smoothingLengthRatio, s.pairwiseCutoffRatio,
           s.gas ? "sigma is not checked for it"
-                : "measured, the effective sigma is 0.95-1.06 x sigma on a flat slab and 1.17-1.20 x on static droplets"));
+                : "measured, the effective sigma is 0.95-1.06 x sigma on a flat slab and 1.05-1.07 x on the "
+                  "validation's static droplets (R/dx = 10-16, mean of five packings; docs/validation.md, section 4)"));
     in.lambda = calibration.factor * sph::pairwiseForceLambda(3, in.cutoff);
     settings.pairwise = sph::wettingTable(in);
   }
