@@ -1,6 +1,6 @@
 // Static droplet, 3D octant, free surface (issue #3, validation 1): label `validation`.
-// Tolerance: σ_eff within 10 % of σ at R/dx = 8 (the issue's reduced figure), 5 % at R/dx = 10, 12 and
-// 16, the free surface's σ_eff as the mean over five start packings.
+// Tolerance: σ_eff within 10 % of σ at R/dx = 8 (the issue's reduced figure), 5 % at R/dx = 12, for
+// the single seed-3 drop; and the same for the mean over five start packings at R/dx = 8, 10, 12, 16.
 // In air at density ratio 1 (s_gg = s_ll): R/dx = 10, 5 %. In air at density ratio 1000 (no pairwise
 // force on the gas): 3D octants at R/dx = 8 (10 %) and 10 (5 %); the 2D quarter at R/dx = 8 runs in
 // the default suite (static_droplet_reduced_test.cpp).
@@ -24,11 +24,12 @@ void report(const std::string& what, const droplet::StaticDropletResult& r) {
 }  // namespace
 
 // σ_eff of one run depends on its packing: five jitter seeds of the start lattice at R/dx = 12 read
-// 0.937–1.005 (session 26), a spread of ±0.03 about a mean of 0.963. A single packing is one sample
-// of that scatter, so the figure checked is the mean over five packings (seeds 1–5; seed 3 is the
-// drop the other tests and the report run), each run also reported. Measured (session 26), mean and
-// range: R/dx = 8: 1.004 (0.956–1.067); 10: 0.962 (0.927–0.979); 12: 0.963 (0.937–1.005);
-// 16: 0.984 (0.946–1.022). About 15 min on one core for the twenty runs.
+// 0.937–1.005 (session 26), a spread of ±0.03 about a mean of 0.963. Two checks, both at the issue's
+// tolerance: the single seed-3 drop (the one the other tests and the report run) at R/dx = 8 and 12,
+// as this test always checked it, and the mean over five packings (seeds 1–5) at 8, 10, 12 and 16.
+// Measured (session 26), mean and range: R/dx = 8: 1.004 (0.956–1.067); 10: 0.962 (0.927–0.979);
+// 12: 0.963 (0.937–1.005); 16: 0.984 (0.946–1.022). The seed-3 drop at R/dx = 12 misses (0.937, 6.3 %
+// against 5 %); the means pass. About 15 min on one core for the twenty runs.
 TEST(StaticDroplet, FreeSurfaceOctantFollowsLaplace) {
   for (const double resolution : {8.0, 10.0, 12.0, 16.0}) {
     double sum = 0;
@@ -38,8 +39,12 @@ TEST(StaticDroplet, FreeSurfaceOctantFollowsLaplace) {
       vary.jitterSeed = seed;
       const auto r = droplet::runStaticDroplet(3, resolution, 0.024, droplet::Surroundings::Vacuum, 1e-3, vary);
       report("3D octant, free surface, R/dx = " + std::to_string(resolution) + ", seed " + std::to_string(seed), r);
-      if (seed == 3)
+      if (seed == 3) {
         droplet::writeProfileCsv(r, "static_droplet_profile_R" + std::to_string(static_cast<int>(resolution)) + ".csv");
+        if (resolution == 8 || resolution == 12) {
+          EXPECT_NEAR(r.laplaceRatio, 1.0, resolution >= 10 ? 0.05 : 0.10) << resolution;
+        }
+      }
       sum += r.laplaceRatio;
     }
     const double mean = sum / std::size(seeds);
