@@ -11,6 +11,7 @@
 #pragma once
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -39,6 +40,8 @@ inline constexpr Real kDegree = std::numbers::pi / 180;
 struct Supports {
   Real cutoffOverDx = 4;
   Real smoothingOverDx = 1.4;
+  //! The farther of the pairwise cutoff and the kernel support 2h, / dx.
+  Real interactionRadiusOverDx() const { return std::max(cutoffOverDx, 2 * smoothingOverDx); }
 };
 
 //! The sessile set-up for spacing dx; the caller adds the wetting table and the domain.
@@ -74,7 +77,7 @@ inline PairwiseForceTable meshWettingTable(const wall::WallMesh& mesh, const std
 }
 
 inline int wallLayers(const Supports& supports = {}) {
-  return static_cast<int>(std::ceil(std::max(supports.cutoffOverDx, 2 * supports.smoothingOverDx))) + 1;
+  return static_cast<int>(std::ceil(supports.interactionRadiusOverDx())) + 1;
 }
 
 //! The part's wall particles inside `region` on the fluid's lattice, `wallLayers` deep.
@@ -196,8 +199,7 @@ struct RidgeResult {
 // construction for the measured cross-section area.
 inline RidgeResult runRidgeOnTube(Real thetaDeg, Real radiusOverDx, Real endTime, const Supports& supports = {}) {
   const Real R0 = 1e-3, Rt = 2e-3, dx = R0 / radiusOverDx, cutoff = supports.cutoffOverDx * dx;
-  const Real reach = std::max(supports.cutoffOverDx, 2 * supports.smoothingOverDx);  // interaction radius / dx
-  const Real period = (std::ceil(3 * reach) + 2) * dx;  // 14 dx with the defaults
+  const Real period = (std::ceil(3 * supports.interactionRadiusOverDx()) + 2) * dx;  // 14 dx with the defaults
   const wall::WallMesh tube(wall::cylinderSoup(Vec3(0, -5e-3, 0), Vec3(0, 5e-3, 0), Rt, 256, "tube"), {}, "tube");
   SolverSettings st = surfaceTensionSettings(dx, supports);
   st.pairwise = meshWettingTable(tube, {{"tube", thetaDeg}}, dx, supports);
