@@ -39,9 +39,10 @@ inline SlabResult runSlab(LiquidSurroundings around, unsigned seed, int dim = 3,
   const bool gas = around == LiquidSurroundings::Gas;
   const Real dx = 1e-4, sigma = 0.0728, cutoff = cutoffOverDx * dx;
   // A periodic side must hold three interaction radii (the neighbour search's minimum): 16 dx up to
-  // H_pf = 4.9 dx, wider beyond.
-  const int across = dim == 3 ? std::max(16, static_cast<int>(std::ceil(3.3 * cutoffOverDx))) : 64, thick = 16,
-            gasLayer = gas ? 8 : 0;
+  // H_pf = 4.9 dx, wider beyond. The slab is 16 dx thick, or three cutoffs beyond H_pf = 5.3 dx, so
+  // that a bulk remains between the two surface layers (each about H_pf deep).
+  const int across = dim == 3 ? std::max(16, static_cast<int>(std::ceil(3.3 * cutoffOverDx))) : 64,
+            thick = std::max(16, static_cast<int>(std::ceil(3 * cutoffOverDx))), gasLayer = gas ? 8 : 0;
   SolverSettings st;
   st.dimension = dim;
   st.particleSpacing = dx;
