@@ -2,19 +2,23 @@
 """Figure of the contact-angle validation (issue #3, validation 2; paper Fig. 3): measured against
 target angle, base radius against the equilibrium cap, and the drops themselves.
 
-Usage: scripts/plot_contact_angles.py [contact_angles_R16.csv] [out.png]
+Usage: scripts/plot_contact_angles.py [TABLE.csv ...] [out.png]
 The CSVs are written by the validation test SessileDrop.* in its working directory (build/.../tests):
-contact_angles_R<n>.csv with one row per drop, and the particles of each drop in the file named in its
-profile_csv column (radial distance and height over R0, interface flag).
+contact_angles_R<n>.csv with one row per drop (contact_angles_R16_<θ0>.csv, one per full-resolution
+test: give them all, their rows are drawn together), and the particles of each drop in the file named
+in its profile_csv column (radial distance and height over R0, interface flag). Without arguments:
+contact_angles_R16_*.csv in the working directory.
 """
 import csv
+import glob
 import math
 import os
+import re
 import sys
 
 import matplotlib.pyplot as plt
 
-from csv_figure import paths, save
+from csv_figure import save
 
 
 def read_rows(source):
@@ -57,14 +61,19 @@ def draw_drop(ax, row, directory):
 
 
 def main():
-    source, target_png = paths(sys.argv, "contact_angles_R16.csv")
-    rows = read_rows(source)
-    directory = os.path.dirname(source)
+    sources = [a for a in sys.argv[1:] if not a.endswith(".png")] or sorted(glob.glob("contact_angles_R16_*.csv"))
+    if not sources:
+        raise SystemExit(f"usage: {sys.argv[0]} TABLE.csv [TABLE.csv ...] [out.png] (no contact_angles_R16_*.csv here)")
+    pngs = [a for a in sys.argv[1:] if a.endswith(".png")]
+    target_png = pngs[0] if pngs else re.sub(r"_\d+$", "", sources[0].rsplit(".", 1)[0]) + ".png"
+    rows = sorted((row for source in sources for row in read_rows(source)), key=lambda r: float(r["target_deg"]))
+    directory = os.path.dirname(sources[0])
     target = [float(r["target_deg"]) for r in rows]
     fig = plt.figure(figsize=(13, 7))
-    grid = fig.add_gridspec(2, len(rows))
-    ax = fig.add_subplot(grid[0, : len(rows) // 2])
-    bx = fig.add_subplot(grid[0, len(rows) // 2:])
+    columns = max(2, len(rows))  # two panels on top, one drop per column below
+    grid = fig.add_gridspec(2, columns)
+    ax = fig.add_subplot(grid[0, : columns // 2])
+    bx = fig.add_subplot(grid[0, columns // 2:])
     ax.plot([0, 180], [0, 180], "k-", lw=1, label="Young (target)")
     ax.fill_between([0, 180], [-10, 170], [10, 190], color="0.9", label="±10° (reduced runs)")
     ax.plot(target, [float(r["fit_deg"]) for r in rows], "o", label="sphere fit")

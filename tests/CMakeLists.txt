@@ -61,7 +61,8 @@ pfsph_add_test(NAME physics_tests LABEL physics TIMEOUT 900 SOURCES
   wall/wettability_reduced_test.cpp
 )
 target_compile_definitions(physics_tests PRIVATE PFSPH_MESH_DIR="${PROJECT_SOURCE_DIR}/meshes")
-pfsph_add_test(NAME validation_tests LABEL validation TIMEOUT 7200 SOURCES
+# 3 h per test: the longest, the 30° cap at R0/dx = 16 with H_pf = 8 dx, takes 1.8 h on one core.
+pfsph_add_test(NAME validation_tests LABEL validation TIMEOUT 10800 SOURCES
   validation/static_droplet_test.cpp
   validation/flat_slab_test.cpp
   validation/sessile_drop_test.cpp

@@ -2,7 +2,8 @@
 // Quarter drops started as a sphere touching the wall; the sphere fit for θ0 ≥ 60°, volume and base
 // radius for 30° (physics.md §3). Tolerances are the issue's:
 // - full resolution, R0/dx = 16: |θ − θ0| ≤ 5° at 60°, 90°, 120°, ≤ 8° at 150°, ≤ 4.5° at 30°; base
-//   radius within 5 % of the equilibrium cap.
+//   radius within 5 % of the equilibrium cap. These run with the pairwise cutoff at half the drop's
+//   radius, H_pf = 8 dx (h stays 1.4 dx), one test per angle; see below.
 // - reduced, R0/dx = 8: |θ − θ0| ≤ 10°, base radius within 10 % (misses, session 22: the 90° drop
 //   reads 79.9°, 10.1° off, and the equimolar bases +8.6 % (90°), +13 % (120°) and +32 % (150°)).
 // The default suite's reduced runs (≤ 10°) are at R0/dx = 10 (sessile_drop_reduced_test.cpp).
@@ -10,8 +11,10 @@
 // wall plane for θ0 ≥ 60°; the first fluid layer's footprint for 30° (the figure its angle comes
 // from). The footprint is the cross-section of the layer 0 < z < dx, widest at its top above 90°, so
 // it overstates the base there by up to cot(180° − θ) dx (150° at R0/dx = 8: 0.72 R0 against 0.50);
-// the fitted sphere's own base lies about dx/(2 sin θ) short. All three are written. Writes contact_angles_R<n>.csv and each drop's particles,
-// sessile_profile_R<n>_<θ0>.csv, in the working directory (scripts/plot_contact_angles.py draws them).
+// the fitted sphere's own base lies about dx/(2 sin θ) short. All three are written. Writes
+// contact_angles_R<n>.csv (contact_angles_R<n>_<θ0>.csv for a test of one angle) and each drop's
+// particles, sessile_profile_R<n>_<θ0>.csv, in the working directory (scripts/plot_contact_angles.py
+// draws them).
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -27,12 +30,20 @@ struct Tolerances {
   double baseRadius;
 };
 
-// `only`: run just that target (0: all five); `endTime` > 0 replaces the end time below.
-void runContactAngles(double radiusOverDx, const Tolerances& tol, double only = 0, double endTimeOverride = 0) {
+// `only`: run just that target (0: all five), written to contact_angles_R<n>_<θ0>.csv; `endTime` > 0
+// replaces the end time below; `cutoffOverDx`: H_pf / dx.
+void runContactAngles(double radiusOverDx, const Tolerances& tol, double only = 0, double endTimeOverride = 0,
+                      double cutoffOverDx = sessile::SessileOptions{}.cutoffOverDx) {
   // Appended rather than "R" + to_string(...): GCC 12's -Wrestrict misfires on that concatenation.
   std::string resolution = "R";
   resolution += std::to_string(static_cast<int>(radiusOverDx));
-  std::ofstream csv("contact_angles_" + resolution + ".csv");
+  std::string table = "contact_angles_";
+  table += resolution;
+  if (only != 0) {
+    table += '_';
+    table += std::to_string(static_cast<int>(only));
+  }
+  std::ofstream csv(table + ".csv");
   csv << sessile::contactAngleCsvHeader() << "\n";
   const double targets[5] = {30, 60, 90, 120, 150};
   for (int n = 0; n < 5; ++n) {
@@ -43,13 +54,14 @@ void runContactAngles(double radiusOverDx, const Tolerances& tol, double only = 
     // (38.8° by volume, max |u| 0.35 √(σ/ρR0)), so finer runs get 120 ms.
     const double endTime = endTimeOverride > 0 ? endTimeOverride : (target < 45 ? (radiusOverDx > 10 ? 0.12 : 0.06) : 0.03);
     sessile::SessileOptions options;
+    options.cutoffOverDx = cutoffOverDx;
     options.profileCsv = "sessile_profile_";
     options.profileCsv += resolution + "_" + std::to_string(static_cast<int>(target)) + ".csv";
     const auto r = sessile::runSessileDrop(target, radiusOverDx, endTime, options);
     sessile::writeContactAngleRow(csv, target, r, options.profileCsv);
     csv << std::endl;
-    std::cout << "sessile drop theta0 = " << target << " deg, R0/dx = " << radiusOverDx << " (" << r.particles
-              << " particles): fit " << r.fittedAngleDeg << " deg, volume/base " << r.volumeAngleDeg
+    std::cout << "sessile drop theta0 = " << target << " deg, R0/dx = " << radiusOverDx << ", H_pf/dx = " << cutoffOverDx
+              << " (" << r.particles << " particles): fit " << r.fittedAngleDeg << " deg, volume/base " << r.volumeAngleDeg
               << " deg, a/R0 = " << r.baseRadius << " (equimolar cap " << r.equimolarBaseRadius << ", fitted " << r.fittedBaseRadius << ", equilibrium " << r.targetBaseRadius
               << "), max |u|/sqrt(sigma/(rho R0)) late = " << r.maxSpeedLate << ", " << r.guardBounces
               << " bounces off the guard\n";
@@ -65,15 +77,28 @@ TEST(SessileDrop, ContactAnglesFollowYoungAtReducedResolution) {
   runContactAngles(8, {{10, 10, 10, 10, 10}, 0.10});
 }
 
-TEST(SessileDrop, ContactAnglesFollowYoungAtFullResolution) {
-  runContactAngles(16, {{4.5, 5, 5, 5, 8}, 0.05});
-}
+// Full resolution with H_pf = R0/2 = 8 dx. The drop's shape is held by the particle packing's yield
+// (docs/ARCHITECTURE.md, "A wide cutoff with the default kernel"): the cohesion that drives a drop to its angle
+// grows with the pairs inside H_pf, and its ratio to the yield scales with H_pf / R0. At H_pf = 4 dx
+// the 30° cap stops at 40.1° (footprint −10 %), a miss; R0/dx = 8 with the default 4 dx has the same
+// ratio. Measured at 8 dx (session 27, one core): 30.7° by volume and footprint −0.6 % (6,439 s),
+// 56.2° / +2.4 % (1,304 s), 85.7° / +3.8 %, 118.4° / +4.6 %; session 28: 150.5°, but the equimolar
+// base +15.1 % (778 s), a miss of the 5 % as at 4 dx (+13.6 %): at R0/dx = 16 one dx of radius moves
+// the 150° base by 12 %, which the R0/dx = 28 test below resolves. The wide cutoff costs about 8× the
+// pairs. One test per angle, so that `ctest -j2` runs two at a time.
+constexpr double kFullResolution = 16, kFullResolutionCutoff = kFullResolution / 2;
+const Tolerances kFullTolerances{{4.5, 5, 5, 5, 8}, 0.05};
+TEST(SessileDrop, ThirtyDegreeCapAtFullResolution) { runContactAngles(kFullResolution, kFullTolerances, 30, 0, kFullResolutionCutoff); }
+TEST(SessileDrop, SixtyDegreeDropAtFullResolution) { runContactAngles(kFullResolution, kFullTolerances, 60, 0, kFullResolutionCutoff); }
+TEST(SessileDrop, NinetyDegreeDropAtFullResolution) { runContactAngles(kFullResolution, kFullTolerances, 90, 0, kFullResolutionCutoff); }
+TEST(SessileDrop, HundredTwentyDegreeDropAtFullResolution) { runContactAngles(kFullResolution, kFullTolerances, 120, 0, kFullResolutionCutoff); }
+TEST(SessileDrop, HundredFiftyDegreeDropAtFullResolution) { runContactAngles(kFullResolution, kFullTolerances, 150, 0, kFullResolutionCutoff); }
 
 // Near 180° the base is a small difference of nearly equal lengths (a ≈ √(2R(R − z_c))): at 150° one
 // dx of radius moves it by about 12 % at R0/dx = 16. Its equimolar base converges (session 22: +32,
 // +13.6, +5.9, +3.9 % at R0/dx = 8, 16, 24, 28; fit 148.4, 151.6, 152.5, 152.7°), so the 150° drop
 // is checked at the resolution where the base resolves, R0/dx = 28 (23,024 particles, 60 ms as the
-// series was run, about 1 h on one core). Writes contact_angles_R28.csv.
+// series was run, about 1 h on one core), with the default H_pf = 4 dx. Writes contact_angles_R28_150.csv.
 TEST(SessileDrop, HundredFiftyDegreeDropAtTwentyEightParticlesPerRadius) {
   runContactAngles(28, {{4.5, 5, 5, 5, 8}, 0.05}, 150, 0.06);
 }

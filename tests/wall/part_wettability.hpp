@@ -35,8 +35,9 @@ using namespace sph;
 inline constexpr Real kSigma = 0.0728, kRestDensity = 1000;
 inline constexpr Real kDegree = std::numbers::pi / 180;
 
-//! H_pf / dx and h / dx. The defaults are the scene files' and the tests'; wider ones are for the scratch
-//! runs of docs/ARCHITECTURE.md, "Wider supports free the packing" (they fail at walls).
+//! H_pf / dx and h / dx. The defaults are the scene files'. A wider cutoff with the default kernel
+//! (H_pf = R0/2) frees a drop at fine resolution from the packing's yield; a wider kernel fails at
+//! walls (docs/ARCHITECTURE.md, "Wider supports free the packing", "A wide cutoff with the default kernel").
 struct Supports {
   Real cutoffOverDx = 4;
   Real smoothingOverDx = 1.4;
@@ -267,9 +268,10 @@ inline RidgeResult runRidgeOnTube(Real thetaDeg, Real radiusOverDx, Real endTime
   return r;
 }
 
-inline void checkRidge(Real thetaDeg, Real radiusOverDx, Real endTime, Real tolerance) {
-  const auto r = runRidgeOnTube(thetaDeg, radiusOverDx, endTime);
-  std::cout << "ridge on a tube, theta0 = " << thetaDeg << " deg, R0/dx = " << radiusOverDx << " (" << r.wallParticles
+inline void checkRidge(Real thetaDeg, Real radiusOverDx, Real endTime, Real tolerance, const Supports& supports = {}) {
+  const auto r = runRidgeOnTube(thetaDeg, radiusOverDx, endTime, supports);
+  std::cout << "ridge on a tube, theta0 = " << thetaDeg << " deg, R0/dx = " << radiusOverDx << ", H_pf/dx = "
+            << supports.cutoffOverDx << " (" << r.wallParticles
             << " wall, " << r.fluidParticles << " fluid particles): " << r.angleDeg << " deg; contact at "
             << r.contactHalfAngleDeg << " deg from the top (reference " << r.referenceHalfAngleDeg
             << "); arc radius / reference " << r.arcRadius << ", arc centre height / reference " << r.arcCentre
