@@ -20,6 +20,11 @@ namespace pfsph_scene {
 
 namespace {
 
+// The drop radius over H_pf beyond which the packing's yield holds a resting drop short of its
+// contact angle: at H_pf = 4 dx, R0/dx = 10 reads within 10° (the reduced validation), 12 leaves the
+// 90° drop at 82.0° and 16 the 30° cap at 40.1° (docs/ARCHITECTURE.md, "A wide cutoff with the default kernel").
+constexpr Real kYieldFreeRadiusOverCutoff = 2.5;
+
 std::string wallKey(std::size_t k) { return "walls[" + std::to_string(k) + "]"; }
 
 // What a film lies on: its wall's mesh, which side the fluid is on, and the box it is cut to.
@@ -386,6 +391,15 @@ BuiltScene buildScene(const SceneDescription& s) {
                   "validation's static droplets (R/dx = 10-16, mean of five packings; docs/validation.md, section 4)"));
     in.lambda = calibration.factor * sph::pairwiseForceLambda(3, in.cutoff);
     settings.pairwise = sph::wettingTable(in);
+    // A resting drop's shape is held by the particle packing's yield, whose hold grows with R/H_pf
+    // (at H_pf = R/2 the 30° cap at R/dx = 16 reaches 30.7°).
+    if (num.haveDroplet && !angles.empty() && num.particlesPerRadius > kYieldFreeRadiusOverCutoff * s.pairwiseCutoffRatio)
+      built.warnings.push_back(fmt::format(
+          "the droplet's radius is {:.1f} pairwise cutoffs (resolution.pairwise_cutoff_ratio = {}): a resting drop stops "
+          "short of its contact angle beyond about {}; pairwise_cutoff_ratio = {:.1f} (half the particles per radius) "
+          "lets it reach it, at {:.1f} x the pairwise cost",
+          num.particlesPerRadius / s.pairwiseCutoffRatio, s.pairwiseCutoffRatio, kYieldFreeRadiusOverCutoff,
+          0.5 * num.particlesPerRadius, std::pow(0.5 * num.particlesPerRadius / s.pairwiseCutoffRatio, 3)));
   }
 
   built.solver = std::make_unique<sph::Solver>(settings, s.gas ? sph::MaterialTable({water, gas}) : sph::MaterialTable({water}), domain);

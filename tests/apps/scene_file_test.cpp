@@ -94,6 +94,21 @@ TEST(SceneFile, ValidSceneBuildsWithAContactAnglePerSurface) {
   EXPECT_NEAR(built.solver->materials()[0].referenceDensity, 998.2, 1e-12);
 }
 
+// A resting drop finer than about 2.5 pairwise cutoffs per radius stops short of its contact angle
+// (the packing's yield, docs/ARCHITECTURE.md): the builder says so and names the cutoff that frees it.
+TEST(SceneFile, FineDropOnAWettableWallWarnsOfTheShortCutoff) {
+  const auto warningsOf = [](const std::string& name, const std::string& resolution) {
+    return buildScene(loadScene(writeScene(name, replaceLine(validScene(), 17, resolution)))).warnings;
+  };
+  const auto mentionsCutoff = [](const std::vector<std::string>& warnings) {
+    return std::any_of(warnings.begin(), warnings.end(),
+                       [](const std::string& w) { return w.find("pairwise_cutoff_ratio = 6.0") != std::string::npos; });
+  };
+  EXPECT_TRUE(mentionsCutoff(warningsOf("fine_drop.yaml", "  particles_per_radius: 12")));
+  EXPECT_FALSE(mentionsCutoff(warningsOf("fine_drop_wide.yaml", "  particles_per_radius: 12\n  pairwise_cutoff_ratio: 6")));
+  EXPECT_FALSE(mentionsCutoff(warningsOf("coarse_drop.yaml", "  particles_per_radius: 10")));
+}
+
 TEST(SceneFile, SeriesIntervalIsOptionalPositiveAndBounded) {
   EXPECT_EQ(loadScene(writeScene("no_series.yaml", validScene())).seriesInterval, 0);  // at the snapshots
   const auto scene = loadScene(writeScene("series.yaml", replaceLine(validScene(), 22, "  interval: 1.0e-4\n  series_interval: 1.0e-5")));
