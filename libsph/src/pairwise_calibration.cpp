@@ -37,6 +37,13 @@ constexpr Measured kMeasured[] = {
      {0.849, true,
       "flat slab 17 x 17 dx (three interaction radii), free surfaces, continuity density without diffusion, "
       "H_pf = 5 dx: sigma_eff/sigma = 0.849 (samples within 0.0016 over 4-8 ms)"}},
+    // Free-surface summation, what scene files use: at 4 dx its slab never settles (no factor), at the
+    // wide cutoff of fine wetting runs (H_pf = R0/2) it does (session 28, `sessile_scan slab 3 vacuum 8
+    // 3 1`; the slab 24 dx thick and 27 dx periodic, three cutoffs).
+    {3, KernelType::WendlandC2, 1.4, 8.0, DensityUpdate::Summation, LiquidSurroundings::Vacuum,
+     {1.008, true,
+      "flat slab 24 dx thick, 27 x 27 dx periodic, free surfaces, summation density, H_pf = 8 dx: "
+      "sigma_eff/sigma = 1.008 (samples within 0.025 over 4-8 ms)"}},
     {3, KernelType::WendlandC2, 1.4, 4.0, DensityUpdate::Summation, LiquidSurroundings::Gas,
      {1.156, true,
       "flat slab in gas particles at density ratio 1 without pairwise force, summation density (seed eq. 4): "

@@ -137,6 +137,10 @@ TEST(PairwiseForce, LambdaCalibrationIsKnownOnlyWhereMeasured) {
   const auto at5 = lambdaCalibration(3, KernelType::WendlandC2, 1.4, 5.0, DensityUpdate::Continuity, LiquidSurroundings::Vacuum);
   EXPECT_TRUE(at5.measured);
   EXPECT_GT(at5.factor, vacuum.factor);
+  // Free-surface summation only at the wide cutoff, where its slab settles.
+  const auto wideSummation = lambdaCalibration(3, KernelType::WendlandC2, 1.4, 8.0, DensityUpdate::Summation, LiquidSurroundings::Vacuum);
+  EXPECT_TRUE(wideSummation.measured);
+  EXPECT_NEAR(wideSummation.factor, 1.0, 0.05);
   for (const auto& other : {lambdaCalibration(3, KernelType::CubicSpline, 1.4, 4.0, DensityUpdate::Continuity, LiquidSurroundings::Vacuum),
                             lambdaCalibration(3, KernelType::WendlandC2, 1.4, 2.5, DensityUpdate::Continuity, LiquidSurroundings::Vacuum),
                             lambdaCalibration(3, KernelType::WendlandC2, 1.4, 6.0, DensityUpdate::Continuity, LiquidSurroundings::Vacuum),

@@ -51,6 +51,16 @@ TEST(FlatSlab, InGasPressureTensorGivesTheInputSurfaceTension) {
   EXPECT_NEAR(r.ratio, 1.0, 0.03);
 }
 
+// The wide cutoff of the fine wetting runs, H_pf = 8 dx, with free surfaces and summation density
+// (what scene files use; at 4 dx that slab never settles): 24 dx thick, 27 × 27 dx periodic. The
+// factor 1.008 came from seed 3; about 15 min on one core.
+TEST(FlatSlab, FreeSurfaceSummationAtAWideCutoffGivesTheInputSurfaceTension) {
+  const auto r = runSlab(LiquidSurroundings::Vacuum, 5, 3, true, 1000, 8, DensityUpdate::Summation);
+  report("free surfaces, summation density, H_pf = 8 dx", r);
+  EXPECT_TRUE(r.measured);
+  EXPECT_NEAR(r.ratio, 1.0, 0.03);
+}
+
 // 2D (issue #3: "the default suite runs 2D or octant-symmetric 3D versions"): the 64 dx wide slab.
 TEST(FlatSlab, TwoDimensionalFreeSurfaceGivesTheInputSurfaceTension) {
   const auto r = runSlab(LiquidSurroundings::Vacuum, 5, 2);
