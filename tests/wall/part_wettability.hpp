@@ -105,12 +105,13 @@ struct TwoSurfaceDrops {
 // starts as a sphere touching the plate on each side, its axis at x = ∓c; each runs as a quarter
 // (mirror planes x = ∓c and y = 0), so one run holds both drops. c = 3 mm keeps each drop, its
 // base and the pair-force range (a/R0 = 1.61 at 60°, + H_pf) on its own surface.
-inline TwoSurfaceDrops runTwoSurfaceDrops(Real radiusOverDx, Real endTime, Real coatedDeg, Real bareDeg) {
-  const Real R0 = 1e-3, dx = R0 / radiusOverDx, c = 3e-3, cutoff = 4 * dx;
+inline TwoSurfaceDrops runTwoSurfaceDrops(Real radiusOverDx, Real endTime, Real coatedDeg, Real bareDeg,
+                                          const Supports& supports = {}) {
+  const Real R0 = 1e-3, dx = R0 / radiusOverDx, c = 3e-3, cutoff = supports.cutoffOverDx * dx;
   const wall::WallMesh plate =
       wall::WallMesh::fromFile(std::filesystem::path(PFSPH_MESH_DIR) / "plate_two_surfaces.stl");
-  SolverSettings st = surfaceTensionSettings(dx);
-  st.pairwise = meshWettingTable(plate, {{"coated", coatedDeg}, {"bare_metal", bareDeg}}, dx);
+  SolverSettings st = surfaceTensionSettings(dx, supports);
+  st.pairwise = meshWettingTable(plate, {{"coated", coatedDeg}, {"bare_metal", bareDeg}}, dx, supports);
   const Material water = viscousWater();
   Domain domain;
   domain.lower = Vec3(-c, 0, -R0);
@@ -122,7 +123,8 @@ inline TwoSurfaceDrops runTwoSurfaceDrops(Real radiusOverDx, Real endTime, Real 
   wall::ParticleWall wall("plate");
   TwoSurfaceDrops r;
   r.wallParticles = addPartWall(wall, plate, dx,
-                                {Vec3(-c - margin, -margin, -(wallLayers() + 1) * dx), Vec3(c + margin, 2.5 * R0, dx)});
+                                {Vec3(-c - margin, -margin, -(wallLayers(supports) + 1) * dx), Vec3(c + margin, 2.5 * R0, dx)},
+                                supports);
   s.addWall(wall);
 
   std::mt19937 rng(3);
@@ -165,10 +167,10 @@ inline TwoSurfaceDrops runTwoSurfaceDrops(Real radiusOverDx, Real endTime, Real 
   return r;
 }
 
-inline void checkTwoSurfaceDrops(Real radiusOverDx, Real angleTolerance, Real baseTolerance) {
+inline void checkTwoSurfaceDrops(Real radiusOverDx, Real angleTolerance, Real baseTolerance, const Supports& supports = {}) {
   const Real coatedDeg = 120, bareDeg = 60;
-  const auto r = runTwoSurfaceDrops(radiusOverDx, 0.03, coatedDeg, bareDeg);
-  std::cout << "two-surface plate, R0/dx = " << radiusOverDx << " (" << r.wallParticles << " wall, " << r.fluidParticles
+  const auto r = runTwoSurfaceDrops(radiusOverDx, 0.03, coatedDeg, bareDeg, supports);
+  std::cout << "two-surface plate, R0/dx = " << radiusOverDx << ", H_pf/dx = " << supports.cutoffOverDx << " (" << r.wallParticles << " wall, " << r.fluidParticles
             << " fluid particles): coated " << r.coatedDeg << " deg (target " << coatedDeg << "), a/R0 " << r.coatedBase
             << " (" << r.coatedTargetBase << "); bare metal " << r.bareDeg << " deg (target " << bareDeg << "), a/R0 "
             << r.bareBase << " (" << r.bareTargetBase << ")\n";
