@@ -53,7 +53,8 @@ TEST(FlatSlab, InGasPressureTensorGivesTheInputSurfaceTension) {
 
 // The wide cutoff of the fine wetting runs, H_pf = 8 dx, with free surfaces and summation density
 // (what scene files use; at 4 dx that slab never settles): 24 dx thick, 27 × 27 dx periodic. The
-// factor 1.008 came from seed 3; about 15 min on one core.
+// factor 1.008 came from seed 3; seed 5 reads 0.9999 with it, uncalibrated 1.008 (samples within
+// 0.028; 1,677 s on a shared core).
 TEST(FlatSlab, FreeSurfaceSummationAtAWideCutoffGivesTheInputSurfaceTension) {
   const auto r = runSlab(LiquidSurroundings::Vacuum, 5, 3, true, 1000, 8, DensityUpdate::Summation);
   report("free surfaces, summation density, H_pf = 8 dx", r);
