@@ -395,9 +395,10 @@ BuiltScene buildScene(const SceneDescription& s) {
     // (at H_pf = R/2 the 30° cap at R/dx = 16 reaches 30.7°).
     if (num.haveDroplet && !angles.empty() && num.particlesPerRadius > kYieldFreeRadiusOverCutoff * s.pairwiseCutoffRatio)
       built.warnings.push_back(fmt::format(
-          "the droplet's radius is {:.1f} pairwise cutoffs (resolution.pairwise_cutoff_ratio = {}): a resting drop stops "
-          "short of its contact angle beyond about {}; pairwise_cutoff_ratio = {:.1f} (half the particles per radius) "
-          "lets it reach it, at {:.1f} x the pairwise cost",
+          "the droplet's radius is {:.1f} pairwise cutoffs (resolution.pairwise_cutoff_ratio = {}): a drop that comes to "
+          "rest on a wall stops short of its contact angle beyond about {}; for static wetting, pairwise_cutoff_ratio = "
+          "{:.1f} (half the particles per radius) lets it reach it, at {:.1f} x the pairwise cost (impacts are validated "
+          "at 4)",
           num.particlesPerRadius / s.pairwiseCutoffRatio, s.pairwiseCutoffRatio, kYieldFreeRadiusOverCutoff,
           0.5 * num.particlesPerRadius, std::pow(0.5 * num.particlesPerRadius / s.pairwiseCutoffRatio, 3)));
   }

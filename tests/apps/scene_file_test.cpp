@@ -102,9 +102,12 @@ TEST(SceneFile, FineDropOnAWettableWallWarnsOfTheShortCutoff) {
   };
   const auto mentionsCutoff = [](const std::vector<std::string>& warnings) {
     return std::any_of(warnings.begin(), warnings.end(),
-                       [](const std::string& w) { return w.find("pairwise_cutoff_ratio = 6.0") != std::string::npos; });
+                       [](const std::string& w) { return w.find("pairwise cutoffs (resolution.pairwise_cutoff_ratio") != std::string::npos; });
   };
-  EXPECT_TRUE(mentionsCutoff(warningsOf("fine_drop.yaml", "  particles_per_radius: 12")));
+  const auto fine = warningsOf("fine_drop.yaml", "  particles_per_radius: 12");
+  EXPECT_TRUE(mentionsCutoff(fine));
+  EXPECT_TRUE(std::any_of(fine.begin(), fine.end(),
+                          [](const std::string& w) { return w.find("pairwise_cutoff_ratio = 6.0") != std::string::npos; }));
   EXPECT_FALSE(mentionsCutoff(warningsOf("fine_drop_wide.yaml", "  particles_per_radius: 12\n  pairwise_cutoff_ratio: 6")));
   EXPECT_FALSE(mentionsCutoff(warningsOf("coarse_drop.yaml", "  particles_per_radius: 10")));
 }

@@ -3,7 +3,7 @@
 // spherical cap. 3D runs as a quarter with two mirror planes (x = 0, y = 0), 2D as a half (x = 0);
 // the wall extends past the planes by H_pf so the fluid next to a plane sees a full wall.
 //
-// Set-up: H_pf = 4 dx, Wendland C2 at h = 1.4 dx (SessileOptions can widen both), c0 = 15 m/s, wall
+// Set-up: H_pf = 4 dx (8 dx in the full-resolution tests), Wendland C2 at h = 1.4 dx (SessileOptions can widen both), c0 = 15 m/s, wall
 // of ceil(max(H_pf, 2h)/dx) + 1 layers, s from σ and θ0 by wettingTable (gases carry no pair force;
 // n_s = n_l), λ uncalibrated. μ raised to 0.03 Pa s so the drop settles within 30 ms (Oh ≈ 0.1; the
 // equilibrium does not depend on μ).
@@ -84,8 +84,11 @@ struct SessileOptions {
   //! at half the run; 0 runs without it.
   Real annealSpeed = 0;
   Real annealFrictionTime = 5e-4;  //!< the anneal's τ_L [s]
-  //! H_pf / dx and h / dx. Wider supports free a free drop from the packing's yield at fine
-  //! resolution but fail at walls (docs/ARCHITECTURE.md, "Wider supports free the packing").
+  //! H_pf / dx and h / dx. Wider supports free a drop from the packing's yield at fine resolution;
+  //! a wider kernel fails at walls, a wider cutoff (H_pf = R0/2) does not (docs/ARCHITECTURE.md,
+  //! "Wider supports free the packing", "A wide cutoff with the default kernel"). The sphere fit
+  //! leaves out the interface within H_pf of the wall (issue #3's protocol), so a wider cutoff fits
+  //! less of a flat cap.
   Real cutoffOverDx = 4;
   Real smoothingOverDx = 1.4;
   Real timeStepScale = 1;  //!< every time-step coefficient times this
