@@ -54,6 +54,11 @@ struct CapSample {
   //! outermost particles, about dx/2 inside the liquid's surface, which would shorten the base by
   //! that over sin θ.
   Real equimolarBaseRadius = 0;
+  //! [rad] where the equimolar sphere meets the wall plane, cos θ_e = −z_c / R_e. The fit runs
+  //! inside the surface, and with the same centre a smaller sphere meets the plane farther from 90°
+  //! (by about offset · |cot θ| / R rad, 6° at 150° and R0/dx = 16); θ_e is the angle that goes with
+  //! the equimolar base, a = R_e sin θ_e.
+  Real equimolarAngle = 0;
   Real surfaceOffset = 0;    //!< [m] equimolar radius − fitted radius
   Real footprintRadius = 0;  //!< [m] from the first fluid layer's area (up < dx)
   Real volumeAngle = 0;      //!< [rad] from the volume and the footprint radius (flat caps)
@@ -102,11 +107,12 @@ inline CapSample sampleCap(const sph::FluidParticles& f, const std::vector<Index
     const Real equimolar = equimolarRadius(c.sphere.centre[up], c.volume, dimension, c.sphere.radius);
     c.surfaceOffset = equimolar - c.sphere.radius;
     c.equimolarBaseRadius = std::sqrt(std::max(Real(0), equimolar * equimolar - centreHeight * centreHeight));
+    c.equimolarAngle = std::acos(std::clamp(-centreHeight / equimolar, Real(-1), Real(1)));
   } else {
     // A cap no higher than skipHeight leaves nothing to fit (a flat 30° cap at low resolution); only
     // the volume and footprint figures stand.
     const Real nan = std::numeric_limits<Real>::quiet_NaN();
-    c.fittedAngle = c.fittedBaseRadius = c.equimolarBaseRadius = c.surfaceOffset = nan;
+    c.fittedAngle = c.fittedBaseRadius = c.equimolarBaseRadius = c.equimolarAngle = c.surfaceOffset = nan;
   }
   // π a² = 4 N₁ dx² for the quarter's first layer (3D); 2 a = 2 N₁ dx for the half (2D).
   c.footprintRadius = dimension == 3 ? std::sqrt(4 * firstLayer * dx * dx / std::numbers::pi) : firstLayer * dx;

@@ -50,6 +50,7 @@ struct SessileResult {
   Real fittedBaseRadius = 0; //!< a / R0 where the fitted cap meets the wall plane
   Real equimolarBaseRadius = 0; //!< a / R0 where the equimolar cap meets it (mirrored_drop.hpp)
   Real surfaceOffset = 0;    //!< equimolar − fitted sphere radius / dx
+  Real equimolarAngleDeg = 0; //!< where the equimolar cap meets the wall plane (mirrored_drop.hpp)
   Real targetBaseRadius = 0; //!< equilibrium a / R0 at the target angle
   Real fitCentreUp = 0;      //!< last sample's fitted centre above the wall plane / R0
   Real fitRadius = 0;        //!< last sample's fitted radius / R0
@@ -166,7 +167,7 @@ inline SessileResult runSessileDrop(Real targetDeg, Real radiusOverDx, Real endT
   r.particles = static_cast<int>(s.fluid().ownedCount());
   r.targetBaseRadius = cap.baseRadius / R0;
   const Real capillarySpeed = std::sqrt(sigma / (1000 * R0));
-  Real sumFit = 0, sumVolume = 0, sumBase = 0, sumFittedBase = 0, sumEquimolarBase = 0, sumOffset = 0;
+  Real sumFit = 0, sumEquimolarAngle = 0, sumVolume = 0, sumBase = 0, sumFittedBase = 0, sumEquimolarBase = 0, sumOffset = 0;
   int samples = 0;
   Real nextSample = 0.75 * endTime;
   anneal::LangevinAnneal shake(options.annealSpeed * capillarySpeed, 0.5 * endTime, options.annealFrictionTime);
@@ -180,6 +181,7 @@ inline SessileResult runSessileDrop(Real targetDeg, Real radiusOverDx, Real endT
     const auto c = mirrored_drop::sampleCap(s.fluid(), interfaceParticles(s.samePhaseInterfaceSums(), h), Vec3::Zero(),
                                             dim, dx, cutoff, water.referenceDensity, [](Index) { return true; });
     sumFit += c.fittedAngle;
+    sumEquimolarAngle += c.equimolarAngle;
     sumFittedBase += c.fittedBaseRadius / R0;
     sumEquimolarBase += c.equimolarBaseRadius / R0;
     sumOffset += c.surfaceOffset / dx;
@@ -192,6 +194,7 @@ inline SessileResult runSessileDrop(Real targetDeg, Real radiusOverDx, Real endT
   r.guardBounces = s.wallReflections();
   r.fittedAngleDeg = sumFit / samples * 180 / std::numbers::pi;
   r.volumeAngleDeg = sumVolume / samples * 180 / std::numbers::pi;
+  r.equimolarAngleDeg = sumEquimolarAngle / samples * 180 / std::numbers::pi;
   r.baseRadius = sumBase / samples;
   r.fittedBaseRadius = sumFittedBase / samples;
   r.equimolarBaseRadius = sumEquimolarBase / samples;
@@ -217,14 +220,14 @@ inline SessileResult runSessileDrop(Real targetDeg, Real radiusOverDx, Real endT
 inline const char* contactAngleCsvHeader() {
   return "target_deg,fit_deg,volume_deg,base_radius_over_R0,fitted_base_radius_over_R0,equimolar_base_radius_over_R0,"
          "surface_offset_over_dx,target_base_radius_over_R0,fit_centre_height_over_R0,fit_radius_over_R0,"
-         "max_speed_over_capillary,particles,profile_csv";
+         "max_speed_over_capillary,particles,equimolar_deg,profile_csv";
 }
 
 //! One drop's row under contactAngleCsvHeader (no line end).
 inline void writeContactAngleRow(std::ostream& csv, Real targetDeg, const SessileResult& r, const std::string& profileCsv) {
   csv << targetDeg << ',' << r.fittedAngleDeg << ',' << r.volumeAngleDeg << ',' << r.baseRadius << ',' << r.fittedBaseRadius << ','
       << r.equimolarBaseRadius << ',' << r.surfaceOffset << ',' << r.targetBaseRadius << ',' << r.fitCentreUp << ','
-      << r.fitRadius << ',' << r.maxSpeedLate << ',' << r.particles << ',' << profileCsv;
+      << r.fitRadius << ',' << r.maxSpeedLate << ',' << r.particles << ',' << r.equimolarAngleDeg << ',' << profileCsv;
 }
 
 }  // namespace sessile

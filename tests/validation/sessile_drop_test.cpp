@@ -62,7 +62,7 @@ void runContactAngles(double radiusOverDx, const Tolerances& tol, double only = 
     csv << std::endl;
     std::cout << "sessile drop theta0 = " << target << " deg, R0/dx = " << radiusOverDx << ", H_pf/dx = " << cutoffOverDx
               << " (" << r.particles << " particles): fit " << r.fittedAngleDeg << " deg, volume/base " << r.volumeAngleDeg
-              << " deg, a/R0 = " << r.baseRadius << " (equimolar cap " << r.equimolarBaseRadius << ", fitted " << r.fittedBaseRadius << ", equilibrium " << r.targetBaseRadius
+              << " deg, equimolar " << r.equimolarAngleDeg << " deg, a/R0 = " << r.baseRadius << " (equimolar cap " << r.equimolarBaseRadius << ", fitted " << r.fittedBaseRadius << ", equilibrium " << r.targetBaseRadius
               << "), max |u|/sqrt(sigma/(rho R0)) late = " << r.maxSpeedLate << ", " << r.guardBounces
               << " bounces off the guard\n";
     const bool flatCap = target < 45;

@@ -81,7 +81,7 @@ int main(int argc, char** argv) {
   if (argc > 18) o.timeStepScale = std::atof(argv[18]);
   if (argc > 19) o.jitterSeed = static_cast<unsigned>(std::strtoul(argv[19], nullptr, 10));
   const auto r = sessile::runSessileDrop(std::atof(argv[1]), std::atof(argv[2]), std::atof(argv[3]), o);
-  std::cout << "theta0 " << argv[1] << " fit " << r.fittedAngleDeg << " volume " << r.volumeAngleDeg << " a/R0 "
+  std::cout << "theta0 " << argv[1] << " fit " << r.fittedAngleDeg << " volume " << r.volumeAngleDeg << " equimolar " << r.equimolarAngleDeg << " a/R0 "
             << r.baseRadius << " fitted a/R0 " << r.fittedBaseRadius << " equimolar a/R0 " << r.equimolarBaseRadius << " offset/dx " << r.surfaceOffset << " target " << r.targetBaseRadius << " fit centre " << r.fitCentreUp << " fit radius " << r.fitRadius << " umax " << r.maxSpeedLate << " N " << r.particles
             << " guard bounces " << r.guardBounces << "\n";
 }
