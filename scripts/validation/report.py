@@ -131,8 +131,10 @@ def static_contact_angles_table(out):
     if not rows:
         return "(not run yet: scripts/validation/static.py --case contact_angles)"
     rows.sort(key=lambda r: (float(r["particles_per_radius"]), float(r["theta0_deg"])))
-    return markdown_table(rows, [("R0/dx", "particles_per_radius"), ("θ0 [°]", "theta0_deg"), ("measured by", "measured_by"),
+    return markdown_table(rows, [("R0/dx", "particles_per_radius"), ("H_pf/dx", lambda r: r.get("cutoff_over_dx") or "4"),
+                                 ("θ0 [°]", "theta0_deg"), ("measured by", "measured_by"),
                                  ("θ [°]", "angle_deg"), ("θ − θ0 [°]", "angle_error_deg"),
+                                 ("equimolar θ [°]", lambda r: r.get("equimolar_angle_deg") or "–"),
                                  ("base / equilibrium", "base_over_equilibrium"),
                                  ("max \\|u\\| late / √(σ/ρR0)", "max_speed_over_capillary"), ("particles", "particles"),
                                  ("to t [ms]", lambda r: f"{1000 * float(r['end_time_s']):g}"), ("wall time [s]", "wall_seconds")])

@@ -1,7 +1,7 @@
 // The static contact angles of issue #7's report (scripts/validation/static.py): one sessile drop per
 // call, the harness and measurement of issue #3 (sessile_drop.hpp), as one CSV row on stdout:
-//   contact_angle_scan THETA0_DEG R0/dx END_TIME [PROFILE.csv]
-// The row holds an outcome and the columns of the validation test's contact_angles_R<n>.csv
+//   contact_angle_scan THETA0_DEG R0/dx END_TIME [PROFILE.csv|- [H_PF/dx]]
+// H_PF/dx is the pairwise cutoff (default 4; the full-resolution tests run R0/dx = 16 at 8). The row holds an outcome and the columns of the validation test's contact_angles_R<n>.csv
 // (sessile::contactAngleCsvHeader), so scripts/plot_contact_angles.py draws a scan's drops as well;
 // PROFILE.csv receives the drop's final particles. A run that the solver's stability guard stops
 // prints its message as the outcome instead of numbers.
@@ -12,18 +12,19 @@
 #include "sessile_drop.hpp"
 
 int main(int argc, char** argv) {
-  if (argc != 4 && argc != 5) {
-    std::cerr << "usage: contact_angle_scan THETA0_DEG R0/dx END_TIME [PROFILE.csv]\n";
+  constexpr const char* usage = "contact_angle_scan THETA0_DEG R0/dx END_TIME [PROFILE.csv|- [H_PF/dx]]";
+  if (argc < 4 || argc > 6) {
+    std::cerr << "usage: " << usage << "\n";
     return 2;
   }
   const double theta = std::atof(argv[1]), radiusOverDx = std::atof(argv[2]), endTime = std::atof(argv[3]);
-  if (!(theta > 0 && theta < 180) || !(radiusOverDx >= 4) || !(endTime > 0)) {
-    std::cerr << "contact_angle_scan: THETA0_DEG in (0, 180), R0/dx >= 4, END_TIME > 0 (usage: contact_angle_scan "
-                 "THETA0_DEG R0/dx END_TIME [PROFILE.csv])\n";
+  sessile::SessileOptions options;
+  if (argc > 5) options.cutoffOverDx = std::atof(argv[5]);
+  if (!(theta > 0 && theta < 180) || !(radiusOverDx >= 4) || !(endTime > 0) || !(options.cutoffOverDx >= 2)) {
+    std::cerr << "contact_angle_scan: THETA0_DEG in (0, 180), R0/dx >= 4, END_TIME > 0, H_PF/dx >= 2 (usage: " << usage << ")\n";
     return 2;
   }
-  sessile::SessileOptions options;
-  if (argc == 5) options.profileCsv = argv[4];
+  if (argc > 4 && std::string(argv[4]) != "-") options.profileCsv = argv[4];
   std::cout << "outcome,guard_bounces,unstable_step,message," << sessile::contactAngleCsvHeader() << "\n";
   try {
     const auto r = sessile::runSessileDrop(theta, radiusOverDx, endTime, options);
