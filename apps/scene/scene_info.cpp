@@ -74,9 +74,11 @@ std::string describeScene(const SceneDescription& s, BuiltScene& b) {
   out += "  not modelled: weak compressibility (c0 far below water's real sound speed, so water-hammer peaks rho c U\n"
          "    are not reproduced); a static contact angle without hysteresis; no heat transfer, phase change or roughness\n";
   if (s.fluids[0].surfaceTension > 0)
-    out += "  note: PF-SPH contact angles depend on the resolution: on a flat wall, measured at R0/dx = 8,\n"
-           "    30 deg -> 31.5, 60 -> 55.8, 90 -> 79.9, 120 -> 112.5, 150 -> 148.3; at R0/dx = 16, 60 -> 63.2, 90 -> 87.8,\n"
-           "    120 -> 122.3, 150 -> 151.6 (docs/ARCHITECTURE.md, 'Contact angles')\n";
+    out += "  note: PF-SPH contact angles depend on the resolution and the pairwise cutoff: on a flat wall, by a sphere\n"
+           "    fit, at R0/dx = 8, H_pf = 4 dx: 30 deg -> 31.5, 60 -> 55.8, 90 -> 79.9, 120 -> 112.5, 150 -> 148.3;\n"
+           "    at R0/dx = 16, H_pf = 4 dx: 60 -> 63.2, 90 -> 87.8, 120 -> 122.3, 150 -> 151.6 (held by the packing);\n"
+           "    at R0/dx = 16, H_pf = 8 dx: 30 -> 30.7, 60 -> 56.2, 90 -> 85.7, 120 -> 118.4, 150 -> 150.5 (145.1 by\n"
+           "    the equimolar sphere, base 15 % wide) (docs/ARCHITECTURE.md, 'A wide cutoff with the default kernel')\n";
   return out;
 }
 
