@@ -84,8 +84,11 @@ TEST(SessileDrop, ContactAnglesFollowYoungAtReducedResolution) {
 // ratio. Measured at 8 dx (session 27, one core): 30.7° by volume and footprint −0.6 % (6,439 s),
 // 56.2° / +2.4 % (1,304 s), 85.7° / +3.8 %, 118.4° / +4.6 %; session 28: 150.5°, but the equimolar
 // base +15.1 % (778 s), a miss of the 5 % as at 4 dx (+13.6 %): at R0/dx = 16 one dx of radius moves
-// the 150° base by 12 %, which the R0/dx = 28 test below resolves. The wide cutoff costs about 8× the
-// pairs. One test per angle, so that `ctest -j2` runs two at a time.
+// the 150° base by 12 %, which the R0/dx = 28 test below resolves; its equimolar angle is 145.1°, the
+// wall's wetting bias (+0.04–0.07 in cos θ at 60–150°), which the centre fit's tilt hides there.
+// Every angle passed as a ctest run (sessions 28–29; the 30° cap in 7,060 s on a shared core, the same
+// 30.66°). The wide cutoff costs about 8× the pairs. One test per angle, so that `ctest -j2` runs two
+// at a time.
 constexpr double kFullResolution = 16, kFullResolutionCutoff = kFullResolution / 2;
 const Tolerances kFullTolerances{{4.5, 5, 5, 5, 8}, 0.05};
 TEST(SessileDrop, ThirtyDegreeCapAtFullResolution) { runContactAngles(kFullResolution, kFullTolerances, 30, 0, kFullResolutionCutoff); }
