@@ -1,7 +1,8 @@
 // The static contact angles of issue #7's report (scripts/validation/static.py): one sessile drop per
 // call, the harness and measurement of issue #3 (sessile_drop.hpp), as one CSV row on stdout:
 //   contact_angle_scan THETA0_DEG R0/dx END_TIME [PROFILE.csv|- [H_PF/dx]]
-// H_PF/dx is the pairwise cutoff (default 4; the full-resolution tests run R0/dx = 16 at 8). The row holds an outcome and the columns of the validation test's contact_angles_R<n>.csv
+// H_PF/dx is the pairwise cutoff (default 4; the full-resolution tests run R0/dx = 16 at 8). The row
+// holds an outcome and the columns of the validation test's contact_angles_R<n>.csv
 // (sessile::contactAngleCsvHeader), so scripts/plot_contact_angles.py draws a scan's drops as well;
 // PROFILE.csv receives the drop's final particles. A run that the solver's stability guard stops
 // prints its message as the outcome instead of numbers.
