@@ -12,6 +12,12 @@ PairVirial pairVirial(const FluidState& s) {
   PairVirial out;
   out.pairwisePressure.assign(static_cast<std::size_t>(n), 0);
   out.pressureForcePressure.assign(static_cast<std::size_t>(n), 0);
+  out.particlePressureVirial.assign(static_cast<std::size_t>(n), Mat3::Zero());
+  out.particlePairwiseVirial.assign(static_cast<std::size_t>(n), Mat3::Zero());
+  out.wallPressureForce.assign(static_cast<std::size_t>(n), Vec3::Zero());
+  out.wallPairwiseForce.assign(static_cast<std::size_t>(n), Vec3::Zero());
+  const int phases = s.materials.size();
+  std::vector<Mat3> wallPressureOf(static_cast<std::size_t>(n), Mat3::Zero()), wallPairwiseOf(static_cast<std::size_t>(n), Mat3::Zero());
   const Real cutoff = s.pairwise.cutoff();
   std::vector<Mat3> pressureOf(static_cast<std::size_t>(n), Mat3::Zero()), pairwiseOf(static_cast<std::size_t>(n), Mat3::Zero());
 
@@ -32,12 +38,43 @@ PairVirial pairVirial(const FluidState& s) {
     // Each pair is visited from both ends: half of it belongs to each particle.
     pressureOf[i] = 0.5 * wp;
     pairwiseOf[i] = 0.5 * wf;
+    out.particlePressureVirial[i] = pressureOf[i];
+    out.particlePairwiseVirial[i] = pairwiseOf[i];
+    // The wall pairs as the momentum equation evaluates them (momentum_equation.cpp, wallPairAcceleration):
+    // the wall particle carries the pressure and volume phase(i) sees.
+    Mat3 vp = Mat3::Zero(), vf = Mat3::Zero();
+    Vec3 fp = Vec3::Zero(), ff = Vec3::Zero();
+    for (const auto& w : s.walls)
+      for (const Index k : w.fluidToWall.of(i)) {
+        const Vec3 rik = s.domain.displacement(xi, w.view.position[k]);
+        const Real r = rik.norm();
+        const Real dWdrOverR = kernel.derivativeOverR(r);
+        if (dWdrOverR != 0) {
+          const auto seen = static_cast<std::size_t>(k) * phases + f.phase[i];
+          const Vec3 F = f.mass[i] *
+                         pressureAcceleration(w.volumeForPhase[seen], f.pressure[i], w.pressureForPhase[seen], f.density[i], dWdrOverR * rik) /
+                         s.pressureScale;
+          vp += rik * F.transpose();
+          fp += F;
+        }
+        if (s.pairwise.enabled() && r < cutoff && r > 0) {
+          const Vec3 F = (s.pairwise.fluidWall(f.phase[i], w.view.surface[k]) * pairwiseForceShape(r, cutoff) / r) * rik;
+          vf += rik * F.transpose();
+          ff += F;
+        }
+      }
+    wallPressureOf[i] = vp;
+    wallPairwiseOf[i] = vf;
+    out.wallPressureForce[i] = fp;
+    out.wallPairwiseForce[i] = ff;
     out.pairwisePressure[i] = f.density[i] / f.mass[i] * wf.trace() / (2 * dim);
     out.pressureForcePressure[i] = f.density[i] / f.mass[i] * wp.trace() / (2 * dim);
   }
   for (Index i = 0; i < n; ++i) {
     out.pressure += pressureOf[i];
     out.pairwise += pairwiseOf[i];
+    out.wallPressure += wallPressureOf[i];
+    out.wallPairwise += wallPairwiseOf[i];
     out.kinetic += f.mass[i] * f.velocity[i] * f.velocity[i].transpose();
   }
   return out;

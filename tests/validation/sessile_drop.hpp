@@ -37,6 +37,7 @@
 #include "langevin_anneal.hpp"
 #include "mirrored_drop.hpp"
 #include "sph/solver.hpp"
+#include "sph/virial.hpp"
 #include "wall/primitives.hpp"
 
 namespace sessile {
@@ -57,6 +58,10 @@ struct SessileResult {
   Real maxSpeedLate = 0;     //!< max |u| over the averaging window / √(σ/(ρ R0))
   int particles = 0;
   long long guardBounces = 0;  //!< particles the no-penetration guard put back over the run
+  //! The wall's outward (radial) force on the drop per unit length of contact line / σ, its pressure
+  //! and pairwise parts: the contact line's share of the drop's lateral balance (wall_film.hpp: cos θ =
+  //! cos θ_flat + this in 2D), zero for a laterally uniform wall away from a line.
+  Real linePressureForce = 0, linePairwiseForce = 0;
 };
 
 //! Model switches the sessile drop is run with (defaults: what scene files use).
@@ -167,6 +172,7 @@ inline SessileResult runSessileDrop(Real targetDeg, Real radiusOverDx, Real endT
   r.particles = static_cast<int>(s.fluid().ownedCount());
   r.targetBaseRadius = cap.baseRadius / R0;
   const Real capillarySpeed = std::sqrt(sigma / (1000 * R0));
+  Real sumLinePressure = 0, sumLinePairwise = 0;
   Real sumFit = 0, sumEquimolarAngle = 0, sumVolume = 0, sumBase = 0, sumFittedBase = 0, sumEquimolarBase = 0, sumOffset = 0;
   int samples = 0;
   Real nextSample = 0.75 * endTime;
@@ -180,6 +186,24 @@ inline SessileResult runSessileDrop(Real targetDeg, Real radiusOverDx, Real endT
     nextSample += endTime / 40;
     const auto c = mirrored_drop::sampleCap(s.fluid(), interfaceParticles(s.samePhaseInterfaceSums(), h), Vec3::Zero(),
                                             dim, dx, cutoff, water.referenceDensity, [](Index) { return true; });
+    {
+      const PairVirial v = s.pairVirial();
+      const auto& f = s.fluid();
+      Real outwardPressure = 0, outwardPairwise = 0;
+      for (Index i = 0; i < f.ownedCount(); ++i) {
+        Vec3 radial = f.position[i];
+        radial[up] = 0;
+        if (dim == 2) radial[2] = 0;
+        if (radial.norm() == 0) continue;
+        radial.normalize();
+        outwardPressure += v.wallPressureForce[i].dot(radial);
+        outwardPairwise += v.wallPairwiseForce[i].dot(radial);
+      }
+      // The run holds a quarter (3D) or half (2D) of the drop: a quarter of the line, or one of its two points.
+      const Real line = dim == 3 ? 0.5 * std::numbers::pi * c.equimolarBaseRadius : 1;
+      sumLinePressure += outwardPressure / (line * sigma);
+      sumLinePairwise += outwardPairwise / (line * sigma);
+    }
     sumFit += c.fittedAngle;
     sumEquimolarAngle += c.equimolarAngle;
     sumFittedBase += c.fittedBaseRadius / R0;
@@ -192,6 +216,8 @@ inline SessileResult runSessileDrop(Real targetDeg, Real radiusOverDx, Real endT
     r.fitRadius = c.sphere.radius / R0;
   }
   r.guardBounces = s.wallReflections();
+  r.linePressureForce = sumLinePressure / samples;
+  r.linePairwiseForce = sumLinePairwise / samples;
   r.fittedAngleDeg = sumFit / samples * 180 / std::numbers::pi;
   r.volumeAngleDeg = sumVolume / samples * 180 / std::numbers::pi;
   r.equimolarAngleDeg = sumEquimolarAngle / samples * 180 / std::numbers::pi;

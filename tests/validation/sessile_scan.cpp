@@ -6,15 +6,21 @@
 //     `sessile_scan ellipse e R0/dx end_time viscosity [anneal] [c0, m/s] [H_pf/dx] [continuity (0|1)] [quarter (1) | whole drop (0)] [h/dx] [dimension 2|3]`;
 //   a flat slab with the continuum λ (flat_slab.hpp), which measures λ_eff/λ for
 //   sph/pairwise_calibration.hpp: `sessile_scan slab dimension vacuum|gas H_pf/dx seed [summation (0|1)] [end time, s]`
-//   (a free-surface slab has continuity density unless summation is 1; with an end time every sample is printed).
+//   (a free-surface slab has continuity density unless summation is 1; with an end time every sample is printed);
+//   a flat film on a wall (wall_film.hpp), the contact angle's flat-interface limit by the pressure tensor:
+//     `sessile_scan film θ0 dimension H_pf/dx end_time [thickness/dx] [h/dx] [anneal speed, m/s] [jitter / dx]`.
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <iostream>
+#include <numbers>
 
 #include "../wall/part_wettability.hpp"
 #include "elliptic_drop.hpp"
 #include "flat_slab.hpp"
 #include "sessile_drop.hpp"
+#include "wall_film.hpp"
 
 int main(int argc, char** argv) {
   if (argc >= 6 && std::strcmp(argv[1], "ellipse") == 0) {
@@ -32,6 +38,30 @@ int main(int argc, char** argv) {
     if (argc > 12) o.dimension = std::atoi(argv[12]);
     for (const auto& a : elliptic_drop::runEllipticDrop(o))
       std::cout << "t " << a.time << " aspect " << a.aspect << " umax " << a.maxSpeed << "\n";
+    return 0;
+  }
+  if (argc >= 6 && argc <= 10 && std::strcmp(argv[1], "film") == 0) {
+    wall_film::FilmOptions o;
+    o.targetDeg = std::atof(argv[2]);
+    o.dimension = std::atoi(argv[3]);
+    o.cutoffOverDx = std::atof(argv[4]);
+    o.endTime = std::atof(argv[5]);
+    if (argc > 6) o.thicknessOverDx = std::atoi(argv[6]);
+    if (argc > 7) o.smoothingOverDx = std::atof(argv[7]);
+    if (argc > 8) o.annealSpeed = std::atof(argv[8]);
+    if (argc > 9) o.jitter = std::atof(argv[9]);
+    const auto r = wall_film::runWallFilm(o);
+    for (const auto& x : r.samples)
+      std::cout << "t " << x.time << " sigma_top/sigma " << x.topTension << " tau_wall/sigma " << x.wallTension << " cos_flat "
+                << x.flatCosine << "\n";
+    std::cout << "film theta0 " << argv[2] << " " << argv[3] << "D H_pf/dx " << argv[4] << ": cos_flat " << r.flatCosine << " (target "
+              << r.targetCosine << ", samples within " << r.cosineSpread << ", angle "
+              << std::acos(std::clamp(r.flatCosine, -1.0, 1.0)) * 180 / std::numbers::pi << " deg), sigma_top/sigma " << r.topTension
+              << ", tau_wall/sigma " << r.wallTension << " (pairwise " << r.wallTensionPairwise << ", pressure " << r.wallTensionPressure
+              << "), wall moments/sigma: pairwise " << r.pairwiseMoment << " pressure " << r.pressureMoment << ", adhesion energy/sigma "
+              << r.adhesionEnergy << " (continuum " << 1 + r.targetCosine << "), bulk p_T/(sigma/H) " << r.bulkTangential
+              << ", first layer at " << r.firstLayerHeight << " dx, " << r.particles << " particles, " << r.steps << " steps, guard bounces "
+              << r.guardBounces << "\n";
     return 0;
   }
   if (argc >= 6 && argc <= 8 && std::strcmp(argv[1], "slab") == 0) {
@@ -82,6 +112,6 @@ int main(int argc, char** argv) {
   if (argc > 19) o.jitterSeed = static_cast<unsigned>(std::strtoul(argv[19], nullptr, 10));
   const auto r = sessile::runSessileDrop(std::atof(argv[1]), std::atof(argv[2]), std::atof(argv[3]), o);
   std::cout << "theta0 " << argv[1] << " fit " << r.fittedAngleDeg << " volume " << r.volumeAngleDeg << " equimolar " << r.equimolarAngleDeg << " a/R0 "
-            << r.baseRadius << " fitted a/R0 " << r.fittedBaseRadius << " equimolar a/R0 " << r.equimolarBaseRadius << " offset/dx " << r.surfaceOffset << " target " << r.targetBaseRadius << " fit centre " << r.fitCentreUp << " fit radius " << r.fitRadius << " umax " << r.maxSpeedLate << " N " << r.particles
+            << r.baseRadius << " fitted a/R0 " << r.fittedBaseRadius << " equimolar a/R0 " << r.equimolarBaseRadius << " offset/dx " << r.surfaceOffset << " target " << r.targetBaseRadius << " fit centre " << r.fitCentreUp << " fit radius " << r.fitRadius << " umax " << r.maxSpeedLate << " N " << r.particles << " line force/sigma: pressure " << r.linePressureForce << " pairwise " << r.linePairwiseForce
             << " guard bounces " << r.guardBounces << "\n";
 }

@@ -6,11 +6,14 @@
 #include <cmath>
 #include <iostream>
 #include <memory>
+#include <numbers>
+#include <random>
 
 #include "sph/diagnostics.hpp"
 #include "thrown_water_block.hpp"
 #include "sph/lattice.hpp"
 #include "sph/solver.hpp"
+#include "sph/virial.hpp"
 #include "wall/mesh_wall.hpp"
 #include "wall/primitives.hpp"
 #include "wall/deformable_body_system.hpp"
@@ -90,6 +93,58 @@ TEST(MeshWallCoupling, FluidAndWallMomentumBalanceWithoutGravity) {
             << impulseOnWall.transpose() << "\n";
   EXPECT_LT(lost.z(), -0.1 * scale);  // the plate has taken a good part of the downward momentum
   EXPECT_LT((lost - impulseOnWall).norm(), 1e-10 * scale);
+}
+
+TEST(WallVirial, WallForcesOfThePairVirialAreTheMomentumEquationsWallTerms) {
+  // A jittered water block at rest on a plate of 60° wettability, with the pairwise force: the force
+  // the virial's fluid–wall sums give each fluid particle (pressure plus pairwise, wall_film.hpp's
+  // measurement) adds up to what the wall receives from the force pass, and the per-particle
+  // fluid–fluid tensors add up to the totals.
+  const Real dx = 1e-4, cutoff = 4 * dx;
+  SolverSettings settings;
+  settings.particleSpacing = dx;
+  settings.gravity = Vec3::Zero();
+  WettingInputs in;
+  in.dimension = 3;
+  in.cutoff = cutoff;
+  in.surfaceTension = 0.0728;
+  in.liquidNumberDensity = 1 / (dx * dx * dx);
+  in.wallNumberDensity = {in.liquidNumberDensity};
+  in.contactAngles = {60 * std::numbers::pi / 180};
+  in.lambda = pairwiseForceLambda(3, cutoff);
+  settings.pairwise = wettingTable(in);
+  Material water;
+  water.soundSpeed = 15;
+  Domain domain;
+  domain.lower = Vec3::Constant(-1);
+  Solver solver(settings, MaterialTable({water}), domain);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<Real> jitter(-0.15 * dx, 0.15 * dx);
+  GlobalId id = 0;
+  for (auto p : latticePoints(Vec3::Zero(), Vec3(8 * dx, 8 * dx, 6 * dx), dx, 3)) {
+    for (int k = 0; k < 3; ++k) p[k] += jitter(rng);
+    solver.fluid().add(p, Vec3::Zero(), latticeParticleMass(1000, dx, 3), 0, id++);
+  }
+  ParticleWall plate("plate");
+  wall::addSlab(plate, Vec3(-5 * dx, -5 * dx, -5 * dx), Vec3(13 * dx, 13 * dx, 0), Vec3::UnitZ(), dx, 3, 0);
+  solver.addWall(plate);
+  solver.evaluate();
+  const PairVirial v = solver.pairVirial();
+  Vec3 fromVirial = Vec3::Zero(), pairwisePart = Vec3::Zero();
+  Mat3 pressureSum = Mat3::Zero(), pairwiseSum = Mat3::Zero();
+  for (Index i = 0; i < solver.fluid().ownedCount(); ++i) {
+    fromVirial += v.wallPressureForce[i] + v.wallPairwiseForce[i];
+    pairwisePart += v.wallPairwiseForce[i];
+    pressureSum += v.particlePressureVirial[i];
+    pairwiseSum += v.particlePairwiseVirial[i];
+  }
+  const Vec3 received = plate.totalFluidForce();
+  std::cout << "wall force from the virial " << fromVirial.transpose() << " N, received by the wall " << received.transpose()
+            << " N (pairwise part " << pairwisePart.transpose() << ")\n";
+  EXPECT_LT(pairwisePart.z(), 0);  // the wettable plate pulls the block down
+  EXPECT_LT((fromVirial + received).norm(), 1e-10 * pairwisePart.norm());
+  EXPECT_LT((pressureSum - v.pressure).norm(), 1e-12 * v.pressure.norm());
+  EXPECT_LT((pairwiseSum - v.pairwise).norm(), 1e-12 * v.pairwise.norm());
 }
 
 TEST(MovingWallCoupling, CouetteFlowSettlesToTheLinearProfileAndShearForce) {
