@@ -55,6 +55,7 @@ pfsph_add_test(NAME physics_tests LABEL physics TIMEOUT 900 SOURCES
   validation/poiseuille_test.cpp
   validation/static_droplet_reduced_test.cpp
   validation/sessile_drop_reduced_test.cpp
+  validation/contact_line_balance_test.cpp
   wall/coupling_test.cpp
   wall/cantilever_test.cpp
   wall/leak_test.cpp

@@ -8,7 +8,7 @@
 //   sph/pairwise_calibration.hpp: `sessile_scan slab dimension vacuum|gas H_pf/dx seed [summation (0|1)] [end time, s]`
 //   (a free-surface slab has continuity density unless summation is 1; with an end time every sample is printed);
 //   a flat film on a wall (wall_film.hpp), the contact angle's flat-interface limit by the pressure tensor:
-//     `sessile_scan film θ0 dimension H_pf/dx end_time [thickness/dx] [h/dx] [anneal speed, m/s] [jitter / dx]`.
+//     `sessile_scan film θ0 dimension H_pf/dx end_time [thickness/dx] [h/dx] [anneal speed, m/s] [jitter / dx] [pair force in the wall pressure (0|1)]`.
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -40,7 +40,7 @@ int main(int argc, char** argv) {
       std::cout << "t " << a.time << " aspect " << a.aspect << " umax " << a.maxSpeed << "\n";
     return 0;
   }
-  if (argc >= 6 && argc <= 10 && std::strcmp(argv[1], "film") == 0) {
+  if (argc >= 6 && argc <= 11 && std::strcmp(argv[1], "film") == 0) {
     wall_film::FilmOptions o;
     o.targetDeg = std::atof(argv[2]);
     o.dimension = std::atoi(argv[3]);
@@ -50,6 +50,7 @@ int main(int argc, char** argv) {
     if (argc > 7) o.smoothingOverDx = std::atof(argv[7]);
     if (argc > 8) o.annealSpeed = std::atof(argv[8]);
     if (argc > 9) o.jitter = std::atof(argv[9]);
+    if (argc > 10) o.pairForceInWallPressure = std::atoi(argv[10]) != 0;
     const auto r = wall_film::runWallFilm(o);
     for (const auto& x : r.samples)
       std::cout << "t " << x.time << " sigma_top/sigma " << x.topTension << " tau_wall/sigma " << x.wallTension << " cos_flat "

@@ -48,6 +48,7 @@ struct FilmOptions {
   //! the run, so that the layers at the wall can change how many particles they hold (a packing
   //! started on the wall's lattice keeps its count per layer). 0 runs without it.
   Real annealSpeed = 0;
+  bool pairForceInWallPressure = SolverSettings{}.pairForceInWallPressure;
 };
 
 struct FilmSample {
@@ -101,6 +102,7 @@ inline FilmResult runWallFilm(const FilmOptions& o) {
   in.wallNumberDensity = {in.liquidNumberDensity};
   in.lambda = pairwiseForceLambda(dim, cutoff);
   st.pairwise = wettingTable(in);
+  st.pairForceInWallPressure = o.pairForceInWallPressure;
   Domain domain;
   domain.lower[up] = -(layers + 1) * dx;
   domain.upper = Vec3::Constant(across * dx);
