@@ -17,9 +17,7 @@ PairVirial pairVirial(const FluidState& s) {
   out.wallPressureForce.assign(static_cast<std::size_t>(n), Vec3::Zero());
   out.wallPairwiseForce.assign(static_cast<std::size_t>(n), Vec3::Zero());
   const int phases = s.materials.size();
-  std::vector<Mat3> wallPressureOf(static_cast<std::size_t>(n), Mat3::Zero()), wallPairwiseOf(static_cast<std::size_t>(n), Mat3::Zero());
   const Real cutoff = s.pairwise.cutoff();
-  std::vector<Mat3> pressureOf(static_cast<std::size_t>(n), Mat3::Zero()), pairwiseOf(static_cast<std::size_t>(n), Mat3::Zero());
 
 #pragma omp parallel for schedule(static)
   for (Index i = 0; i < n; ++i) {
@@ -36,14 +34,11 @@ PairVirial pairVirial(const FluidState& s) {
         wf += rij * ((s.pairwise.fluidFluid(f.phase[i], f.phase[j]) * pairwiseForceShape(r, cutoff) / r) * rij).transpose();
     }
     // Each pair is visited from both ends: half of it belongs to each particle.
-    pressureOf[i] = 0.5 * wp;
-    pairwiseOf[i] = 0.5 * wf;
-    out.particlePressureVirial[i] = pressureOf[i];
-    out.particlePairwiseVirial[i] = pairwiseOf[i];
+    out.particlePressureVirial[i] = 0.5 * wp;
+    out.particlePairwiseVirial[i] = 0.5 * wf;
     // The wall pairs as the momentum equation evaluates them (momentum_equation.cpp, wallPairAcceleration):
     // the wall particle carries the pressure and volume phase(i) sees.
-    Mat3 vp = Mat3::Zero(), vf = Mat3::Zero();
-    Vec3 fp = Vec3::Zero(), ff = Vec3::Zero();
+    Vec3 wallPressureSum = Vec3::Zero(), wallPairwiseSum = Vec3::Zero();
     for (const auto& w : s.walls)
       for (const Index k : w.fluidToWall.of(i)) {
         const Vec3 rik = s.domain.displacement(xi, w.view.position[k]);
@@ -54,27 +49,21 @@ PairVirial pairVirial(const FluidState& s) {
           const Vec3 F = f.mass[i] *
                          pressureAcceleration(w.volumeForPhase[seen], f.pressure[i], w.pressureForPhase[seen], f.density[i], dWdrOverR * rik) /
                          s.pressureScale;
-          vp += rik * F.transpose();
-          fp += F;
+          wallPressureSum += F;
         }
         if (s.pairwise.enabled() && r < cutoff && r > 0) {
           const Vec3 F = (s.pairwise.fluidWall(f.phase[i], w.view.surface[k]) * pairwiseForceShape(r, cutoff) / r) * rik;
-          vf += rik * F.transpose();
-          ff += F;
+          wallPairwiseSum += F;
         }
       }
-    wallPressureOf[i] = vp;
-    wallPairwiseOf[i] = vf;
-    out.wallPressureForce[i] = fp;
-    out.wallPairwiseForce[i] = ff;
+    out.wallPressureForce[i] = wallPressureSum;
+    out.wallPairwiseForce[i] = wallPairwiseSum;
     out.pairwisePressure[i] = f.density[i] / f.mass[i] * wf.trace() / (2 * dim);
     out.pressureForcePressure[i] = f.density[i] / f.mass[i] * wp.trace() / (2 * dim);
   }
   for (Index i = 0; i < n; ++i) {
-    out.pressure += pressureOf[i];
-    out.pairwise += pairwiseOf[i];
-    out.wallPressure += wallPressureOf[i];
-    out.wallPairwise += wallPairwiseOf[i];
+    out.pressure += out.particlePressureVirial[i];
+    out.pairwise += out.particlePairwiseVirial[i];
     out.kinetic += f.mass[i] * f.velocity[i] * f.velocity[i].transpose();
   }
   return out;

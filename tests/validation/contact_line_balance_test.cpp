@@ -6,7 +6,8 @@
 // which a laterally uniform wall exerts only where the liquid ends. The identity is mechanics, not
 // a model: it checks that the film and the line force are the whole of what sets the angle, so that
 // each can be measured and improved on its own. 2D half drops at R0/dx = 16 and H_pf = 8 dx, the
-// full-resolution set-up (H_pf = R0/2), about a minute each on one core.
+// full-resolution set-up (H_pf = R0/2), about 30 s each on one core. One σ serves both terms: the
+// film's σ_top (f_line is measured against the input σ and rescaled).
 //
 // The film's own parts are checked against the continuum where it is exact (physics.md §1.3–1.4):
 // the first moment of the wall's pairwise pull is the work of adhesion σ(1 + cos θ0), and so is the
@@ -43,7 +44,7 @@ void checkBalance(double targetDeg) {
   const auto f = film(targetDeg);
   const auto d = drop(targetDeg);
   const double adhesion = 1 + std::cos(targetDeg * kDegree);
-  const double balance = f.flatCosine + d.linePressureForce + d.linePairwiseForce;
+  const double balance = f.flatCosine + (d.linePressureForce + d.linePairwiseForce) / f.topTension;
   const double measured = std::cos(d.equimolarAngleDeg * kDegree);
   std::cout << targetDeg << " deg: film cos " << f.flatCosine << " (" << std::acos(f.flatCosine) / kDegree << " deg), sigma_top "
             << f.topTension << ", pull moment " << f.pairwiseMoment << " and adhesion energy " << f.adhesionEnergy << " against "
@@ -57,7 +58,12 @@ void checkBalance(double targetDeg) {
   EXPECT_EQ(f.guardBounces, 0);
   // A laterally uniform wall's pairwise pull has no outward mean, at the line or anywhere.
   EXPECT_LT(std::abs(d.linePairwiseForce), 0.01);
-  // The balance to 0.03 in cos θ (1.7° at 90°). The identity holds for a drop at rest whose two
+  // The identity is a static one: the drop at rest (0.012–0.014 measured; its dynamic pressure is
+  // then 1e-4 of the capillary one), nothing put back by the guard.
+  EXPECT_LT(d.maxSpeedLate, 0.05);
+  EXPECT_EQ(d.guardBounces, 0);
+  // The balance to 0.03 in cos θ (1.7° at 90°, a third of issue #3's 5°: the scale at which a wall
+  // model's error must be assigned to one of the two terms). The identity holds for a drop at rest whose two
   // line regions (each about H_pf wide) are apart: at 60° and 90° the base radius is 3.9 and 2.8 H_pf.
   // At 120° (1.9 H_pf) it reads 0.033 off, at 150° (1.0 H_pf) 0.086 (session 30).
   EXPECT_NEAR(measured, balance, 0.03);

@@ -58,9 +58,10 @@ struct SessileResult {
   Real maxSpeedLate = 0;     //!< max |u| over the averaging window / √(σ/(ρ R0))
   int particles = 0;
   long long guardBounces = 0;  //!< particles the no-penetration guard put back over the run
-  //! The wall's outward (radial) force on the drop per unit length of contact line / σ, its pressure
-  //! and pairwise parts: the contact line's share of the drop's lateral balance (wall_film.hpp: cos θ =
-  //! cos θ_flat + this in 2D), zero for a laterally uniform wall away from a line.
+  //! The wall's outward (radial) force on the drop per unit length of contact line / σ (the input σ),
+  //! its pressure and pairwise parts: the contact line's share of the drop's lateral balance, cos θ =
+  //! cos θ_flat + f_line/σ (tests/validation/contact_line_balance_test.cpp, with θ_flat from
+  //! wall_film.hpp); a laterally uniform wall exerts none away from a line.
   Real linePressureForce = 0, linePairwiseForce = 0;
 };
 
@@ -193,7 +194,6 @@ inline SessileResult runSessileDrop(Real targetDeg, Real radiusOverDx, Real endT
       for (Index i = 0; i < f.ownedCount(); ++i) {
         Vec3 radial = f.position[i];
         radial[up] = 0;
-        if (dim == 2) radial[2] = 0;
         if (radial.norm() == 0) continue;
         radial.normalize();
         outwardPressure += v.wallPressureForce[i].dot(radial);

@@ -23,6 +23,7 @@
 #include <cmath>
 #include <numbers>
 #include <random>
+#include <stdexcept>
 #include <vector>
 
 #include "sph/lattice.hpp"
@@ -59,8 +60,11 @@ struct FilmSample {
 };
 
 struct FilmResult {
-  Real topTension = 0, wallTension = 0, flatCosine = 0;  //!< means over the samples (FilmSample)
-  Real wallTensionPairwise = 0, wallTensionPressure = 0;  //!< τ_wall's pairwise and pressure-force parts / σ
+  Real topTension = 0, wallTension = 0;  //!< means over the samples (FilmSample)
+  Real flatCosine = 0;                   //!< −(mean τ_wall) / (mean σ_top)
+  //! τ_wall's pairwise and pressure-force parts / σ (the kinetic Σ m u u, about zero at rest, is
+  //! counted with the pressure)
+  Real wallTensionPairwise = 0, wallTensionPressure = 0;
   //! First moments of the wall's force on the fluid about the wall plane, Σ z_i F_i,up / (A σ): its
   //! pairwise pull (continuum: −(1 + cos θ0)) and its pressure push.
   Real pairwiseMoment = 0, pressureMoment = 0;
@@ -76,6 +80,7 @@ struct FilmResult {
 };
 
 inline FilmResult runWallFilm(const FilmOptions& o) {
+  if (!(o.endTime > 0)) throw std::invalid_argument("wall film: the end time must be positive");
   const int dim = o.dimension, up = dim - 1;
   const Real dx = 1e-4, sigma = 0.0728, cutoff = o.cutoffOverDx * dx, h = o.smoothingOverDx * dx;
   const Real theta = o.targetDeg * std::numbers::pi / 180;
@@ -138,6 +143,7 @@ inline FilmResult runWallFilm(const FilmOptions& o) {
   const Real area = std::pow(across * dx, dim - 1);
   const Real middle = 0.5 * thick * dx;
   Real lowest = 1e9, highest = -1e9;
+  int bandSamples = 0, firstSamples = 0;
   Real next = 0.5 * o.endTime;
   anneal::LangevinAnneal shake(o.annealSpeed, 0.35 * o.endTime);
   while (s.time() < o.endTime) {
@@ -184,7 +190,6 @@ inline FilmResult runWallFilm(const FilmOptions& o) {
     r.samples.push_back(sample);
     r.topTension += sample.topTension;
     r.wallTension += sample.wallTension;
-    r.flatCosine += sample.flatCosine;
     r.wallTensionPressure += -wallPressureW / (area * sigma);
     r.wallTensionPairwise += -wallPairwiseW / (area * sigma);
     r.pairwiseMoment += pairwiseMoment / (area * sigma);
@@ -193,13 +198,18 @@ inline FilmResult runWallFilm(const FilmOptions& o) {
     // The band's mean stress per particle volume: its tangential pressure (0 when relaxed).
     if (band > 0) r.bulkTangential += bandW / (band * std::pow(dx, dim)) / (sigma / cutoff);
     if (first > 0) r.firstLayerHeight += firstHeight / first / dx;
+    bandSamples += band > 0;
+    firstSamples += first > 0;
     lowest = std::min(lowest, sample.flatCosine);
     highest = std::max(highest, sample.flatCosine);
   }
   const auto count = static_cast<Real>(r.samples.size());
-  for (Real* m : {&r.topTension, &r.wallTension, &r.flatCosine, &r.wallTensionPressure, &r.wallTensionPairwise, &r.pairwiseMoment,
-                  &r.pressureMoment, &r.adhesionEnergy, &r.bulkTangential, &r.firstLayerHeight})
+  for (Real* m : {&r.topTension, &r.wallTension, &r.wallTensionPressure, &r.wallTensionPairwise, &r.pairwiseMoment, &r.pressureMoment,
+                  &r.adhesionEnergy})
     *m /= count;
+  r.flatCosine = -r.wallTension / r.topTension;
+  if (bandSamples > 0) r.bulkTangential /= bandSamples;
+  if (firstSamples > 0) r.firstLayerHeight /= firstSamples;
   r.cosineSpread = highest - lowest;
   r.steps = s.stepCount();
   r.guardBounces = s.wallReflections();

@@ -28,18 +28,16 @@ struct PairVirial {
   //! Per particle: its half of every fluid–fluid pair's r_ij ⊗ F_ij, for the pressure force and the
   //! pairwise force, so that a stress can be resolved by position (a film's wall and free surface).
   std::vector<Mat3> particlePressureVirial, particlePairwiseVirial;
-  //! The fluid–wall pairs, not in total(): a wall is an external body, and the tension a liquid
-  //! carries along a wall is its fluid–fluid stress (the wall's force on a particle has no lateral
-  //! mean). Σ r_ik ⊗ F_ik over the pairs (F on the fluid particle, r_ik = x_i − x_k), and per fluid
-  //! particle the force the walls exert on it, split the same way.
-  Mat3 wallPressure = Mat3::Zero(), wallPairwise = Mat3::Zero();
+  //! Per fluid particle, the force the walls exert on it (pressure and pairwise parts), as the
+  //! momentum equation evaluates it. Not in total(): a wall is an external body, and the tension a
+  //! liquid carries along a wall is its fluid–fluid stress (tests/validation/wall_film.hpp).
   std::vector<Vec3> wallPressureForce, wallPairwiseForce;
 
   Mat3 total() const { return pressure + pairwise + kinetic; }
 };
 
-//! Computes the virial over the fluid–fluid pairs of the latest neighbour lists (walls apart: the
-//! wall* members).
+//! Computes the virial over the fluid–fluid pairs of the latest neighbour lists, and the walls'
+//! force on each fluid particle.
 //! Density and pressure must be current (the solver's prepareFields / updateOutputFields).
 PairVirial pairVirial(const FluidState& s);
 
