@@ -14,3 +14,8 @@ execute_process(COMMAND ${SCAN} 2 8 0.001 1000 eq5 1 4 RESULT_VARIABLE bad ERROR
 if(NOT bad EQUAL 2 OR NOT usage MATCHES "usage")
   message(FATAL_ERROR "a bad argument was not rejected with the usage (${bad})")
 endif()
+# The optional drop radius (for the interior pressure against 1/R at one dx) must be positive.
+execute_process(COMMAND ${SCAN} 2 8 0.001 0 eq4 1 4 continuity - 3 -1e-3 RESULT_VARIABLE badRadius ERROR_VARIABLE radiusMessage)
+if(NOT badRadius EQUAL 2 OR NOT radiusMessage MATCHES "RADIUS > 0")
+  message(FATAL_ERROR "a negative radius was not rejected (${badRadius}): ${radiusMessage}")
+endif()

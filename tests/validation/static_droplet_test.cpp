@@ -3,7 +3,8 @@
 // the single seed-3 drop; and the same for the mean over five start packings at R/dx = 8, 10, 12, 16.
 // In air at density ratio 1 (s_gg = s_ll): R/dx = 10, 5 %. In air at density ratio 1000 (no pairwise
 // force on the gas): 3D octants at R/dx = 8 (10 %) and 10 (5 %); the 2D quarter at R/dx = 8 runs in
-// the default suite (static_droplet_reduced_test.cpp).
+// the default suite (static_droplet_reduced_test.cpp). The interior pressure against 1/R over three
+// radii at 4 dx with continuity, and over five at the wide cutoff (H_pf = 8 dx, summation): 5 %.
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -105,6 +106,36 @@ TEST(StaticDroplet, InteriorPressureAgainstCurvatureOverThreeRadii) {
                                                                sph::LiquidSurroundings::Vacuum).factor;
   std::cout << "three radii: sigma_s/sigma = " << slope / sigma << " (continuum lambda: " << slope / sigma * factor
             << "), p0 = " << offset << " Pa = " << offset / (7.06 * sigma / (4 * dx)) << " of 7.06 sigma/H\n";
+  EXPECT_NEAR(slope / sigma, 1.0, 0.05);
+}
+
+// The same cross-check in the set-up of the full-resolution contact angles (sessile_drop_test.cpp):
+// H_pf = 8 dx, free-surface summation density (what scene files use) with the slab's factor at 8 dx
+// (1.008, `FlatSlab.FreeSurfaceSummationAtAWideCutoffGivesTheInputSurfaceTension`), R/dx = 12, 16, 20,
+// 24 and 32 at one dx (62.5 µm), 24 ms each. Every drop's σ_eff within the 5 %, and σ_s of the
+// fit p_in = p0 + 2 σ_s / R within 5 % as well. Measured (session 31, seed 3, one core): σ_eff/σ =
+// 1.026, 1.007, 1.013, 1.001 and 1.008 (95, 252, 525, 962 and 2,436 s); σ_s/σ = 1.037 and p0 = −2.9 Pa,
+// 0.3 % of the bulk pressure (without R/dx = 12, whose interior r < R − H_pf is 4 dx: 1.010 and −0.25 Pa).
+// At 4 dx with continuity (the test above) p0 is ten times larger. Five packings (seeds 1–5) read
+// 0.982–1.026 at R/dx = 12 and 1.001–1.014 at 16.
+TEST(StaticDroplet, AtAWideCutoffInteriorPressureFollowsCurvature) {
+  const double dx = 6.25e-5, sigma = 0.0728;
+  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  const std::vector<double> resolutions{12, 16, 20, 24, 32};
+  droplet::StaticDropletVariation vary;
+  vary.cutoffOverDx = 8;
+  vary.vacuumDensity = sph::DensityUpdate::Summation;
+  for (const double resolution : resolutions) {
+    const auto r = droplet::runStaticDroplet(3, resolution, 0.024, droplet::Surroundings::Vacuum, resolution * dx, vary);
+    report("3D octant, free surface, summation, H_pf = 8 dx, R/dx = " + std::to_string(resolution), r);
+    EXPECT_NEAR(r.laplaceRatio, 1.0, 0.05) << resolution;
+    const double x = r.laplacePressure / sigma, y = r.interiorPressure;  // x = 2/R_eff
+    sx += x, sy += y, sxx += x * x, sxy += x * y;
+  }
+  const double n = static_cast<double>(resolutions.size());
+  const double slope = (n * sxy - sx * sy) / (n * sxx - sx * sx), offset = (sy - slope * sx) / n;
+  std::cout << "five radii at H_pf = 8 dx: sigma_s/sigma = " << slope / sigma << ", p0 = " << offset << " Pa = "
+            << offset / (7.06 * sigma / (8 * dx)) << " of 7.06 sigma/H\n";
   EXPECT_NEAR(slope / sigma, 1.0, 0.05);
 }
 
