@@ -117,7 +117,7 @@ TEST(StaticDroplet, InteriorPressureAgainstCurvatureOverThreeRadii) {
 // 1.026, 1.007, 1.013, 1.001 and 1.008 (95, 252, 525, 962 and 2,436 s); σ_s/σ = 1.037 and p0 = −2.9 Pa,
 // 0.3 % of the bulk pressure (without R/dx = 12, whose interior r < R − H_pf is 4 dx: 1.010 and −0.25 Pa).
 // At 4 dx with continuity (the test above) p0 is ten times larger. Five packings (seeds 1–5) read
-// 0.982–1.026 at R/dx = 12 and 1.001–1.014 at 16.
+// 0.982–1.026 at R/dx = 12 and 1.001–1.014 at 16; seeds 1–3 0.999–1.025 at 20.
 TEST(StaticDroplet, AtAWideCutoffInteriorPressureFollowsCurvature) {
   const double dx = 6.25e-5, sigma = 0.0728;
   double sx = 0, sy = 0, sxx = 0, sxy = 0;
