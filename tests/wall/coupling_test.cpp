@@ -98,7 +98,8 @@ TEST(MeshWallCoupling, FluidAndWallMomentumBalanceWithoutGravity) {
 TEST(WallVirial, WallForcesOfThePairVirialAreTheMomentumEquationsWallTerms) {
   // A jittered water block at rest on a plate of 60° wettability, with the pairwise force: the force
   // the virial gives each fluid particle from the walls (pressure plus pairwise, wall_film.hpp's and
-  // the sessile drops' measurement) adds up to what the wall receives from the force pass.
+  // the sessile drops' measurement) adds up to what the wall receives from the force pass, and the
+  // per-particle fluid–fluid tensors add up to the totals.
   const Real dx = 1e-4, cutoff = 4 * dx;
   SolverSettings settings;
   settings.particleSpacing = dx;
@@ -130,9 +131,12 @@ TEST(WallVirial, WallForcesOfThePairVirialAreTheMomentumEquationsWallTerms) {
   solver.evaluate();
   const PairVirial v = solver.pairVirial();
   Vec3 fromVirial = Vec3::Zero(), pairwisePart = Vec3::Zero();
+  Mat3 pressureSum = Mat3::Zero(), pairwiseSum = Mat3::Zero();
   for (Index i = 0; i < solver.fluid().ownedCount(); ++i) {
     fromVirial += v.wallPressureForce[i] + v.wallPairwiseForce[i];
     pairwisePart += v.wallPairwiseForce[i];
+    pressureSum += v.particlePressureVirial[i];
+    pairwiseSum += v.particlePairwiseVirial[i];
   }
   const Vec3 received = plate.totalFluidForce();
   std::cout << "wall force from the virial " << fromVirial.transpose() << " N, received by the wall " << received.transpose()
@@ -140,6 +144,8 @@ TEST(WallVirial, WallForcesOfThePairVirialAreTheMomentumEquationsWallTerms) {
   EXPECT_LT(pairwisePart.z(), 0);  // the wettable plate pulls the block down
   EXPECT_GT((fromVirial - pairwisePart).z(), 0);  // and its pressure pushes it up
   EXPECT_LT((fromVirial + received).norm(), 1e-10 * pairwisePart.norm());
+  EXPECT_LT((pressureSum - v.pressure).norm(), 1e-12 * v.pressure.norm());
+  EXPECT_LT((pairwiseSum - v.pairwise).norm(), 1e-12 * v.pairwise.norm());
 }
 
 TEST(MovingWallCoupling, CouetteFlowSettlesToTheLinearProfileAndShearForce) {
