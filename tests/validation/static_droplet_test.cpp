@@ -11,6 +11,7 @@
 #include <iostream>
 #include <iterator>
 #include <string>
+#include <vector>
 
 #include "elliptic_drop.hpp"
 #include "static_droplet.hpp"
@@ -21,6 +22,20 @@ void report(const std::string& what, const droplet::StaticDropletResult& r) {
   std::cout << "static droplet " << what << " (" << r.particles << " particles): interior mechanical pressure "
             << r.interiorPressure << " Pa, sigma_eff/sigma = " << r.laplaceRatio << ", per-particle spread "
             << r.relativeSpread << ", max |u| / sqrt(sigma/(rho R)) = " << r.spuriousSpeed << "\n";
+}
+
+// Least-squares p_in = p0 + σ_s x over the radii (x = 2/R): the curvature cross-check's fit.
+struct CurvatureFit {
+  double slope = 0, offset = 0;
+};
+CurvatureFit fitCurvature(const std::vector<double>& x, const std::vector<double>& y) {
+  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  for (std::size_t k = 0; k < x.size(); ++k) sx += x[k], sy += y[k], sxx += x[k] * x[k], sxy += x[k] * y[k];
+  const double n = static_cast<double>(x.size());
+  CurvatureFit fit;
+  fit.slope = (n * sxy - sx * sy) / (n * sxx - sx * sx);
+  fit.offset = (sy - fit.slope * sx) / n;
+  return fit;
 }
 }  // namespace
 
@@ -87,21 +102,20 @@ TEST(StaticDroplet, InAirAtDensityRatio1000FollowsLaplaceAtTenParticlesPerRadius
 // The cross-check of issue #3: interior pressure against 1/R over three radii at one dx (R/dx = 8, 10,
 // 12 at dx = 0.125 mm, free-surface octants with the calibrated λ, 12 ms each). A least-squares fit
 // p_in = p0 + 2 σ_s / R separates the curvature term from a curvature-independent offset p0.
-// Measured (session 6): σ_s/σ = 1.27 (0.997 with the continuum λ) and p0 = −31 Pa, 3 % of the
-// 7.06 σ/H bulk pressure: the R/dx trend of p_in R/2 comes from p0, and the slope does not agree with
+// Measured (session 6, rerun in session 31 with the same pressures, 153.5, 112.9 and 91.9 Pa):
+// σ_s/σ = 1.279 (1.004 with the continuum λ) and p0 = −33.6 Pa, 3.3 % of the 7.06 σ/H bulk
+// pressure: the R/dx trend of p_in R/2 comes from p0, and the slope does not agree with
 // the slab's λ_eff. The 5 % tolerance on σ_s is not met.
 TEST(StaticDroplet, InteriorPressureAgainstCurvatureOverThreeRadii) {
   const double dx = 1.25e-4;
-  double sx = 0, sy = 0, sxx = 0, sxy = 0;
-  const std::vector<double> resolutions{8, 10, 12};
-  for (const double resolution : resolutions) {
+  std::vector<double> x, y;
+  for (const double resolution : {8.0, 10.0, 12.0}) {
     const auto r = droplet::runStaticDroplet(3, resolution, 0.012, droplet::Surroundings::Vacuum, resolution * dx);
-    const double x = 2 / (resolution * dx), y = r.interiorPressure;
-    std::cout << "R/dx = " << resolution << " at dx = " << dx << ": interior mechanical pressure " << y << " Pa\n";
-    sx += x, sy += y, sxx += x * x, sxy += x * y;
+    x.push_back(2 / (resolution * dx));
+    y.push_back(r.interiorPressure);
+    std::cout << "R/dx = " << resolution << " at dx = " << dx << ": interior mechanical pressure " << y.back() << " Pa\n";
   }
-  const double n = static_cast<double>(resolutions.size());
-  const double slope = (n * sxy - sx * sy) / (n * sxx - sx * sx), offset = (sy - slope * sx) / n;
+  const auto [slope, offset] = fitCurvature(x, y);
   const double sigma = 0.0728, factor = sph::lambdaCalibration(3, sph::KernelType::WendlandC2, 1.4, 4.0, sph::DensityUpdate::Continuity,
                                                                sph::LiquidSurroundings::Vacuum).factor;
   std::cout << "three radii: sigma_s/sigma = " << slope / sigma << " (continuum lambda: " << slope / sigma * factor
@@ -120,20 +134,18 @@ TEST(StaticDroplet, InteriorPressureAgainstCurvatureOverThreeRadii) {
 // 0.982–1.026 at R/dx = 12 and 1.001–1.014 at 16; seeds 1–3 0.999–1.025 at 20.
 TEST(StaticDroplet, AtAWideCutoffInteriorPressureFollowsCurvature) {
   const double dx = 6.25e-5, sigma = 0.0728;
-  double sx = 0, sy = 0, sxx = 0, sxy = 0;
-  const std::vector<double> resolutions{12, 16, 20, 24, 32};
   droplet::StaticDropletVariation vary;
   vary.cutoffOverDx = 8;
   vary.vacuumDensity = sph::DensityUpdate::Summation;
-  for (const double resolution : resolutions) {
+  std::vector<double> x, y;
+  for (const double resolution : {12.0, 16.0, 20.0, 24.0, 32.0}) {
     const auto r = droplet::runStaticDroplet(3, resolution, 0.024, droplet::Surroundings::Vacuum, resolution * dx, vary);
     report("3D octant, free surface, summation, H_pf = 8 dx, R/dx = " + std::to_string(resolution), r);
     EXPECT_NEAR(r.laplaceRatio, 1.0, 0.05) << resolution;
-    const double x = r.laplacePressure / sigma, y = r.interiorPressure;  // x = 2/R_eff
-    sx += x, sy += y, sxx += x * x, sxy += x * y;
+    x.push_back(r.laplacePressure / sigma);  // 2/R_eff
+    y.push_back(r.interiorPressure);
   }
-  const double n = static_cast<double>(resolutions.size());
-  const double slope = (n * sxy - sx * sy) / (n * sxx - sx * sx), offset = (sy - slope * sx) / n;
+  const auto [slope, offset] = fitCurvature(x, y);
   std::cout << "five radii at H_pf = 8 dx: sigma_s/sigma = " << slope / sigma << ", p0 = " << offset << " Pa = "
             << offset / (7.06 * sigma / (8 * dx)) << " of 7.06 sigma/H\n";
   EXPECT_NEAR(slope / sigma, 1.0, 0.05);
