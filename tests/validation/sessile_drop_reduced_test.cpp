@@ -1,11 +1,13 @@
 // Static contact angles, reduced runs for the default suite (issue #3, validation 2: "reduced runs:
-// ≤ 10°"), label `physics`: quarter drops at R0/dx = 10 started as a sphere touching the wall, gravity
+// ≤ 10°"), label `physics`: quarter drops at R0/dx = 10 (the 30° cap at 8) started as a sphere touching the wall, gravity
 // off, the protocol of sessile_drop_test.cpp (sphere fit for θ0 ≥ 60°, volume and footprint for 30°).
 // The angle is asserted at the issue's reduced tolerance; the base radius (the equimolar cap's for
 // θ0 ≥ 60°, the footprint for 30°) is printed and recorded: the issue's 5 % is a full-resolution
 // criterion (sessile_drop_test.cpp, R0/dx = 16). Measured (session 22, one thread): 35.0° (footprint
 // −5.3 %, 116 s: the flat cap needs 60 ms to spread), 58.0° (+0.4 %), 80.8° (+7.8 %), 115.0° (+9.8 %),
-// 151.6° (+21 %: near 180° one dx of radius moves the base by about 12 %), 28–49 s each.
+// 151.6° (+21 %: near 180° one dx of radius moves the base by about 12 %), 28–49 s each. The 30° cap
+// runs at R0/dx = 8 instead, to keep within the issue's 60 s per reduced run: 544 particles, 31.6°
+// (footprint −1.3 %) in 37 s (the report's campaign, docs/validation.md section 4).
 #include <gtest/gtest.h>
 
 #include <iostream>
@@ -15,8 +17,8 @@
 
 namespace {
 
-void checkReducedAngle(double target) {
-  constexpr double radiusOverDx = 10, toleranceDeg = 10;
+void checkReducedAngle(double target, double radiusOverDx = 10) {
+  constexpr double toleranceDeg = 10;
   const bool flatCap = target < 45;
   const auto r = sessile::runSessileDrop(target, radiusOverDx, flatCap ? 0.06 : 0.03);
   const double angle = flatCap ? r.volumeAngleDeg : r.fittedAngleDeg;
@@ -30,7 +32,7 @@ void checkReducedAngle(double target) {
   EXPECT_NEAR(angle, target, toleranceDeg);
 }
 
-TEST(SessileDropReduced, ThirtyDegreeWallByVolumeAndBase) { checkReducedAngle(30); }
+TEST(SessileDropReduced, ThirtyDegreeWallByVolumeAndBase) { checkReducedAngle(30, 8); }
 TEST(SessileDropReduced, SixtyDegreeWall) { checkReducedAngle(60); }
 TEST(SessileDropReduced, NinetyDegreeWall) { checkReducedAngle(90); }
 TEST(SessileDropReduced, HundredTwentyDegreeWall) { checkReducedAngle(120); }
