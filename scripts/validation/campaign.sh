@@ -19,6 +19,7 @@ $python crown.py --resolutions 20 --films 0.2 0.4 --jobs 1 --threads 2 --out ../
 $python crown.py --air-comparison --resolutions 8 --films 0.4 --end 1.5 --compare-from 1 --jobs 1 --threads 1 --out ../../out/validation/crown_air
 $python static.py --case laplace
 $python static.py --case contact_angles --resolutions 6 8 10 12 16
+$python static.py --case contact_angles --cutoff half-radius --resolutions 16 12 10
 $python stability.py --map dt_resolution
 $python stability.py --map speed_layers
 $python stability.py --map density_formulation

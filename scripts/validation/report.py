@@ -126,10 +126,12 @@ def static_laplace_table(out):
                                  ("particles", "particles"), ("steps", "steps"), ("wall time [s]", "wall_seconds")])
 
 
-def static_contact_angles_table(out):
-    rows = read(os.path.join(out, "static", "static_contact_angles.csv"))
+def static_contact_angles_table(out, suffix=""):
+    """The contact-angle campaign's table: the default cutoff, or H_pf = R0/2 with suffix "_half_radius"."""
+    rows = read(os.path.join(out, "static", f"static_contact_angles{suffix}.csv"))
     if not rows:
-        return "(not run yet: scripts/validation/static.py --case contact_angles)"
+        flag = " --cutoff half-radius" if suffix else ""
+        return f"(not run yet: scripts/validation/static.py --case contact_angles{flag})"
     rows.sort(key=lambda r: (float(r["particles_per_radius"]), float(r["theta0_deg"])))
     return markdown_table(rows, [("R0/dx", "particles_per_radius"), ("H_pf/dx", lambda r: r.get("cutoff_over_dx") or "4"),
                                  ("θ0 [°]", "theta0_deg"), ("measured by", "measured_by"),
@@ -225,6 +227,7 @@ def main():
               "impact_air": impact_table(args.out, "_air"), "impact_full": impact_table(args.out, "_full"),
               "impact_variants": variants_table(args.out), "crown": crown_table(args.out),
               "static_laplace": static_laplace_table(args.out), "static_contact_angles": static_contact_angles_table(args.out),
+              "static_contact_angles_half_radius": static_contact_angles_table(args.out, "_half_radius"),
               "stability_dt_resolution": stability_table(args.out, "dt_resolution", "R/dx", "Δt factor"),
               "stability_speed_layers": stability_table(args.out, "speed_layers", "wall layers", "U [m/s]"),
               "stability_density_formulation": droplet_map_table(args.out, "density_formulation", "ρ_l/ρ_g", "seed eq."),
