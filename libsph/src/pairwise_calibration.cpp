@@ -48,6 +48,13 @@ constexpr Measured kMeasured[] = {
      {1.156, true,
       "flat slab in gas particles at density ratio 1 without pairwise force, summation density (seed eq. 4): "
       "sigma_eff/sigma = 1.156 (1.153-1.163 over 4-8 ms)"}},
+    // The seed's density-ratio-1 table, a second fluid with the liquid's cohesion (s_gg = s_ll,
+    // s_lg = s_ll/2; session 32, `sessile_scan slab 3 cohesive_gas 4 3 1`): its pressure pairs are
+    // complete across the interface, as with the gas above, and it reads about as much above 1.
+    {3, KernelType::WendlandC2, 1.4, 4.0, DensityUpdate::Summation, LiquidSurroundings::CohesiveGas,
+     {1.164, true,
+      "flat slab in a second fluid of the liquid's density and cohesion (s_gg = s_ll, s_lg = s_ll/2, seed "
+      "eq. 10), summation density: sigma_eff/sigma = 1.164 (samples within 0.015 over 4-8 ms)"}},
     // 2D: the same slab, 64 dx periodic (a 16 dx one reads ±5 % from sample to sample in gas).
     {2, KernelType::WendlandC2, 1.4, 4.0, DensityUpdate::Continuity, LiquidSurroundings::Vacuum,
      {0.761, true,

@@ -123,6 +123,10 @@ TEST(PairwiseForce, LambdaCalibrationIsKnownOnlyWhereMeasured) {
   const auto gas = lambdaCalibration(3, KernelType::WendlandC2, 1.4, 4.0, DensityUpdate::Summation, LiquidSurroundings::Gas);
   EXPECT_TRUE(gas.measured);
   EXPECT_NE(gas.factor, vacuum.factor);
+  // The ratio-1 table whose gas carries the liquid's cohesion has its own slab.
+  const auto cohesive = lambdaCalibration(3, KernelType::WendlandC2, 1.4, 4.0, DensityUpdate::Summation, LiquidSurroundings::CohesiveGas);
+  EXPECT_TRUE(cohesive.measured);
+  EXPECT_NE(cohesive.factor, gas.factor);
   // 2D has its own entries, measured on 2D slabs.
   const auto vacuum2d = lambdaCalibration(2, KernelType::WendlandC2, 1.4, 4.0, DensityUpdate::Continuity, LiquidSurroundings::Vacuum);
   EXPECT_TRUE(vacuum2d.measured);

@@ -28,7 +28,8 @@ struct SlabResult {
 };
 
 //! `dim` 3: 16 × 16 dx periodic; 2D: 64 dx periodic (a 2D slab of 16 dx reads ±5 % from sample to sample). calibrated = false uses the continuum λ (to
-//! measure λ_eff for a set-up that has no entry yet). gasDensity: 1000 is density ratio 1; below
+//! measure λ_eff for a set-up that has no entry yet). Gas carries no pairwise force; CohesiveGas the
+//! liquid's (s_gg = s_ll, s_lg = s_ll/2, seed eq. 10). gasDensity: 1000 is density ratio 1; below
 //! that the gas gets γ = 1.4, μ = 1.8e-5 Pa s and the liquid's Tait stiffness (equalStiffnessSoundSpeed).
 //! cutoffOverDx: H_pf/dx (4 is the default of every scene; the others measure λ_eff(H_pf)).
 //! vacuumDensity: the density model of a free-surface slab (in gas it is summation, eq. 4). endTime:
@@ -36,7 +37,7 @@ struct SlabResult {
 inline SlabResult runSlab(LiquidSurroundings around, unsigned seed, int dim = 3, bool calibrated = true,
                           Real gasDensity = 1000, Real cutoffOverDx = 4,
                           DensityUpdate vacuumDensity = DensityUpdate::Continuity, Real endTime = 0.008) {
-  const bool gas = around == LiquidSurroundings::Gas;
+  const bool gas = around != LiquidSurroundings::Vacuum;
   const Real dx = 1e-4, sigma = 0.0728, cutoff = cutoffOverDx * dx;
   // A periodic side must hold three interaction radii (the neighbour search's minimum): 16 dx up to
   // H_pf = 4.9 dx, wider beyond. The slab is 16 dx thick, or three cutoffs beyond H_pf = 5.3 dx, so
@@ -56,7 +57,12 @@ inline SlabResult runSlab(LiquidSurroundings around, unsigned seed, int dim = 3,
                                       : LambdaCalibration{};
   const Real n = 1 / std::pow(dx, dim);
   st.pairwise = PairwiseForceTable(cutoff, gas ? 2 : 1, 0);
-  st.pairwise.setFluidFluid(0, 0, sigma / (calibration.factor * pairwiseForceLambda(dim, cutoff) * n * n));
+  const Real lambda = calibration.factor * pairwiseForceLambda(dim, cutoff), sll = sigma / (lambda * n * n);
+  st.pairwise.setFluidFluid(0, 0, sll);
+  if (around == LiquidSurroundings::CohesiveGas) {
+    st.pairwise.setFluidFluid(1, 1, sll);
+    st.pairwise.setFluidFluid(0, 1, sll - sigma / (2 * lambda * n * n));
+  }
   st.pairwise.setSurfaceTension(sigma);
   Material water;
   water.soundSpeed = 20;

@@ -51,6 +51,18 @@ TEST(FlatSlab, InGasPressureTensorGivesTheInputSurfaceTension) {
   EXPECT_NEAR(r.ratio, 1.0, 0.03);
 }
 
+// The seed's density-ratio-1 table: the slab between layers of a second fluid with the liquid's
+// density, EOS and cohesion (s_gg = s_ll, s_lg = s_ll/2 from seed eq. 10), summation density. Its
+// factor 1.164 came from seed 3 (session 32); the static droplet of this table is its check
+// (static_droplet_test.cpp, `InAirAtDensityRatio1FollowsLaplace`).
+TEST(FlatSlab, InCohesiveGasPressureTensorGivesTheInputSurfaceTension) {
+  const auto r = runSlab(LiquidSurroundings::CohesiveGas, 5);
+  report("in a second fluid with the liquid's cohesion (density ratio 1), summation density", r);
+  EXPECT_TRUE(r.measured);
+  RecordProperty("sigma_ratio", std::to_string(r.ratio));
+  EXPECT_NEAR(r.ratio, 1.0, 0.03);
+}
+
 // The wide cutoff of the fine wetting runs, H_pf = 8 dx, with free surfaces and summation density
 // (what scene files use; at 4 dx that slab never settles): 24 dx thick, 27 × 27 dx periodic. The
 // factor 1.008 came from seed 3; seed 5 reads 0.9999 with it, uncalibrated 1.008 (samples within

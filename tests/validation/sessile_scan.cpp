@@ -5,7 +5,7 @@
 //   a free drop started as an ellipse, or in 3D a spheroid (elliptic_drop.hpp):
 //     `sessile_scan ellipse e R0/dx end_time viscosity [anneal] [c0, m/s] [H_pf/dx] [continuity (0|1)] [quarter (1) | whole drop (0)] [h/dx] [dimension 2|3]`;
 //   a flat slab with the continuum λ (flat_slab.hpp), which measures λ_eff/λ for
-//   sph/pairwise_calibration.hpp: `sessile_scan slab dimension vacuum|gas H_pf/dx seed [summation (0|1)] [end time, s]`
+//   sph/pairwise_calibration.hpp: `sessile_scan slab dimension vacuum|gas|cohesive_gas H_pf/dx seed [summation (0|1)] [end time, s]`
 //   (a free-surface slab has continuity density unless summation is 1; with an end time every sample is printed);
 //   a flat film on a wall (wall_film.hpp), the contact angle's flat-interface limit by the pressure tensor:
 //     `sessile_scan film θ0 dimension H_pf/dx end_time [thickness/dx] [h/dx] [anneal speed, m/s] [jitter / dx] [pair force in the wall pressure (0|1)]`.
@@ -66,10 +66,12 @@ int main(int argc, char** argv) {
     return 0;
   }
   if (argc >= 6 && argc <= 8 && std::strcmp(argv[1], "slab") == 0) {
-    const bool gas = std::strcmp(argv[3], "gas") == 0;
+    const auto around = std::strcmp(argv[3], "gas") == 0            ? sph::LiquidSurroundings::Gas
+                        : std::strcmp(argv[3], "cohesive_gas") == 0 ? sph::LiquidSurroundings::CohesiveGas
+                                                                    : sph::LiquidSurroundings::Vacuum;
     const auto density = argc > 6 && std::atoi(argv[6]) != 0 ? sph::DensityUpdate::Summation : sph::DensityUpdate::Continuity;
     const sph::Real endTime = argc > 7 ? std::atof(argv[7]) : 0.008;
-    const auto r = slab::runSlab(gas ? sph::LiquidSurroundings::Gas : sph::LiquidSurroundings::Vacuum,
+    const auto r = slab::runSlab(around,
                                  static_cast<unsigned>(std::atoi(argv[5])), std::atoi(argv[2]), false, 1000, std::atof(argv[4]),
                                  density, endTime);
     if (argc > 7)

@@ -14,7 +14,7 @@
 // own viscosity the undiffused continuity drop grows a velocity noise after ~7 ms free.
 // With air (`Surroundings::AirAtDensityRatio1`): the box extends 2 H_pf past the drop and is closed by
 // mirror planes; air has water's density, viscosity and EOS, s_gg = s_ll and s_lg = s_ll − σ/(2λn²)
-// (seed eq. 10 with n_l = n_g), summation density, continuum λ (no measurement for this table), and
+// (seed eq. 10 with n_l = n_g), summation density, the λ_eff of its own slab (1.164), and
 // Δp = p_in − p_out with p_out averaged over air beyond R + H_pf.
 // Primary figure: the interior mechanical pressure (virial of every pair force, per particle,
 // averaged over r < R − H_pf and over the second half), against Laplace 2σ/R.
@@ -72,7 +72,7 @@ struct StaticDropletVariation {
   Real gasDensityRatio = 1000;  //!< ρ_l/ρ_g of the light gas (AirAtDensityRatio1000 only)
   DensitySummation summation = DensitySummation::PerPhaseReference;  //!< seed eq. 4, or eq. 3
   Real strengthFactor = 1;  //!< s (and so σ) times the water value: cohesion against the Tait stiffness
-  Real cutoffOverDx = 4;    //!< H_pf/dx; λ_eff is measured only at 4, elsewhere the continuum λ
+  Real cutoffOverDx = 4;    //!< H_pf/dx; λ_eff where a slab measured it (sph/pairwise_calibration.hpp), else the continuum λ
   DensityUpdate vacuumDensity = DensityUpdate::Continuity;  //!< a free-surface drop's density model (in air: summation)
   unsigned jitterSeed = 3;  //!< the start lattice's ±0.1 dx jitter: another seed is another packing
 };
@@ -122,12 +122,12 @@ inline StaticDropletResult runStaticDroplet(int dim, Real radiusOverDx, Real end
     gas.soundSpeed = equalStiffnessSoundSpeed(water, gasDensity, gas.taitExponent);
   }
   const MaterialTable materials(air ? std::vector<Material>{water, gas} : std::vector<Material>{water});
-  // Ratio 1 (s_gg = s_ll) has no measured λ_eff; the other two use theirs.
-  const Real calibration = around == Surroundings::AirAtDensityRatio1
-                               ? 1.0
-                               : lambdaCalibration(dim, st.kernel, st.smoothingLengthRatio, cutoff / dx, st.densityUpdate,
-                                                   air ? LiquidSurroundings::Gas : LiquidSurroundings::Vacuum)
-                                     .factor;
+  // Each table with the λ_eff its flat slab measured (ratio 1: the cohesive second fluid).
+  const LiquidSurroundings beyond = !air                                     ? LiquidSurroundings::Vacuum
+                                    : around == Surroundings::AirAtDensityRatio1 ? LiquidSurroundings::CohesiveGas
+                                                                                 : LiquidSurroundings::Gas;
+  const Real calibration =
+      lambdaCalibration(dim, st.kernel, st.smoothingLengthRatio, cutoff / dx, st.densityUpdate, beyond).factor;
   const Real n = 1 / std::pow(dx, dim), lambda = calibration * pairwiseForceLambda(dim, cutoff);
   const Real sll = sigma / (lambda * n * n);
   st.pairwise = PairwiseForceTable(cutoff, materials.size(), 0);

@@ -2,7 +2,8 @@
 // Laplace case of its report (scripts/validation/static.py), one run per call, as one CSV row on stdout:
 //   static_droplet_scan DIM R/dx END_TIME GAS_RATIO SUMMATION STRENGTH H_PF/DX [continuity|summation [PROFILE.csv|- [SEED [RADIUS]]]]
 // GAS_RATIO 0: a free surface (no gas), whose density model the last argument picks (default
-// continuity without diffusion); otherwise ρ_l/ρ_g of a light gas without pairwise force.
+// continuity without diffusion); `cohesive`: the seed's ratio-1 case, a second fluid with the
+// liquid's density and cohesion (s_gg = s_ll); otherwise ρ_l/ρ_g of a light gas without pairwise force.
 // SUMMATION: eq4 (per-phase reference density, the default) or eq3 (mass-weighted). STRENGTH: s and σ
 // times water's. A run that the solver's stability guard stops prints its message as the outcome,
 // so a map never records a number from a run that went unstable. PROFILE.csv: the radial pressure
@@ -38,7 +39,8 @@ int main(int argc, char** argv) {
     return 2;
   }
   const int dim = std::atoi(argv[1]);
-  const double radiusOverDx = std::atof(argv[2]), endTime = std::atof(argv[3]), gasRatio = std::atof(argv[4]);
+  const bool cohesiveGas = std::strcmp(argv[4], "cohesive") == 0;
+  const double radiusOverDx = std::atof(argv[2]), endTime = std::atof(argv[3]), gasRatio = cohesiveGas ? 1 : std::atof(argv[4]);
   droplet::StaticDropletVariation vary;
   vary.gasDensityRatio = gasRatio > 0 ? gasRatio : 1000;
   vary.summation = std::strcmp(argv[5], "eq3") == 0 ? sph::DensitySummation::MassWeighted
@@ -51,11 +53,13 @@ int main(int argc, char** argv) {
   const bool writeProfile = argc >= 10 && std::strcmp(argv[9], "-") != 0;
   if ((dim != 2 && dim != 3) || !(radiusOverDx >= 2) || !(endTime > 0) || (gasRatio < 1 && gasRatio != 0) ||
       !(vary.strengthFactor > 0) || !(vary.cutoffOverDx >= 2) || !(radius > 0)) {
-    std::cerr << "static_droplet_scan: DIM 2 or 3, R/dx >= 2, END_TIME > 0, GAS_RATIO 0 or >= 1, STRENGTH > 0, "
+    std::cerr << "static_droplet_scan: DIM 2 or 3, R/dx >= 2, END_TIME > 0, GAS_RATIO 0, >= 1 or cohesive, STRENGTH > 0, "
                  "H_PF/DX >= 2, RADIUS > 0\n";
     return 2;
   }
-  const auto around = gasRatio > 0 ? droplet::Surroundings::AirAtDensityRatio1000 : droplet::Surroundings::Vacuum;
+  const auto around = cohesiveGas    ? droplet::Surroundings::AirAtDensityRatio1
+                      : gasRatio > 0 ? droplet::Surroundings::AirAtDensityRatio1000
+                                     : droplet::Surroundings::Vacuum;
   std::cout << kHeader << "\n";
   try {
     const auto r = droplet::runStaticDroplet(dim, radiusOverDx, endTime, around, radius, vary);

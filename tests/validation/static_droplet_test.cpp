@@ -69,6 +69,11 @@ TEST(StaticDroplet, FreeSurfaceOctantFollowsLaplace) {
   }
 }
 
+// In air at density ratio 1, the seed's table: the gas has the liquid's density, EOS and cohesion
+// (s_gg = s_ll, s_lg = s_ll/2 from seed eq. 10), summation density, the λ_eff of the same table's
+// slab (1.164, FlatSlab.InCohesiveGasPressureTensorGivesTheInputSurfaceTension). Measured (session
+// 32, 5832 particles, about 3 min on a shared core): 0.996, per-particle spread 0.18, max |u| 0.42
+// √(σ/ρR); with the continuum λ it read 1.215 (1.241 in session 3), a miss the slab's factor explains.
 TEST(StaticDroplet, InAirAtDensityRatio1FollowsLaplace) {
   const double resolution = 10;
   const auto r = droplet::runStaticDroplet(3, resolution, 0.024, droplet::Surroundings::AirAtDensityRatio1);

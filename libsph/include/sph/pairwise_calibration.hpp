@@ -21,6 +21,9 @@ namespace sph {
 enum class LiquidSurroundings {
   Vacuum,  //!< a free surface: no particles beyond it
   Gas,     //!< gas particles that carry no pairwise force (the project convention, docs/ARCHITECTURE.md)
+  //! A second fluid with the liquid's density, EOS and cohesion, s_gg = s_ll, and s_lg from seed
+  //! eq. (10), s_lg = s_ll − σ/(2λn²) = s_ll/2 with s_ll = σ/(λn²): the seed's density-ratio-1 case.
+  CohesiveGas,
 };
 
 struct LambdaCalibration {
