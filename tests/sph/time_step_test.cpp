@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "sph/pairwise_force.hpp"
+#include "sph/solver.hpp"
 #include "sph/time_step.hpp"
 
 using namespace sph;
@@ -41,4 +43,41 @@ TEST(TimeStep, CapillaryLimitUsesTheMeanDensity) {
   EXPECT_EQ(toString(choice.limitedBy), "capillary");
   in.surfaceTension = 0;  // no surface tension: no capillary limit
   EXPECT_NE(chooseTimeStep(in, c).limitedBy, TimeStepLimit::Capillary);
+}
+
+// Issue #3: the force limit counts the PF-SPH pair accelerations a_i = F_i / m_i (seed eq. 7), not
+// only the SPH forces. Two particles at rest, 0.2 H_pf apart, with continuity density (no pressure at
+// the start) and no gravity: their only acceleration is the pair force, and it sets Δt.
+TEST(TimeStep, ForceLimitCountsThePairwiseAcceleration) {
+  const Real dx = 1e-4, cutoff = 4 * dx, r = 0.2 * cutoff, strength = 1e-6, mass = 1e-9;
+  SolverSettings settings;
+  settings.dimension = 3;
+  settings.particleSpacing = dx;
+  settings.gravity = Vec3::Zero();
+  settings.densityUpdate = DensityUpdate::Continuity;
+  Material water;
+  water.soundSpeed = 1e-3;  // the acoustic limit out of the way
+  Domain domain;
+  domain.upper = Vec3::Constant(20 * dx);
+  const auto pairOfParticles = [&](bool withPairForce) {
+    SolverSettings s = settings;
+    if (withPairForce) {
+      s.pairwise = PairwiseForceTable(cutoff, 1, 0);
+      s.pairwise.setFluidFluid(0, 0, strength);
+    }
+    auto solver = std::make_unique<Solver>(s, MaterialTable({water}), domain);
+    solver->fluid().add(Vec3::Constant(10 * dx), Vec3::Zero(), mass, 0, 0);
+    solver->fluid().add(Vec3::Constant(10 * dx) + Vec3(r, 0, 0), Vec3::Zero(), mass, 0, 1);
+    solver->evaluate();
+    return solver;
+  };
+  const auto with = pairOfParticles(true);
+  const Real acceleration = strength * std::cos(1.5 * 3.14159265358979323846 * r / cutoff) / mass;
+  EXPECT_NEAR(with->fluid().acceleration[0].norm(), acceleration, 1e-9 * acceleration);
+  const auto choice = with->chooseTimeStep();
+  EXPECT_EQ(choice.limitedBy, TimeStepLimit::Force);
+  const Real h = settings.smoothingLengthRatio * dx;
+  EXPECT_NEAR(choice.dt, TimeStepCoefficients{}.force * std::sqrt(h / acceleration), 1e-9 * choice.dt);
+  // Without the pair force nothing accelerates them, and the force limit does not bind.
+  EXPECT_NE(pairOfParticles(false)->chooseTimeStep().limitedBy, TimeStepLimit::Force);
 }
