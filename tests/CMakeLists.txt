@@ -54,6 +54,7 @@ pfsph_add_test(NAME physics_tests LABEL physics TIMEOUT 900 SOURCES
   validation/hydrostatic_3d_test.cpp
   validation/poiseuille_test.cpp
   validation/static_droplet_reduced_test.cpp
+  validation/flat_slab_reduced_test.cpp
   validation/sessile_drop_reduced_test.cpp
   validation/contact_line_balance_test.cpp
   wall/coupling_test.cpp

@@ -74,14 +74,9 @@ TEST(FlatSlab, FreeSurfaceSummationAtAWideCutoffGivesTheInputSurfaceTension) {
   EXPECT_NEAR(r.ratio, 1.0, 0.03);
 }
 
-// 2D (issue #3: "the default suite runs 2D or octant-symmetric 3D versions"): the 64 dx wide slab.
-TEST(FlatSlab, TwoDimensionalFreeSurfaceGivesTheInputSurfaceTension) {
-  const auto r = runSlab(LiquidSurroundings::Vacuum, 5, 2);
-  report("2D, free surfaces, continuity density", r);
-  EXPECT_TRUE(r.measured);
-  EXPECT_NEAR(r.ratio, 1.0, 0.03);
-}
-
+// 2D (issue #3: "the default suite runs 2D or octant-symmetric 3D versions"): the 64 dx wide slab. The
+// free-surface one runs in the default suite (flat_slab_reduced_test.cpp); in gas at ratio 1000 the
+// gas's sound speed makes it about a minute.
 TEST(FlatSlab, TwoDimensionalInGasAtDensityRatio1000GivesTheInputSurfaceTension) {
   const auto r = runSlab(LiquidSurroundings::Gas, 5, 2, true, 1.0);
   report("2D, in gas at density ratio 1000 without pairwise force, summation density", r);
