@@ -27,28 +27,26 @@ using slab::runSlab;
 
 namespace {
 
-void report(const char* name, const SlabResult& r) {
+// Prints the run (the uncalibrated figure too) and checks it at the issue's 3 %.
+void checkSlab(const char* name, const SlabResult& r) {
   std::cout << "flat slab, " << name << " (" << r.particles << " particles, " << r.steps << " steps): sigma_eff/sigma = "
             << r.ratio << " with lambda_eff = " << r.calibration << " lambda (samples within " << r.spread
             << "); uncalibrated " << r.ratio * r.calibration << "\n";
+  EXPECT_TRUE(r.measured);
+  testing::Test::RecordProperty("sigma_ratio", std::to_string(r.ratio));
+  EXPECT_NEAR(r.ratio, 1.0, 0.03);
 }
 
 }  // namespace
 
 TEST(FlatSlab, FreeSurfacePressureTensorGivesTheInputSurfaceTension) {
   const auto r = runSlab(LiquidSurroundings::Vacuum, 5);
-  report("free surfaces, continuity density", r);
-  EXPECT_TRUE(r.measured);
-  RecordProperty("sigma_ratio", std::to_string(r.ratio));
-  EXPECT_NEAR(r.ratio, 1.0, 0.03);
+  checkSlab("free surfaces, continuity density", r);
 }
 
 TEST(FlatSlab, InGasPressureTensorGivesTheInputSurfaceTension) {
   const auto r = runSlab(LiquidSurroundings::Gas, 5);
-  report("in gas without pairwise force, summation density", r);
-  EXPECT_TRUE(r.measured);
-  RecordProperty("sigma_ratio", std::to_string(r.ratio));
-  EXPECT_NEAR(r.ratio, 1.0, 0.03);
+  checkSlab("in gas without pairwise force, summation density", r);
 }
 
 // The seed's density-ratio-1 table: the slab between layers of a second fluid with the liquid's
@@ -57,10 +55,7 @@ TEST(FlatSlab, InGasPressureTensorGivesTheInputSurfaceTension) {
 // (static_droplet_test.cpp, `InAirAtDensityRatio1FollowsLaplace`).
 TEST(FlatSlab, InCohesiveGasPressureTensorGivesTheInputSurfaceTension) {
   const auto r = runSlab(LiquidSurroundings::CohesiveGas, 5);
-  report("in a second fluid with the liquid's cohesion (density ratio 1), summation density", r);
-  EXPECT_TRUE(r.measured);
-  RecordProperty("sigma_ratio", std::to_string(r.ratio));
-  EXPECT_NEAR(r.ratio, 1.0, 0.03);
+  checkSlab("in a second fluid with the liquid's cohesion (density ratio 1), summation density", r);
 }
 
 // The wide cutoff of the fine wetting runs, H_pf = 8 dx, with free surfaces and summation density
@@ -69,9 +64,7 @@ TEST(FlatSlab, InCohesiveGasPressureTensorGivesTheInputSurfaceTension) {
 // 0.028; 1,677 s on a shared core).
 TEST(FlatSlab, FreeSurfaceSummationAtAWideCutoffGivesTheInputSurfaceTension) {
   const auto r = runSlab(LiquidSurroundings::Vacuum, 5, 3, true, 1000, 8, DensityUpdate::Summation);
-  report("free surfaces, summation density, H_pf = 8 dx", r);
-  EXPECT_TRUE(r.measured);
-  EXPECT_NEAR(r.ratio, 1.0, 0.03);
+  checkSlab("free surfaces, summation density, H_pf = 8 dx", r);
 }
 
 // 2D (issue #3: "the default suite runs 2D or octant-symmetric 3D versions"): the 64 dx wide slab. The
@@ -79,9 +72,7 @@ TEST(FlatSlab, FreeSurfaceSummationAtAWideCutoffGivesTheInputSurfaceTension) {
 // gas's sound speed makes it about a minute.
 TEST(FlatSlab, TwoDimensionalInGasAtDensityRatio1000GivesTheInputSurfaceTension) {
   const auto r = runSlab(LiquidSurroundings::Gas, 5, 2, true, 1.0);
-  report("2D, in gas at density ratio 1000 without pairwise force, summation density", r);
-  EXPECT_TRUE(r.measured);
-  EXPECT_NEAR(r.ratio, 1.0, 0.03);
+  checkSlab("2D, in gas at density ratio 1000 without pairwise force, summation density", r);
 }
 
 // 3D at density ratio 1000 (air at 1 kg/m³, γ = 1.4, μ = 1.8e-5 Pa s): the stored 3D factor for a
@@ -90,8 +81,5 @@ TEST(FlatSlab, TwoDimensionalInGasAtDensityRatio1000GivesTheInputSurfaceTension)
 // 1.181).
 TEST(FlatSlab, InGasAtDensityRatio1000GivesTheInputSurfaceTension) {
   const auto r = runSlab(LiquidSurroundings::Gas, 5, 3, true, 1.0);
-  report("3D, in gas at density ratio 1000 without pairwise force, summation density", r);
-  EXPECT_TRUE(r.measured);
-  RecordProperty("sigma_ratio", std::to_string(r.ratio));
-  EXPECT_NEAR(r.ratio, 1.0, 0.03);
+  checkSlab("3D, in gas at density ratio 1000 without pairwise force, summation density", r);
 }
