@@ -102,6 +102,8 @@ TEST(SessileDrop, HundredFiftyDegreeDropAtFullResolution) { runContactAngles(kFu
 // +13.6, +5.9, +3.9 % at R0/dx = 8, 16, 24, 28; fit 148.4, 151.6, 152.5, 152.7°), so the 150° drop
 // is checked at the resolution where the base resolves, R0/dx = 28 (23,024 particles, 60 ms as the
 // series was run, about 1 h on one core), with the default H_pf = 4 dx. Writes contact_angles_R28_150.csv.
+// Run as this test in session 32 (5,078 s on a shared core): fit 152.7°, equimolar 148.8°, equimolar
+// base +3.8 %, as the session-22 scan.
 TEST(SessileDrop, HundredFiftyDegreeDropAtTwentyEightParticlesPerRadius) {
   runContactAngles(28, {{4.5, 5, 5, 5, 8}, 0.05}, 150, 0.06);
 }
