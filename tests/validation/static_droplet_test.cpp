@@ -4,7 +4,7 @@
 // In air at density ratio 1 (s_gg = s_ll): R/dx = 10, 5 %. In air at density ratio 1000 (no pairwise
 // force on the gas): 3D octants at R/dx = 8 (10 %) and 10 (5 %); the 2D quarter at R/dx = 8 runs in
 // the default suite (static_droplet_reduced_test.cpp). The interior pressure against 1/R over three
-// radii at 4 dx with continuity (R/dx = 10–16), and over five at the wide cutoff (H_pf = 8 dx, summation): 5 %.
+// radii at 4 dx with continuity (R/dx = 8–12, and 10–16), and over five at the wide cutoff (H_pf = 8 dx, summation): 5 %.
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -104,19 +104,23 @@ TEST(StaticDroplet, InAirAtDensityRatio1000FollowsLaplaceAtTenParticlesPerRadius
   checkDropletInAirAtDensityRatio1000(10.0, 0.05);
 }
 
-// The cross-check of issue #3: interior pressure against 1/R over three radii at one dx, R/dx = 10,
-// 12 and 16 at dx = 0.125 mm (the range where the issue asks 5 % of σ_eff), free-surface octants
-// with the calibrated λ, 12 ms each. A least-squares fit p_in = p0 + 2 σ_s / R separates the
-// curvature term from a curvature-independent offset p0. Measured (session 32, seed 3, one core):
-// p_in 112.9, 91.9 and 70.0 Pa; σ_s/σ = 0.978 (0.768 with the continuum λ, against the slab's 0.785),
-// p0 = −1.75 Pa, 0.2 % of the 7.06 σ/H bulk pressure. Until session 31 the radii were R/dx = 8, 10
-// and 12 (153.5, 112.9, 91.9 Pa), which gave σ_s/σ = 1.279 and p0 = −33.6 Pa: the R/dx = 8 drop,
-// whose interior r < R − H_pf is one cutoff wide, reads 5 % high (the reduced resolution, 10 %) where
-// the finer drops read 3–5 % low, and that one point made both the slope and the offset.
-TEST(StaticDroplet, InteriorPressureAgainstCurvatureOverThreeRadii) {
+// The cross-check of issue #3: interior pressure against 1/R over three radii at one dx (0.125 mm),
+// free-surface octants with the calibrated λ, 12 ms each. A least-squares fit p_in = p0 + 2 σ_s / R
+// separates the curvature term from a curvature-independent offset p0. Two sets of radii, each
+// asserted at 5 %:
+// - R/dx = 8, 10, 12, as the test always ran. Measured (session 6, rerun in sessions 31 and 32 with
+//   the same pressures, 153.5, 112.9 and 91.9 Pa): σ_s/σ = 1.279 (1.004 with the continuum λ) and
+//   p0 = −33.6 Pa, a miss. The R/dx = 8 drop, whose interior r < R − H_pf is one cutoff wide,
+//   reads 5 % high (it is the issue's reduced resolution, 10 %) where the finer drops read 3–5 %
+//   low, and that one point makes both the slope and the offset.
+// - R/dx = 10, 12, 16, the range where the issue asks 5 % of σ_eff. Measured (session 32, seed 3):
+//   p_in 112.9, 91.9 and 70.0 Pa; σ_s/σ = 0.978 (0.768 with the continuum λ, against the slab's
+//   0.785), p0 = −1.75 Pa, 0.2 % of the 7.06 σ/H bulk pressure.
+namespace {
+void checkCurvatureAtFourDx(const std::vector<double>& resolutions) {
   const double dx = 1.25e-4;
   std::vector<double> x, y;
-  for (const double resolution : {10.0, 12.0, 16.0}) {
+  for (const double resolution : resolutions) {
     const auto r = droplet::runStaticDroplet(3, resolution, 0.012, droplet::Surroundings::Vacuum, resolution * dx);
     x.push_back(2 / (resolution * dx));
     y.push_back(r.interiorPressure);
@@ -129,6 +133,11 @@ TEST(StaticDroplet, InteriorPressureAgainstCurvatureOverThreeRadii) {
             << "), p0 = " << offset << " Pa = " << offset / (7.06 * sigma / (4 * dx)) << " of 7.06 sigma/H\n";
   EXPECT_NEAR(slope / sigma, 1.0, 0.05);
 }
+}  // namespace
+
+TEST(StaticDroplet, InteriorPressureAgainstCurvatureOverThreeRadii) { checkCurvatureAtFourDx({8, 10, 12}); }
+
+TEST(StaticDroplet, InteriorPressureAgainstCurvatureFromTenParticlesPerRadius) { checkCurvatureAtFourDx({10, 12, 16}); }
 
 // The same cross-check in the set-up of the full-resolution contact angles (sessile_drop_test.cpp):
 // H_pf = 8 dx, free-surface summation density (what scene files use) with the slab's factor at 8 dx
