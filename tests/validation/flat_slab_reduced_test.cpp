@@ -3,19 +3,8 @@
 // (the stored 2D factor 0.761 came from seed 3). σ from the pressure tensor (seed eq. 9) within 3 %
 // of the input once calibrated, the tolerance; the uncalibrated figure is printed. Measured
 // (session 32, 1024 particles, 4574 steps, 9 s on a shared core): 0.984, uncalibrated 0.749.
-#include <gtest/gtest.h>
-
-#include <iostream>
-#include <string>
-
-#include "flat_slab.hpp"
+#include "flat_slab_check.hpp"
 
 TEST(FlatSlabReduced, TwoDimensionalFreeSurfaceGivesTheInputSurfaceTension) {
-  const auto r = slab::runSlab(LiquidSurroundings::Vacuum, 5, 2);
-  std::cout << "flat slab, 2D, free surfaces, continuity density (" << r.particles << " particles, " << r.steps
-            << " steps): sigma_eff/sigma = " << r.ratio << " with lambda_eff = " << r.calibration << " lambda (samples within "
-            << r.spread << "); uncalibrated " << r.ratio * r.calibration << "\n";
-  EXPECT_TRUE(r.measured);
-  RecordProperty("sigma_ratio", std::to_string(r.ratio));
-  EXPECT_NEAR(r.ratio, 1.0, 0.03);
+  slab::checkSlab("2D, free surfaces, continuity density", slab::runSlab(LiquidSurroundings::Vacuum, 5, 2));
 }

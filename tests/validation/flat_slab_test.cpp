@@ -19,25 +19,13 @@
 #include <iostream>
 #include <string>
 
-#include "flat_slab.hpp"
+#include "flat_slab_check.hpp"
 
 using namespace sph;
 using slab::SlabResult;
 using slab::runSlab;
 
-namespace {
-
-// Prints the run (the uncalibrated figure too) and checks it at the 3 %.
-void checkSlab(const char* name, const SlabResult& r) {
-  std::cout << "flat slab, " << name << " (" << r.particles << " particles, " << r.steps << " steps): sigma_eff/sigma = "
-            << r.ratio << " with lambda_eff = " << r.calibration << " lambda (samples within " << r.spread
-            << "); uncalibrated " << r.ratio * r.calibration << "\n";
-  EXPECT_TRUE(r.measured);
-  testing::Test::RecordProperty("sigma_ratio", std::to_string(r.ratio));
-  EXPECT_NEAR(r.ratio, 1.0, 0.03);
-}
-
-}  // namespace
+using slab::checkSlab;
 
 TEST(FlatSlab, FreeSurfacePressureTensorGivesTheInputSurfaceTension) {
   const auto r = runSlab(LiquidSurroundings::Vacuum, 5);
