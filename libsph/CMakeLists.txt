@@ -17,6 +17,7 @@ add_library(pfsph_sph
   src/time_step.cpp
   src/solver.cpp
   src/diagnostics.cpp
+  src/pair_force_law.cpp
   src/pairwise_force.cpp
   src/pairwise_calibration.cpp
   src/virial.cpp

@@ -31,6 +31,7 @@ pfsph_add_test(NAME sph_unit_tests LABEL unit SOURCES
   sph/wall_crossing_test.cpp
   sph/conservation_test.cpp
   sph/pairwise_force_test.cpp
+  sph/pair_force_law_test.cpp
   sph/solver_features_test.cpp
   sph/droplet_shape_test.cpp
   sph/mirrored_drop_test.cpp

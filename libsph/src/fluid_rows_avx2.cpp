@@ -100,41 +100,38 @@ inline V kernelValue(const Arrays& a, V r) {
   return _mm256_and_pd(inside, value);
 }
 
-// cos(3π r / (2 H)) of sph::pairwiseForceShape: the same quadrant reduction and Taylor polynomials.
-inline V pairwiseShape(V r, double cutoff) {
-  constexpr double pi = 3.14159265358979323846;
-  constexpr double halfPiHigh = 1.57079632673412561417e+00, halfPiLow = 6.07710050650619224932e-11;
-  const V theta = _mm256_mul_pd(splat(1.5 * pi / cutoff), r);
-  const V k = _mm256_floor_pd(_mm256_fmadd_pd(theta, splat(2 / pi), splat(0.5)));
-  const V t = _mm256_fnmadd_pd(k, splat(halfPiLow), _mm256_fnmadd_pd(k, splat(halfPiHigh), theta));
-  const V t2 = _mm256_mul_pd(t, t);
-  // cos t = Σ (−1)^n t^2n/(2n)!, sin t = t Σ (−1)^n t^2n/(2n+1)!, n = 0..8, in Horner form.
-  static constexpr double cosCoefficients[9] = {1, -1.0 / 2, 1.0 / 24, -1.0 / 720, 1.0 / 40320, -1.0 / 3628800,
-                                                1.0 / 479001600, -1.0 / 87178291200, 1.0 / 20922789888000};
-  static constexpr double sinCoefficients[9] = {1, -1.0 / 6, 1.0 / 120, -1.0 / 5040, 1.0 / 362880, -1.0 / 39916800,
-                                                1.0 / 6227020800, -1.0 / 1307674368000, 1.0 / 355687428096000};
-  V cosT = splat(cosCoefficients[8]), sinT = splat(sinCoefficients[8]);
-  for (int n = 7; n >= 0; --n) {
-    cosT = _mm256_fmadd_pd(cosT, t2, splat(cosCoefficients[n]));
-    sinT = _mm256_fmadd_pd(sinT, t2, splat(sinCoefficients[n]));
-  }
-  sinT = _mm256_mul_pd(t, sinT);
-  // cos(t + k π/2): k = 0, 1, 2, 3 → cos t, −sin t, −cos t, sin t.
-  const V odd = _mm256_cmp_pd(_mm256_sub_pd(k, _mm256_mul_pd(splat(2), _mm256_floor_pd(_mm256_mul_pd(k, splat(0.5))))),
-                              splat(1), _CMP_EQ_OQ);
-  const V magnitude = _mm256_blendv_pd(cosT, sinT, odd);
-  const V negative = _mm256_or_pd(_mm256_cmp_pd(k, splat(1), _CMP_EQ_OQ), _mm256_cmp_pd(k, splat(2), _CMP_EQ_OQ));
-  return _mm256_blendv_pd(magnitude, _mm256_sub_pd(_mm256_setzero_pd(), magnitude), negative);
+// The pair law's lane type (sph/pair_force_law.hpp): four doubles, with the operations its generic
+// code calls, found there by argument-dependent lookup.
+struct Mask {
+  V bits;
+};
+struct Lanes {
+  V v;
+  Lanes(V x) : v(x) {}  // NOLINT(google-explicit-constructor): the raw register is the value
+  explicit Lanes(double x) : v(_mm256_set1_pd(x)) {}
+};
+inline Lanes operator+(Lanes a, Lanes b) { return _mm256_add_pd(a.v, b.v); }
+inline Lanes operator-(Lanes a, Lanes b) { return _mm256_sub_pd(a.v, b.v); }
+inline Lanes operator*(Lanes a, Lanes b) { return _mm256_mul_pd(a.v, b.v); }
+inline Lanes operator/(Lanes a, Lanes b) { return _mm256_div_pd(a.v, b.v); }
+inline Lanes mulAdd(Lanes a, Lanes b, Lanes c) { return _mm256_fmadd_pd(a.v, b.v, c.v); }
+inline Lanes negMulAdd(Lanes a, Lanes b, Lanes c) { return _mm256_fnmadd_pd(a.v, b.v, c.v); }
+inline Lanes floorOf(Lanes a) { return _mm256_floor_pd(a.v); }
+inline Mask lessThan(Lanes a, Lanes b) { return {_mm256_cmp_pd(a.v, b.v, _CMP_LT_OQ)}; }
+inline Mask greaterThan(Lanes a, Lanes b) { return {_mm256_cmp_pd(a.v, b.v, _CMP_GT_OQ)}; }
+inline Mask equalTo(Lanes a, Lanes b) { return {_mm256_cmp_pd(a.v, b.v, _CMP_EQ_OQ)}; }
+inline Mask maskAnd(Mask a, Mask b) { return {_mm256_and_pd(a.bits, b.bits)}; }
+inline Mask maskOr(Mask a, Mask b) { return {_mm256_or_pd(a.bits, b.bits)}; }
+inline Lanes select(Mask m, Lanes ifTrue, Lanes ifFalse) { return _mm256_blendv_pd(ifFalse.v, ifTrue.v, m.bits); }
+
+// s f(r) / r of the pair law for the group's lanes in the row (exact zeros elsewhere).
+inline V pairForceOverDistance(const PairForceLaw& law, const PairGroup& g, V strength, V r) {
+  return _mm256_and_pd(g.valid, law.forceOverDistance(Lanes(strength), Lanes(r)).v);
 }
 
-// Adds s_ab cos(3π r/(2H)) r_ij / r of the group's pairs within the cutoff to (sx, sy, sz).
+// Adds s_ab f(r) r_ij / r of the group's pairs within the cutoff to (sx, sy, sz).
 inline void addPairwise(const FluidRowArrays& a, const FluidRowQuery& q, const PairGroup& g, V r, V& sx, V& sy, V& sz) {
-  const V zero = _mm256_setzero_pd();
-  const V within = _mm256_and_pd(g.valid, _mm256_and_pd(_mm256_cmp_pd(r, splat(a.pairwiseCutoff), _CMP_LT_OQ),
-                                                        _mm256_cmp_pd(r, zero, _CMP_GT_OQ)));
-  const V safeR = _mm256_blendv_pd(splat(1), r, within);
-  const V c = _mm256_and_pd(within, _mm256_div_pd(_mm256_mul_pd(lookup4(q.strength, a.phase, g.j),
-                                                                pairwiseShape(safeR, a.pairwiseCutoff)), safeR));
+  const V c = pairForceOverDistance(a.pairLaw, g, lookup4(q.strength, a.phase, g.j), r);
   sx = _mm256_fmadd_pd(c, g.dx, sx);
   sy = _mm256_fmadd_pd(c, g.dy, sy);
   sz = _mm256_fmadd_pd(c, g.dz, sz);
@@ -214,14 +211,10 @@ void wallPairAccelerations(const WallRowArrays& a, const WallRowQuery& q, const 
     const V r = _mm256_sqrt_pd(r2);
     V ax = zero, ay = zero, az = zero;
     if (q.strength) {
-      const V within = _mm256_and_pd(g.valid, _mm256_and_pd(_mm256_cmp_pd(r, splat(a.pairwiseCutoff), _CMP_LT_OQ),
-                                                            _mm256_cmp_pd(r, zero, _CMP_GT_OQ)));
-      const V safeR = _mm256_blendv_pd(splat(1), r, within);
       const V strength = _mm256_set_pd(q.strength[a.surface[g.j[3]]], q.strength[a.surface[g.j[2]]],
                                        q.strength[a.surface[g.j[1]]], q.strength[a.surface[g.j[0]]]);
-      // (s / m_i) cos(…) / r, in the scalar expression's order: (s / m_i) first.
-      const V c = _mm256_and_pd(within, _mm256_div_pd(_mm256_mul_pd(_mm256_mul_pd(strength, splat(q.inverseMass)),
-                                                                    pairwiseShape(safeR, a.pairwiseCutoff)), safeR));
+      // (s f(r) / r) / m_i, in the scalar expression's order.
+      const V c = _mm256_mul_pd(pairForceOverDistance(a.pairLaw, g, strength, r), splat(q.inverseMass));
       ax = _mm256_mul_pd(c, g.dx);
       ay = _mm256_mul_pd(c, g.dy);
       az = _mm256_mul_pd(c, g.dz);

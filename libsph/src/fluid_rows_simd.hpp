@@ -3,10 +3,13 @@
 // FMA (fluid_rows_avx2.cpp, compiled with -mavx2 -mfma). momentum_equation.cpp calls it when the
 // processor has both and keeps its own scalar loop, the reference, otherwise.
 //
-// The interface is plain C++ on purpose: the AVX2 translation unit includes no Eigen or libsph header,
+// The interface is plain C++ on purpose: the AVX2 translation unit includes no Eigen or libsph header
+// but the pair law's (sph/pair_force_law.hpp, templates it instantiates for its own lane type only),
 // so no inline function is compiled there with AVX2 instructions and then picked by the linker for
 // the scalar code too (which would break the program on a processor without AVX2).
 #include <cstdint>
+
+#include "sph/pair_force_law.hpp"
 
 namespace sph::simd {
 
@@ -23,7 +26,7 @@ struct FluidRowArrays {
   bool wendland;              //!< Wendland C2, else the cubic B-spline
   double inverseH, kernelNorm;  //!< 1/h and the kernel's normalisation (sph::Kernel)
   double eta2;                 //!< η² of 1/(r² + η²)
-  double pairwiseCutoff;       //!< H_pf of seed eq. (7)
+  PairForceLaw pairLaw;        //!< the pair force of seed eq. (7): profile and cutoff H_pf
   double periodicLength[3];    //!< box length on a periodic axis, 0 on an open one
 };
 
@@ -38,12 +41,12 @@ struct FluidRowQuery {
 };
 
 //! The four sums of momentum_equation.cpp's row loop, as x, y, z triples: Σ V_j (p_i + p_j) ∇W,
-//! Σ V_j μ̃ (dW/dr / r) r² /(r² + η²) u_ij, −Σ m_j Π_ij ∇W, Σ s cos(…) r_ij / r.
+//! Σ V_j μ̃ (dW/dr / r) r² /(r² + η²) u_ij, −Σ m_j Π_ij ∇W, Σ s f(r) r_ij / r.
 struct FluidRowSums {
   double pressure[3], viscous[3], artificial[3], pairwise[3];
 };
 
-//! The pairwise-force sum Σ s cos(…) r_ij / r alone, as an x, y, z triple.
+//! The pairwise-force sum Σ s f(r) r_ij / r alone, as an x, y, z triple.
 struct PairwiseRowSum {
   double force[3];
 };
@@ -72,7 +75,8 @@ struct WallRowArrays {
   const double* seenVelocity;  //!< ghost velocity per (particle, phase), 3 each
   int phases;
   bool wendland;
-  double inverseH, kernelNorm, eta2, pairwiseCutoff;
+  double inverseH, kernelNorm, eta2;
+  PairForceLaw pairLaw;
   double periodicLength[3];
 };
 

@@ -7,13 +7,6 @@
 namespace sph {
 
 namespace {
-// Pairwise force of seed eq. (7) per unit strength, as a vector along r_ij (zero beyond the cutoff):
-// cos(3π r / (2 H)) r_ij / r. Repulsive (along r_ij) below H/3, attractive beyond.
-inline Vec3 pairwiseDirection(const Vec3& rij, Real r, Real cutoff) {
-  if (r >= cutoff || r <= 0) return Vec3::Zero();
-  return (pairwiseForceShape(r, cutoff) / r) * rij;
-}
-
 // Acceleration of fluid particle i due to wall particle k, evaluated once per pair: the reaction on k
 // re-sums it (groupPairsByWall). The wall particle carries fluid i's own properties (mass ρref V_w,
 // its EOS density, viscosity), so the terms of pair_terms.hpp simplify: the harmonic viscosity is
@@ -28,7 +21,7 @@ inline Vec3 wallPairAcceleration(const FluidState& s, const Kernel& kernel, cons
   Vec3 a = Vec3::Zero();
   if (s.pairwise.enabled()) {
     const Real strength = s.pairwise.fluidWall(f.phase[i], w.view.surface[k]);
-    if (strength != 0) a = (strength / f.mass[i]) * pairwiseDirection(rik, r, s.pairwise.cutoff());
+    if (strength != 0) a = (s.pairwise.law().forceOverDistance(strength, r) / f.mass[i]) * rik;
   }
   const Real dWdrOverR = kernel.derivativeOverR(r);
   if (dWdrOverR == 0) return a;  // beyond the support: only the pairwise force reaches this far
@@ -106,14 +99,14 @@ void accelerateFluidRows(FluidState& s, const FluidPairTables& t) {
   const Real* const mass = f.mass.data();
   const int* const phase = f.phase.data();
   const Real* const volume = t.volume;
-  const Real cutoff = s.pairwise.cutoff();
+  const PairForceLaw law = s.pairwise.law();
   const Real eta2 = s.eta2;
   const Domain& domain = s.domain;
   // The same sums four pairs at a time where the processor has AVX2 and FMA (fluid_rows_avx2.cpp).
   const bool vectorised = s.vectorisedRows && simd::fluidRowsAvailable();
   simd::FluidRowArrays arrays{reinterpret_cast<const double*>(position), reinterpret_cast<const double*>(velocity),
                               pressure, density, mass, volume, phase, kernel.type() == KernelType::WendlandC2,
-                              1 / kernel.smoothingLength(), kernel.normalisationFactor(), eta2, cutoff, {0, 0, 0}};
+                              1 / kernel.smoothingLength(), kernel.normalisationFactor(), eta2, law, {0, 0, 0}};
   for (int k = 0; k < 3; ++k) arrays.periodicLength[k] = domain.periodic[k] ? domain.upper[k] - domain.lower[k] : 0;
   // The fluid–wall pairs in the same four-pair form (simd::wallPairAccelerations): per wall its arrays
   // and, per fluid phase, a strength row over every surface id the wall carries.
@@ -127,7 +120,7 @@ void accelerateFluidRows(FluidState& s, const FluidPairTables& t) {
       simd::WallRowArrays wa{reinterpret_cast<const double*>(w.view.position.data()), w.view.surface.data(), w.view.volume.data(),
                              w.volumeForPhase.data(), w.pressureForPhase.data(), reinterpret_cast<const double*>(w.velocityForPhase.data()),
                              s.materials.size(), kernel.type() == KernelType::WendlandC2, 1 / kernel.smoothingLength(),
-                             kernel.normalisationFactor(), eta2, cutoff, {0, 0, 0}};
+                             kernel.normalisationFactor(), eta2, law, {0, 0, 0}};
       for (int k = 0; k < 3; ++k) wa.periodicLength[k] = arrays.periodicLength[k];
       walls.arrays.push_back(wa);
       std::vector<Real> row;
@@ -181,9 +174,9 @@ void accelerateFluidRows(FluidState& s, const FluidPairTables& t) {
       const Real r = std::sqrt(r2);
       const int phj = phase[j];
       if constexpr (Pairwise) {
-        if (rowPairwise && r < cutoff) {
+        if (rowPairwise) {
           const Real strength = strengthRow[phj];
-          if (strength != 0 && r > 0) pairForce += (strength * pairwiseForceShape(r, cutoff) / r) * rij;
+          if (strength != 0) pairForce += law.forceOverDistance(strength, r) * rij;
         }
       }
       const Real dWdrOverR = kernel.derivativeOverR(r);
@@ -206,9 +199,8 @@ void accelerateFluidRows(FluidState& s, const FluidPairTables& t) {
     if (rowPairwise) {
       for (const Index j : vectorised ? std::span<const Index>() : farRow) {
         const Vec3 rij = Periodic ? domain.displacement(xi, position[j]) : Vec3(xi - position[j]);
-        const Real r = rij.norm();
         const Real strength = strengthRow[phase[j]];
-        if (r < cutoff && strength != 0 && r > 0) pairForce += (strength * pairwiseForceShape(r, cutoff) / r) * rij;
+        if (strength != 0) pairForce += law.forceOverDistance(strength, rij.norm()) * rij;
       }
     }
     if (pairForceKnown) pairForce = (*s.fluidPairForce)[static_cast<std::size_t>(i)];

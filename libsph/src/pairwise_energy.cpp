@@ -1,25 +1,17 @@
 #include "sph/pairwise_energy.hpp"
 
-#include <cmath>
-#include <numbers>
 #include <vector>
 
 #include "sph/pairwise_force.hpp"
 
 namespace sph {
 
-Real pairwisePotentialShape(Real r, Real cutoff) {
-  if (r > cutoff) return 0;
-  const Real k = 1.5 * std::numbers::pi / cutoff;
-  return -(1 + std::sin(k * r)) / k;
-}
-
 PairwiseEnergy pairwiseEnergy(const FluidState& s) {
   PairwiseEnergy e;
   if (!s.pairwise.enabled()) return e;
   const auto& f = s.fluid;
   const Index n = f.ownedCount();
-  const Real H = s.pairwise.cutoff();
+  const PairForceLaw& law = s.pairwise.law();
   // Per-particle sums added in particle order afterwards: the result does not depend on the thread count.
   std::vector<Real> fluidOf(static_cast<std::size_t>(n)), wallOf(static_cast<std::size_t>(n));
 #pragma omp parallel for schedule(static)
@@ -27,12 +19,12 @@ PairwiseEnergy pairwiseEnergy(const FluidState& s) {
     Real sumFluid = 0, sumWall = 0;
     for (const Index j : s.fluidNeighbours.of(i)) {
       const Real strength = s.pairwise.fluidFluid(f.phase[i], f.phase[j]);
-      if (strength != 0) sumFluid += strength * pairwisePotentialShape(s.domain.displacement(f.position[i], f.position[j]).norm(), H);
+      if (strength != 0) sumFluid += strength * law.potential(s.domain.displacement(f.position[i], f.position[j]).norm());
     }
     for (const auto& w : s.walls)
       for (const Index k : w.fluidToWall.of(i)) {
         const Real strength = s.pairwise.fluidWall(f.phase[i], w.view.surface[k]);
-        if (strength != 0) sumWall += strength * pairwisePotentialShape(s.domain.displacement(f.position[i], w.view.position[k]).norm(), H);
+        if (strength != 0) sumWall += strength * law.potential(s.domain.displacement(f.position[i], w.view.position[k]).norm());
       }
     fluidOf[static_cast<std::size_t>(i)] = 0.5 * sumFluid;  // each fluid pair is visited from both ends
     wallOf[static_cast<std::size_t>(i)] = sumWall;

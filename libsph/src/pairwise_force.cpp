@@ -7,11 +7,8 @@
 namespace sph {
 
 Real pairwiseForceLambda(int dimension, Real cutoff) {
-  using std::numbers::pi;
   if (!(cutoff > 0)) throw std::invalid_argument("pairwise-force cutoff must be positive");
-  if (dimension == 3) return std::pow(cutoff, 5) * (1.0 / 12 - 4 / (9 * pi * pi) + 32 / (81 * pi * pi * pi * pi));
-  if (dimension == 2) return 8 / (81 * pi * pi * pi * pi) * std::pow(cutoff, 4) * (9 * pi * pi * pi / 4 - 6 * pi - 4);
-  throw std::invalid_argument("pairwise-force dimension must be 2 or 3, got " + std::to_string(dimension));
+  return PairForceLaw(PairForceProfile::Cosine, cutoff).lambda(dimension);
 }
 
 LiquidSolidStrengths freeSurfaceStrengths(Real sigma, Real theta, Real nl, Real ns, Real lambda) {
@@ -24,10 +21,9 @@ LiquidSolidStrengths freeSurfaceStrengths(Real sigma, Real theta, Real nl, Real 
   return {sll, sls};
 }
 
-PairwiseForceTable::PairwiseForceTable(Real cutoff, int phases, int surfaces)
-    : cutoff_(cutoff), phases_(phases), surfaces_(surfaces),
+PairwiseForceTable::PairwiseForceTable(PairForceLaw law, int phases, int surfaces)
+    : law_(law), phases_(phases), surfaces_(surfaces),
       fluidFluid_(static_cast<std::size_t>(phases * phases), 0), fluidWall_(static_cast<std::size_t>(phases * surfaces), 0) {
-  if (!(cutoff >= 0)) throw std::invalid_argument("pairwise-force cutoff must not be negative");
   if (phases < 1 || surfaces < 0) throw std::invalid_argument("pairwise-force table needs at least one phase");
 }
 
@@ -75,8 +71,8 @@ void PairwiseForceTable::setFluidWall(int a, int surface, Real s) {
 PairwiseForceTable wettingTable(const WettingInputs& in) {
   if (in.contactAngles.size() != in.wallNumberDensity.size())
     throw std::invalid_argument("wetting inputs: one wall number density per contact angle is needed");
-  PairwiseForceTable table(in.cutoff, in.phases, static_cast<int>(in.contactAngles.size()));
   if (!(in.cutoff > 0)) throw std::invalid_argument("wetting inputs: the pairwise-force cutoff must be positive");
+  PairwiseForceTable table(PairForceLaw(in.profile, in.cutoff, in.repulsiveCore), in.phases, static_cast<int>(in.contactAngles.size()));
   if (in.liquidPhase < 0 || in.liquidPhase >= in.phases) throw std::invalid_argument("wetting inputs: no such liquid phase");
   const Real ns0 = in.wallNumberDensity.empty() ? in.liquidNumberDensity : in.wallNumberDensity[0];
   const auto ll = freeSurfaceStrengths(in.surfaceTension, std::numbers::pi / 2, in.liquidNumberDensity, ns0, in.lambda);

@@ -17,7 +17,7 @@ PairVirial pairVirial(const FluidState& s) {
   out.wallPressureForce.assign(static_cast<std::size_t>(n), Vec3::Zero());
   out.wallPairwiseForce.assign(static_cast<std::size_t>(n), Vec3::Zero());
   const int phases = s.materials.size();
-  const Real cutoff = s.pairwise.cutoff();
+  const PairForceLaw& law = s.pairwise.law();
 
 #pragma omp parallel for schedule(static)
   for (Index i = 0; i < n; ++i) {
@@ -30,8 +30,7 @@ PairVirial pairVirial(const FluidState& s) {
       const Vec3 Fp = f.mass[i] * pressureAcceleration(f.mass[j] / f.density[j], f.pressure[i], f.pressure[j], f.density[i], gradW) /
                       s.pressureScale;
       wp += rij * Fp.transpose();
-      if (s.pairwise.enabled() && r < cutoff && r > 0)
-        wf += rij * ((s.pairwise.fluidFluid(f.phase[i], f.phase[j]) * pairwiseForceShape(r, cutoff) / r) * rij).transpose();
+      if (s.pairwise.enabled()) wf += rij * (law.forceOverDistance(s.pairwise.fluidFluid(f.phase[i], f.phase[j]), r) * rij).transpose();
     }
     // Each pair is visited from both ends: half of it belongs to each particle.
     out.particlePressureVirial[i] = 0.5 * wp;
@@ -51,10 +50,7 @@ PairVirial pairVirial(const FluidState& s) {
                          s.pressureScale;
           wallPressureSum += F;
         }
-        if (s.pairwise.enabled() && r < cutoff && r > 0) {
-          const Vec3 F = (s.pairwise.fluidWall(f.phase[i], w.view.surface[k]) * pairwiseForceShape(r, cutoff) / r) * rik;
-          wallPairwiseSum += F;
-        }
+        if (s.pairwise.enabled()) wallPairwiseSum += law.forceOverDistance(s.pairwise.fluidWall(f.phase[i], w.view.surface[k]), r) * rik;
       }
     out.wallPressureForce[i] = wallPressureSum;
     out.wallPairwiseForce[i] = wallPairwiseSum;

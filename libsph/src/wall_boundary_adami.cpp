@@ -91,7 +91,7 @@ void pairAccelerationsNearWalls(const FluidState& s, std::vector<Vec3>& out, std
     known->assign(static_cast<std::size_t>(f.size()), 0);
   }
   if (!s.pairwise.enabled()) return;
-  const Real cutoff = s.pairwise.cutoff();
+  const PairForceLaw& law = s.pairwise.law();
   const Index n = f.ownedCount();
   const int phases = s.pairwise.phases();
   // A phase with no strength towards any fluid phase or wall surface (a gas under the default table)
@@ -113,7 +113,7 @@ void pairAccelerationsNearWalls(const FluidState& s, std::vector<Vec3>& out, std
   simd::FluidRowArrays fluidArrays{};
   fluidArrays.position = reinterpret_cast<const double*>(f.position.data());
   fluidArrays.phase = f.phase.data();
-  fluidArrays.pairwiseCutoff = cutoff;
+  fluidArrays.pairLaw = law;
   for (int k = 0; k < 3; ++k)
     fluidArrays.periodicLength[k] = s.domain.periodic[k] ? s.domain.upper[k] - s.domain.lower[k] : 0;
   const bool periodic = s.domain.anyPeriodic();
@@ -149,17 +149,15 @@ void pairAccelerationsNearWalls(const FluidState& s, std::vector<Vec3>& out, std
     } else {
       for (const Index j : s.fluidNeighbours.of(i)) {
         const Vec3 rij = s.domain.displacement(xi, f.position[j]);
-        const Real r = rij.norm();
         const Real strength = s.pairwise.fluidFluid(phi, f.phase[j]);
-        if (strength != 0 && r > 0 && r < cutoff) force += (strength * pairwiseForceShape(r, cutoff) / r) * rij;
+        if (strength != 0) force += law.forceOverDistance(strength, rij.norm()) * rij;
       }
       fluidPart = force;
       for (const auto& w : s.walls)
         for (const Index k : w.fluidToWall.of(i)) {
           const Vec3 rik = s.domain.displacement(xi, w.view.position[k]);
-          const Real r = rik.norm();
           const Real strength = s.pairwise.fluidWall(phi, w.view.surface[k]);
-          if (strength != 0 && r > 0 && r < cutoff) force += (strength * pairwiseForceShape(r, cutoff) / r) * rik;
+          if (strength != 0) force += law.forceOverDistance(strength, rik.norm()) * rik;
         }
     }
     out[static_cast<std::size_t>(i)] = force / f.mass[i];

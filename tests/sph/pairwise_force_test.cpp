@@ -27,9 +27,9 @@ double simpson(F f, double H, int n) {
 
 TEST(PairwiseForce, LambdaMatchesQuadratureAndReferenceFigures) {
   for (const double H : {1.0, 3.5e-5, 0.2}) {
-    const double q3 = -std::numbers::pi / 8 *
-                      simpson([&](double r) { return std::pow(r, 4) * pairwiseForceShape(r, H); }, H, 20000);
-    const double q2 = -1.0 / 3 * simpson([&](double r) { return std::pow(r, 3) * pairwiseForceShape(r, H); }, H, 20000);
+    const PairForceLaw cosine(PairForceProfile::Cosine, H);
+    const double q3 = -std::numbers::pi / 8 * simpson([&](double r) { return std::pow(r, 4) * cosine.shape(r); }, H, 20000);
+    const double q2 = -1.0 / 3 * simpson([&](double r) { return std::pow(r, 3) * cosine.shape(r); }, H, 20000);
     EXPECT_NEAR(pairwiseForceLambda(3, H) / q3, 1.0, 1e-10) << H;
     EXPECT_NEAR(pairwiseForceLambda(2, H) / q2, 1.0, 1e-10) << H;
   }
@@ -37,28 +37,6 @@ TEST(PairwiseForce, LambdaMatchesQuadratureAndReferenceFigures) {
   EXPECT_NEAR(pairwiseForceLambda(3, 1.0), 0.0423574, 1e-7);
   EXPECT_NEAR(pairwiseForceLambda(2, 1.0), 0.0475678, 1e-7);
   EXPECT_THROW(pairwiseForceLambda(1, 1.0), std::invalid_argument);
-}
-
-TEST(PairwiseForce, ShapeRepelsInsideAThirdOfTheCutoffAndAttractsBeyond) {
-  const double H = 3.0;
-  EXPECT_GT(pairwiseForceShape(0.9, H), 0);
-  EXPECT_NEAR(pairwiseForceShape(1.0, H), 0, 1e-15);
-  EXPECT_LT(pairwiseForceShape(2.0, H), 0);
-  EXPECT_NEAR(pairwiseForceShape(H, H), 0, 1e-15);
-  EXPECT_EQ(pairwiseForceShape(3.01, H), 0);
-}
-
-TEST(PairwiseForce, ShapePolynomialAgreesWithTheCosine) {
-  // pairwiseForceShape evaluates cos(3πr/(2H)) without libm (sph/pairwise_force.hpp): on a fine
-  // sweep of [0, H] it must agree with std::cos to a few units in the last place of 1.
-  for (const double H : {1.0, 3.0, 4e-4}) {
-    double worst = 0;
-    for (int k = 0; k <= 200000; ++k) {
-      const double r = H * k / 200000.0;
-      worst = std::max(worst, std::abs(pairwiseForceShape(r, H) - std::cos(1.5 * std::numbers::pi * r / H)));
-    }
-    EXPECT_LT(worst, 1e-15) << H;
-  }
 }
 
 TEST(PairwiseForce, FreeSurfaceStrengthsReproduceSigmaAndContactAngle) {
@@ -158,17 +136,11 @@ TEST(PairwiseForce, LambdaCalibrationIsKnownOnlyWhereMeasured) {
 
 }  // namespace
 
-// The pair potential is the force's: F = −dU/dr to round-off along [0, H], U(H) = 0, and the
-// solver's sum over pairs equals a brute-force sum over the same particles (each pair once; walls in).
-TEST(PairwiseEnergy, PotentialDerivesTheForceAndSumsOverPairs) {
+// The solver's sum of the pair potential (PairForceLaw::potential, checked against the force in
+// pair_force_law_test.cpp) equals a brute-force sum over the same particles (each pair once; walls in).
+TEST(PairwiseEnergy, SolverSumsThePairPotentialOverPairs) {
   const Real H = 4e-4;
-  EXPECT_NEAR(pairwisePotentialShape(H, H), 0.0, 1e-18);
-  EXPECT_EQ(pairwisePotentialShape(1.01 * H, H), 0.0);
-  for (Real r = 0.01 * H; r < 0.99 * H; r += 0.07 * H) {
-    const Real d = 1e-6 * H;
-    const Real derivative = (pairwisePotentialShape(r + d, H) - pairwisePotentialShape(r - d, H)) / (2 * d);
-    EXPECT_NEAR(-derivative, pairwiseForceShape(r, H), 1e-8) << r / H;
-  }
+  const PairForceLaw law(PairForceProfile::Cosine, H);
   // A small cluster with a wall under it.
   const Real dx = 1e-4;
   SolverSettings st;
@@ -189,8 +161,8 @@ TEST(PairwiseEnergy, PotentialDerivesTheForceAndSumsOverPairs) {
   const PairwiseEnergy e = s.pairwiseEnergy();
   Real fluidFluid = 0, fluidWall = 0;
   for (std::size_t i = 0; i < fluid.size(); ++i) {
-    for (std::size_t j = i + 1; j < fluid.size(); ++j) fluidFluid += 2e-9 * pairwisePotentialShape((fluid[i] - fluid[j]).norm(), H);
-    for (const Vec3& w : plate.positions()) fluidWall += 1.5e-9 * pairwisePotentialShape((fluid[i] - w).norm(), H);
+    for (std::size_t j = i + 1; j < fluid.size(); ++j) fluidFluid += 2e-9 * law.potential((fluid[i] - fluid[j]).norm());
+    for (const Vec3& w : plate.positions()) fluidWall += 1.5e-9 * law.potential((fluid[i] - w).norm());
   }
   EXPECT_LT(fluidFluid, 0);
   EXPECT_NEAR(e.fluidFluid, fluidFluid, 1e-12 * std::abs(fluidFluid));

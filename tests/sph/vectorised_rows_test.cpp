@@ -20,6 +20,7 @@ namespace {
 struct Case {
   KernelType kernel;
   bool pairwise, periodic, artificial;
+  PairForceProfile profile = PairForceProfile::Cosine;
 };
 
 // The accelerations of the case's lattice, by the vectorised or the scalar rows, from a list whose rows
@@ -71,7 +72,7 @@ std::vector<Vec3> accelerations(const Case& c, bool vectorised, bool splitRows, 
   // The pairwise cutoff reaches beyond the kernel support: the lists must reach it too.
   const Real cutoff = 3.5 * dx;
   if (c.pairwise) {
-    lattice.pairwise = PairwiseForceTable(cutoff, 2, 1);
+    lattice.pairwise = PairwiseForceTable(PairForceLaw(c.profile, cutoff), 2, 1);
     lattice.pairwise.setFluidFluid(0, 0, 2e-6);
     lattice.pairwise.setFluidFluid(0, 1, gas.inertGas ? 0 : 0.5e-6);
     lattice.pairwise.setFluidFluid(1, 1, gas.inertGas ? gas.gasSelfStrength : 0);
@@ -114,15 +115,17 @@ TEST(VectorisedRows, MatchTheScalarLoopForEverySwitch) {
   for (const KernelType kernel : {KernelType::WendlandC2, KernelType::CubicSpline})
     for (const bool pairwise : {false, true})
       for (const bool periodic : {false, true})
-        for (const bool artificial : {false, true}) {
-          const Case c{kernel, pairwise, periodic, artificial};
-          const Real deviation = vectorisedDeviation(c);
-          // Measured ~5e-16 to 1e-15: the sums differ only in their order and fused multiply-adds.
-          EXPECT_LT(deviation, 1e-12)
-              << "kernel " << (kernel == KernelType::WendlandC2 ? "Wendland" : "cubic") << " pairwise " << pairwise
-              << " periodic " << periodic << " artificial " << artificial;
-          EXPECT_GT(deviation, 0) << "bit-identical: the vectorised rows did not run";
-        }
+        for (const bool artificial : {false, true})
+          for (const PairForceProfile profile : {PairForceProfile::Cosine, PairForceProfile::Quartic}) {
+            if (!pairwise && profile != PairForceProfile::Cosine) continue;
+            const Case c{kernel, pairwise, periodic, artificial, profile};
+            const Real deviation = vectorisedDeviation(c);
+            // Measured ~5e-16 to 1e-15: the sums differ only in their order and fused multiply-adds.
+            EXPECT_LT(deviation, 1e-12)
+                << "kernel " << (kernel == KernelType::WendlandC2 ? "Wendland" : "cubic") << " pairwise " << pairwise
+                << " periodic " << periodic << " artificial " << artificial << " quartic " << (profile == PairForceProfile::Quartic);
+            EXPECT_GT(deviation, 0) << "bit-identical: the vectorised rows did not run";
+          }
 }
 
 // With PF-SPH the force pass sums only the pairwise force over a row's far part (beyond the kernel
@@ -215,7 +218,9 @@ TEST(VectorisedRows, WallPairsMatchTheScalarLoop) {
   for (const KernelType kernelType : {KernelType::WendlandC2, KernelType::CubicSpline})
     for (const bool periodic : {false, true})
       for (const bool artificial : {false, true})
-        for (const bool pairwise : {false, true}) {
+        for (const int variant : {0, 1, 2}) {  // no pairwise force, the cosine, the quartic
+          const bool pairwise = variant > 0;
+          const PairForceProfile profile = variant == 2 ? PairForceProfile::Quartic : PairForceProfile::Cosine;
           const Real dx = 0.01, cutoff = 3.5 * dx;
           Domain domain;
           domain.lower = Vec3(0, 0, -4 * dx);
@@ -240,7 +245,7 @@ TEST(VectorisedRows, WallPairsMatchTheScalarLoop) {
             wallSurface.push_back(p.y() < 4 * dx ? 0 : (p.y() < 8 * dx ? 1 : 2));
           }
           if (pairwise) {
-            lattice.pairwise = PairwiseForceTable(cutoff, 2, 2);
+            lattice.pairwise = PairwiseForceTable(PairForceLaw(profile, cutoff), 2, 2);
             lattice.pairwise.setFluidFluid(0, 0, 2e-6);
             lattice.pairwise.setFluidWall(0, 0, 0.7e-6);
             lattice.pairwise.setFluidWall(0, 1, 1.5e-6);
@@ -269,7 +274,7 @@ TEST(VectorisedRows, WallPairsMatchTheScalarLoop) {
           computeAccelerations(state);
           const std::string label = std::string(kernelType == KernelType::WendlandC2 ? "Wendland" : "cubic") +
                                     (periodic ? " periodic" : "") + (artificial ? " artificial" : "") +
-                                    (pairwise ? " pairwise" : "");
+                                    (pairwise ? " pairwise" : "") + (variant == 2 ? " quartic" : "");
           const Real deviation = relativeDeviation(f.acceleration, scalar);
           EXPECT_LT(deviation, 1e-12) << label;
           EXPECT_GT(deviation, 0) << label << ": bit-identical, the vectorised rows did not run";
