@@ -20,6 +20,7 @@ add_library(pfsph_sph
   src/pair_force_law.cpp
   src/pairwise_force.cpp
   src/pairwise_calibration.cpp
+  src/surface_tension.cpp
   src/virial.cpp
   src/pairwise_energy.cpp
   src/droplet_shape.cpp

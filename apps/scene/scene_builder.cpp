@@ -370,27 +370,30 @@ BuiltScene buildScene(const SceneDescription& s) {
     }
   }
   if (liquid.surfaceTension > 0) {
-    sph::WettingInputs in;
+    sph::SurfaceTensionInputs in;
     in.dimension = 3;
+    in.kernel = settings.kernel;
+    in.smoothingOverSpacing = settings.smoothingLengthRatio;
+    in.spacing = dx;
+    in.cutoffOverSpacing = s.pairwiseCutoffRatio;
+    in.density = settings.densityUpdate;
+    in.surroundings = s.gas ? sph::LiquidSurroundings::Gas : sph::LiquidSurroundings::Vacuum;
     in.phases = s.gas ? 2 : 1;  // the gas, phase 1, carries no pairwise force
-    in.cutoff = s.pairwiseCutoffRatio * dx;
     in.surfaceTension = liquid.surfaceTension;
-    in.liquidNumberDensity = 1 / (dx * dx * dx);
     in.contactAngles = angles;
-    in.wallNumberDensity.assign(angles.size(), 1 / (dx * dx * dx));
-    const auto calibration = sph::lambdaCalibration(3, settings.kernel, settings.smoothingLengthRatio, s.pairwiseCutoffRatio,
-                                                    settings.densityUpdate,
-                                                    s.gas ? sph::LiquidSurroundings::Gas : sph::LiquidSurroundings::Vacuum);
-    if (!calibration.measured)
+    const sph::SurfaceTensionRegistry models = sph::builtInSurfaceTensionModels();
+    sph::SurfaceTensionSetup tension = models.model(s.surfaceTensionModel).build(in);
+    if (!tension.calibration.measured)
       built.warnings.push_back(fmt::format(
-          "the PF-SPH surface tension is not calibrated for this set-up (summation density, {}, h/dx = {}, "
+          "the PF-SPH surface tension is not calibrated for this set-up ({}, {} density, {}, h/dx = {}, "
           "H_pf/dx = {}): {} (docs/ARCHITECTURE.md, 'Surface tension')",
+          s.surfaceTensionModel, settings.densityUpdate == sph::DensityUpdate::Summation ? "summation" : "continuity",
           s.gas ? "in gas" : "free surface", settings.smoothingLengthRatio, s.pairwiseCutoffRatio,
-          s.gas ? "sigma is not checked for it"
-                : "measured, the effective sigma is 0.95-1.06 x sigma on a flat slab and 1.05-1.07 x on the "
-                  "validation's static droplets (R/dx = 10-16, mean of five packings; docs/validation.md, section 4)"));
-    in.lambda = calibration.factor * sph::pairwiseForceLambda(3, in.cutoff);
-    settings.pairwise = sph::wettingTable(in);
+          s.gas || s.surfaceTensionModel != sph::kDefaultSurfaceTensionModel
+              ? "sigma is not checked for it"
+              : "measured, the effective sigma is 0.95-1.06 x sigma on a flat slab and 1.05-1.07 x on the "
+                "validation's static droplets (R/dx = 10-16, mean of five packings; docs/validation.md, section 4)"));
+    settings.pairwise = std::move(tension.pairwise);
     // A resting drop's shape is held by the particle packing's yield, whose hold grows with R/H_pf
     // (at H_pf = R/2 the 30° cap at R/dx = 16 reaches 30.7°).
     if (num.haveDroplet && !angles.empty() && num.particlesPerRadius > kYieldFreeRadiusOverCutoff * s.pairwiseCutoffRatio)

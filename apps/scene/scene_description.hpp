@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "sph/surface_tension.hpp"
 #include "sph/types.hpp"
 
 namespace pfsph_scene {
@@ -99,6 +100,8 @@ struct SceneDescription {
   Real dx = 0;                           //!< resolved from dx or particles_per_radius
   Real smoothingLengthRatio = 1.4;       //!< h/dx
   Real pairwiseCutoffRatio = 4;          //!< H_pf/dx
+  //! models.surface_tension: a name of sph::builtInSurfaceTensionModels
+  std::string surfaceTensionModel = sph::kDefaultSurfaceTensionModel;
   Real timeStepFactor = 1;               //!< scales every safety coefficient of sph::TimeStepCoefficients
   bool wallNoSlip = true;                //!< wall_slip: no_slip (Adami's ghost velocity) or free_slip
   Vec3 gravity = Vec3(0, 0, -9.81);

@@ -349,8 +349,8 @@ SceneDescription readScene(const YAML::Node& root, const std::filesystem::path& 
   const Reader r(file);
   if (root.IsNull()) throw SceneError(sceneMessage(file, 0, "", "the file is empty (a scene file is a mapping of keys, docs/scenes.md)"));
   if (!root.IsMap()) throw SceneError(sceneMessage(file, 0, "", "a scene file is a mapping of keys (docs/scenes.md)"));
-  r.allowOnly(root, "", {"name", "fluids", "gas", "bodies", "walls", "symmetry", "contact", "resolution", "gravity", "end_time",
-                         "output", "domain", "wall_slip"});
+  r.allowOnly(root, "", {"name", "fluids", "gas", "bodies", "walls", "symmetry", "contact", "resolution", "models", "gravity",
+                         "end_time", "output", "domain", "wall_slip"});
   SceneDescription s;
   s.file = file;
   s.name = root["name"] ? r.text(root["name"], "name") : file.stem().string();
@@ -425,6 +425,19 @@ SceneDescription readScene(const YAML::Node& root, const std::filesystem::path& 
     s.timeStepFactor = r.positive(v, "resolution.time_step_factor");
     // Beyond 4 the acoustic limit's Courant number passes 1: no explicit scheme survives that.
     if (s.timeStepFactor > 4) r.fail(v, "resolution.time_step_factor", "must be at most 4 (the acoustic limit's Courant number would pass 1)");
+  }
+
+  if (const auto models = root["models"]) {
+    r.allowOnly(models, "models", {"surface_tension"});
+    if (const auto v = models["surface_tension"]) {
+      s.surfaceTensionModel = r.text(v, "models.surface_tension");
+      const auto known = sph::builtInSurfaceTensionModels().names();
+      if (std::find(known.begin(), known.end(), s.surfaceTensionModel) == known.end()) {
+        std::string list;
+        for (const auto& name : known) list += (list.empty() ? "" : ", ") + name;
+        r.fail(v, "models.surface_tension", "unknown model '" + s.surfaceTensionModel + "' (known: " + list + ")");
+      }
+    }
   }
 
   if (const auto v = root["gravity"]) s.gravity = r.vector3(v, "gravity");

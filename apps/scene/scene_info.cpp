@@ -27,6 +27,9 @@ std::string describeScene(const SceneDescription& s, BuiltScene& b) {
   out += fmt::format("  resolution dx = {:.4g} m, h = {:.4g} m", s.dx, solver.kernel().smoothingLength());
   if (solver.settings().pairwise.enabled()) out += fmt::format(", pairwise-force cutoff H = {:.4g} m", solver.settings().pairwise.cutoff());
   out += "\n";
+  if (solver.settings().pairwise.enabled())
+    out += fmt::format("  surface tension: {}, {}\n", s.surfaceTensionModel,
+                       sph::builtInSurfaceTensionModels().model(s.surfaceTensionModel).summary());
   std::size_t wallTotal = 0;
   out += fmt::format("  fluid particles: {}", solver.fluid().ownedCount());
   for (std::size_t k = 0; k < b.fluidParticlesPerBody.size(); ++k) out += fmt::format("{}body {} {}", k ? ", " : " (", k, b.fluidParticlesPerBody[k]);

@@ -69,7 +69,8 @@ constexpr Measured kMeasured[] = {
 }  // namespace
 
 LambdaCalibration lambdaCalibration(int dimension, KernelType kernel, Real smoothingOverSpacing, Real cutoffOverSpacing,
-                                    DensityUpdate density, LiquidSurroundings surroundings) {
+                                    DensityUpdate density, LiquidSurroundings surroundings, PairForceProfile profile) {
+  if (profile != PairForceProfile::Cosine) return {};  // every slab above ran the seed's cosine
   for (const auto& m : kMeasured)
     if (m.dimension == dimension && m.kernel == kernel && std::abs(m.smoothingOverSpacing - smoothingOverSpacing) < 1e-6 &&
         std::abs(m.cutoffOverSpacing - cutoffOverSpacing) < 1e-6 && m.density == density && m.surroundings == surroundings)

@@ -112,6 +112,25 @@ TEST(SceneFile, FineDropOnAWettableWallWarnsOfTheShortCutoff) {
   EXPECT_FALSE(mentionsCutoff(warningsOf("coarse_drop.yaml", "  particles_per_radius: 10")));
 }
 
+// models.surface_tension picks the model by name: the quartic reaches the solver's pair law, an
+// unknown name is refused with its line and the known names.
+TEST(SceneFile, SurfaceTensionModelIsChosenByName) {
+  const auto plain = buildScene(loadScene(writeScene("model_default.yaml", validScene())));
+  EXPECT_EQ(plain.solver->settings().pairwise.law().profile(), sph::PairForceProfile::Cosine);
+  const auto quartic = buildScene(loadScene(
+      writeScene("model_quartic.yaml", replaceLine(validScene(), 18, "gravity: [0.0, 0.0, 0.0]\nmodels: {surface_tension: pairwise_quartic}"))));
+  const auto& table = quartic.solver->settings().pairwise;
+  EXPECT_EQ(table.law().profile(), sph::PairForceProfile::Quartic);
+  EXPECT_NEAR(2 * table.fluidWall(0, 1) / table.fluidFluid(0, 0) - 1, std::cos(60 * std::numbers::pi / 180), 1e-12);
+  EXPECT_TRUE(std::any_of(quartic.warnings.begin(), quartic.warnings.end(),
+                          [](const std::string& w) { return w.find("pairwise_quartic") != std::string::npos; }));
+  const std::string unknown =
+      errorOf("model_bad.yaml", replaceLine(validScene(), 18, "gravity: [0.0, 0.0, 0.0]\nmodels: {surface_tension: csf}"));
+  EXPECT_NE(unknown.find(":19:"), std::string::npos) << unknown;
+  EXPECT_NE(unknown.find("models.surface_tension"), std::string::npos) << unknown;
+  EXPECT_NE(unknown.find("pairwise_cosine"), std::string::npos) << unknown;
+}
+
 TEST(SceneFile, SeriesIntervalIsOptionalPositiveAndBounded) {
   EXPECT_EQ(loadScene(writeScene("no_series.yaml", validScene())).seriesInterval, 0);  // at the snapshots
   const auto scene = loadScene(writeScene("series.yaml", replaceLine(validScene(), 22, "  interval: 1.0e-4\n  series_interval: 1.0e-5")));

@@ -32,9 +32,10 @@ struct LambdaCalibration {
   const char* source = "not measured";  //!< the measurement behind the factor
 };
 
-//! The factor for a set-up: dimension, kernel, h/dx, H_pf/dx, density model and surroundings. Only
-//! the measured combinations return measured = true (a tolerance of 1e-6 on the ratios).
+//! The factor for a set-up: dimension, kernel, h/dx, H_pf/dx, density model, surroundings and pair
+//! profile. Only the measured combinations return measured = true (a tolerance of 1e-6 on the ratios).
 LambdaCalibration lambdaCalibration(int dimension, KernelType kernel, Real smoothingOverSpacing, Real cutoffOverSpacing,
-                                    DensityUpdate density, LiquidSurroundings surroundings);
+                                    DensityUpdate density, LiquidSurroundings surroundings,
+                                    PairForceProfile profile = PairForceProfile::Cosine);
 
 }  // namespace sph
