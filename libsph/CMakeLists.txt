@@ -21,6 +21,7 @@ add_library(pfsph_sph
   src/pairwise_force.cpp
   src/pairwise_calibration.cpp
   src/surface_tension.cpp
+  src/particle_shifting.cpp
   src/virial.cpp
   src/pairwise_energy.cpp
   src/droplet_shape.cpp

@@ -33,6 +33,7 @@ pfsph_add_test(NAME sph_unit_tests LABEL unit SOURCES
   sph/pairwise_force_test.cpp
   sph/pair_force_law_test.cpp
   sph/surface_tension_test.cpp
+  sph/particle_shifting_test.cpp
   sph/solver_features_test.cpp
   sph/droplet_shape_test.cpp
   sph/mirrored_drop_test.cpp

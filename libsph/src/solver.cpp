@@ -517,6 +517,17 @@ void Solver::correctDensity(Real dt) {
   for (Index i = 0; i < n; ++i) fluid_.density[i] = density0_[i] + dt * fluid_.densityRate[i];
 }
 
+void Solver::shiftParticles() {
+  wrapPositions();
+  refreshMirrorKinematics();
+  const FluidState s = makeState(time_);
+  computeParticleConcentration(s, concentration_);
+  refreshHalo(concentration_);
+  computeParticleShifts(s, settings_.shifting, settings_.particleSpacing, concentration_, shift_);
+#pragma omp parallel for schedule(static)
+  for (Index i = 0; i < fluid_.ownedCount(); ++i) fluid_.position[i] += shift_[static_cast<std::size_t>(i)];
+}
+
 Real Solver::step(Real dt) {
   removeEscapedParticles();
   // Reorder only between steps (the integrator holds per-particle copies during a step), and only when
@@ -543,6 +554,7 @@ Real Solver::step(Real dt) {
   evaluateAt(t + 0.5 * dt);
   integrator_.correct(owned(fluid_.position), owned(fluid_.velocity), owned(std::as_const(fluid_.acceleration)), dt);
   if (continuity) correctDensity(dt);
+  if (settings_.shifting.enabled) shiftParticles();
   keepOutOfWalls(dt);
   wrapPositions();
   keepOnFluidSide();

@@ -32,6 +32,11 @@ struct EllipticDropOptions {
   Real smoothingLengthRatio = 1.4;  //!< h / dx
   bool quarter = true;          //!< two mirror planes; false: the whole drop (do the planes hold it?)
   int dimension = 2;            //!< 3: a spheroid, semi-axes R0 (1 + e), R0, R0 / (1 + e), in octant or whole
+  //! The pair force's profile; the quartic's zero at repulsiveCore × H_pf.
+  PairForceProfile profile = PairForceProfile::Cosine;
+  Real repulsiveCore = 1.0 / 3;
+  Real shifting = 0;  //!< A of the particle shifting (sph/particle_shifting.hpp); 0: off
+  Real timeStepScale = 1;  //!< multiplies every time-step coefficient
 };
 
 struct AspectSample {
@@ -48,13 +53,20 @@ inline std::vector<AspectSample> runEllipticDrop(const EllipticDropOptions& o) {
   st.smoothingLengthRatio = o.smoothingLengthRatio;
   st.gravity = Vec3::Zero();
   st.densityUpdate = o.density;
+  st.timeStep.acoustic *= o.timeStepScale;
+  st.timeStep.viscous *= o.timeStepScale;
+  st.timeStep.force *= o.timeStepScale;
+  st.timeStep.capillary *= o.timeStepScale;
+  st.shifting.enabled = o.shifting > 0;
+  st.shifting.strength = o.shifting;
   if (o.density == DensityUpdate::Continuity) st.densityDiffusion = 0;
   Material water;
   water.soundSpeed = o.soundSpeed;
   water.dynamicViscosity = o.viscosity;
   const Real n = 1 / std::pow(dx, dim);
-  st.pairwise = PairwiseForceTable(cutoff, 1, 0);
-  st.pairwise.setFluidFluid(0, 0, sigma / (pairwiseForceLambda(dim, cutoff) * n * n));
+  const PairForceLaw law(o.profile, cutoff, o.repulsiveCore);
+  st.pairwise = PairwiseForceTable(law, 1, 0);
+  st.pairwise.setFluidFluid(0, 0, sigma / (law.lambda(dim) * n * n));
   st.pairwise.setSurfaceTension(sigma);
   Domain domain;
   if (o.quarter)

@@ -3,7 +3,7 @@
 //                      [initial cap angle, deg] [dimension] [profile.csv] [viscosity, Pa s] [no-slip (0|1)] [wall spacing / dx] [c0, m/s] [guard (0|1)] [anneal / √(σ/ρR0)] [anneal friction time, s] [H_pf/dx] [h/dx] [time-step scale] [jitter seed]`;
 //   one ridge on a tube (tests/wall/part_wettability.hpp): `sessile_scan ridge θ0 R0/dx end_time [H_pf/dx h/dx]`;
 //   a free drop started as an ellipse, or in 3D a spheroid (elliptic_drop.hpp):
-//     `sessile_scan ellipse e R0/dx end_time viscosity [anneal] [c0, m/s] [H_pf/dx] [continuity (0|1)] [quarter (1) | whole drop (0)] [h/dx] [dimension 2|3]`;
+//     `sessile_scan ellipse e R0/dx end_time viscosity [anneal] [c0, m/s] [H_pf/dx] [continuity (0|1)] [quarter (1) | whole drop (0)] [h/dx] [dimension 2|3] [quartic zero q0 (0: cosine)] [shifting A (0: off)] [time-step scale]`;
 //   a flat slab with the continuum λ (flat_slab.hpp), which measures λ_eff/λ for
 //   sph/pairwise_calibration.hpp: `sessile_scan slab dimension vacuum|gas|cohesive_gas H_pf/dx seed [summation (0|1)] [end time, s]`
 //   (a free-surface slab has continuity density unless summation is 1; with an end time every sample is printed);
@@ -36,6 +36,12 @@ int main(int argc, char** argv) {
     if (argc > 10) o.quarter = std::atoi(argv[10]) != 0;
     if (argc > 11) o.smoothingLengthRatio = std::atof(argv[11]);
     if (argc > 12) o.dimension = std::atoi(argv[12]);
+    if (argc > 13 && std::atof(argv[13]) > 0) {
+      o.profile = sph::PairForceProfile::Quartic;
+      o.repulsiveCore = std::atof(argv[13]);
+    }
+    if (argc > 14) o.shifting = std::atof(argv[14]);
+    if (argc > 15) o.timeStepScale = std::atof(argv[15]);
     for (const auto& a : elliptic_drop::runEllipticDrop(o))
       std::cout << "t " << a.time << " aspect " << a.aspect << " umax " << a.maxSpeed << "\n";
     return 0;

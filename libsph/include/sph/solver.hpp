@@ -18,6 +18,7 @@
 #include "sph/material.hpp"
 #include "sph/neighbor_list.hpp"
 #include "sph/pairwise_force.hpp"
+#include "sph/particle_shifting.hpp"
 #include "sph/particles.hpp"
 #include "sph/time_step.hpp"
 #include "sph/pairwise_energy.hpp"
@@ -78,6 +79,8 @@ struct SolverSettings {
   bool pairForceInWallPressure = true;
   //! No-slip walls (the default) or free-slip ones (no shear stress; the wall stays impermeable).
   bool wallNoSlip = true;
+  //! Particle shifting after each step (sph/particle_shifting.hpp); off by default.
+  ParticleShiftingSettings shifting;
 };
 
 //! The stages of a force evaluation, for the cost accounting below (docs/performance.md).
@@ -212,6 +215,8 @@ class Solver {
   void keepOnFluidSide();
   //! sph::reflectOutOfWall for every wall; counts into wallReflections_.
   void keepOutOfWalls(Real dt);
+  //! Moves the owned particles by computeParticleShifts at the end of a step.
+  void shiftParticles();
   void predictDensity(Real dt);
   void correctDensity(Real dt);
   void removeEscapedParticles();
@@ -248,6 +253,8 @@ class Solver {
   std::vector<Vec3> pairAcceleration_;  //!< SolverSettings::pairForceInWallPressure's body force
   std::vector<Vec3> fluidPairForce_;    //!< its fluid part near walls, which the force pass reuses
   std::vector<unsigned char> fluidPairForceKnown_;
+  std::vector<Vec3> shift_;            //!< SolverSettings::shifting's δr, per owned particle
+  std::vector<Real> concentration_;    //!< and the concentration it follows, halo included
   long long lastReorderStep_ = -1;
   long long neighbourBuilds_ = 0;
   long long removed_ = 0;
