@@ -16,6 +16,7 @@ packages=(
   clang libclang-rt-dev libomp-dev   # libFuzzer harnesses (scripts/fuzz.sh)
   valgrind                 # scripts/valgrind.sh
   python3 python3-numpy python3-matplotlib python3-h5py   # plots of validation output
+  python3-scipy            # reference solutions (scripts/validation/capillary_wave.py)
 )
 
 missing=()
