@@ -76,6 +76,9 @@ pfsph_add_test(NAME physics_tests LABEL physics TIMEOUT 900 SOURCES
   wall/cantilever_test.cpp
   wall/leak_test.cpp
   wall/wettability_reduced_test.cpp
+  validation/capillary_wave_reduced_test.cpp
+  KNOWN_MISSES
+    CapillaryWaveReduced.FollowsProsperettiAtThirtyTwoParticlesPerWavelength
 )
 target_compile_definitions(physics_tests PRIVATE PFSPH_MESH_DIR="${PROJECT_SOURCE_DIR}/meshes")
 # 3 h per test: the longest, the 30° cap at R0/dx = 16 with H_pf = 8 dx, takes 1.8 h on one core.
@@ -87,7 +90,9 @@ pfsph_add_test(NAME validation_tests LABEL validation TIMEOUT 10800 SOURCES
   validation/soft_plate_test.cpp
   wall/leak_scan_test.cpp
   wall/wettability_test.cpp
+  validation/capillary_wave_test.cpp
   KNOWN_MISSES
+    CapillaryWave.FollowsProsperettiAtTwoResolutions
     EllipticDrop.RelaxesToACircleAtSixteenParticlesPerRadius
     StaticDroplet.FreeSurfaceOctantFollowsLaplace
     StaticDroplet.InteriorPressureAgainstCurvatureOverThreeRadii

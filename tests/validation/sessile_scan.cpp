@@ -4,6 +4,8 @@
 //   one ridge on a tube (tests/wall/part_wettability.hpp): `sessile_scan ridge θ0 R0/dx end_time [H_pf/dx h/dx]`;
 //   a free drop started as an ellipse, or in 3D a spheroid (elliptic_drop.hpp):
 //     `sessile_scan ellipse e R0/dx end_time viscosity [anneal] [c0, m/s] [H_pf/dx] [continuity (0|1)] [quarter (1) | whole drop (0)] [h/dx] [dimension 2|3] [quartic zero q0 (0: cosine)] [shifting A (0: off)] [time-step scale]`;
+//   a standing capillary wave on a flat free surface (capillary_wave.hpp), printing t and a(t):
+//     `sessile_scan wave L/dx periods [amplitude a0/L] [viscosity] [model] [H_pf/dx] [continuity (0|1)] [c0 factor] [h/dx] [shifting A]`;
 //   a flat slab with the continuum λ (flat_slab.hpp), which measures λ_eff/λ for
 //   sph/pairwise_calibration.hpp: `sessile_scan slab dimension vacuum|gas|cohesive_gas H_pf/dx seed [summation (0|1)] [end time, s]`
 //   (a free-surface slab has continuity density unless summation is 1; with an end time every sample is printed);
@@ -17,12 +19,33 @@
 #include <numbers>
 
 #include "../wall/part_wettability.hpp"
+#include "capillary_wave.hpp"
 #include "elliptic_drop.hpp"
 #include "flat_slab.hpp"
 #include "sessile_drop.hpp"
 #include "wall_film.hpp"
 
 int main(int argc, char** argv) {
+  if (argc >= 4 && std::strcmp(argv[1], "wave") == 0) {
+    capillary_wave::WaveOptions o;
+    o.wavelengthOverDx = std::atof(argv[2]);
+    o.periods = std::atof(argv[3]);
+    if (argc > 4) o.amplitude = std::atof(argv[4]);
+    if (argc > 5) o.viscosity = std::atof(argv[5]);
+    if (argc > 6) o.model = argv[6];
+    if (argc > 7) o.cutoffOverDx = std::atof(argv[7]);
+    if (argc > 8 && std::atoi(argv[8]) != 0) o.density = sph::DensityUpdate::Continuity;
+    if (argc > 9) o.soundSpeedFactor = std::atof(argv[9]);
+    if (argc > 10) o.smoothingOverDx = std::atof(argv[10]);
+    if (argc > 11) o.shifting = std::atof(argv[11]);
+    const auto run = capillary_wave::runCapillaryWave(o);
+    std::cout << "# omega0 " << run.omega0 << " calibration " << run.calibration << "\nt,a\n";
+    for (const auto& x : run.samples) std::cout << x.time << "," << x.amplitude << "\n";
+    const auto w = capillary_wave::analyseWave(run.samples);
+    std::cerr << "wave: " << w.zeroCrossings << " zero crossings, omega " << w.omega << " rad/s, decay " << w.decay
+              << " 1/s, second half's mean a/a0 " << w.frozenAt << "\n";
+    return 0;
+  }
   if (argc >= 6 && std::strcmp(argv[1], "ellipse") == 0) {
     elliptic_drop::EllipticDropOptions o;
     o.elongation = std::atof(argv[2]);
