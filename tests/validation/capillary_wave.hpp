@@ -33,6 +33,9 @@ struct WaveOptions {
   Real soundSpeedFactor = 1;  //!< c0 over the scene rule's
   Real smoothingOverDx = 1.4; //!< h/dx
   Real shifting = 0;          //!< A of the particle shifting (sph/particle_shifting.hpp); 0: off
+  //! 0: a capillary wave (σ of water, no gravity); g > 0: a gravity wave of plain SPH (σ = 0, gravity g),
+  //! the same free surface without the pair forces, ω0² = g k tanh(kD).
+  Real gravity = 0;
 };
 
 struct WaveSample {
@@ -41,17 +44,18 @@ struct WaveSample {
 
 struct WaveRun {
   std::vector<WaveSample> samples;  //!< 40 per inviscid period
-  Real omega0 = 0;                  //!< √(σk³/ρ)
+  Real omega0 = 0;                  //!< √(σk³/ρ), or √(g k tanh(kD)) for a gravity wave
   Real calibration = 1;             //!< the model's λ factor for this set-up
 };
 
 inline WaveRun runCapillaryWave(const WaveOptions& o) {
-  const Real L = o.wavelength, dx = L / o.wavelengthOverDx, depth = 0.5 * L, sigma = 0.0728, rho = 1000;
+  const Real L = o.wavelength, dx = L / o.wavelengthOverDx, depth = 0.5 * L, rho = 1000;
+  const Real sigma = o.gravity > 0 ? 0 : 0.0728;
   const Real k = 2 * std::numbers::pi / L;
   SolverSettings st;
   st.dimension = 2;
   st.particleSpacing = dx;
-  st.gravity = Vec3::Zero();
+  st.gravity = Vec3(0, -o.gravity, 0);
   st.densityUpdate = o.density;
   st.smoothingLengthRatio = o.smoothingOverDx;
   st.shifting.enabled = o.shifting > 0;
@@ -64,12 +68,17 @@ inline WaveRun runCapillaryWave(const WaveOptions& o) {
   in.density = o.density;
   in.surfaceTension = sigma;
   const SurfaceTensionRegistry models = builtInSurfaceTensionModels();
-  SurfaceTensionSetup tension = models.model(o.model).build(in);
-  st.pairwise = std::move(tension.pairwise);
+  SurfaceTensionSetup tension;
+  if (sigma > 0) {
+    tension = models.model(o.model).build(in);
+    st.pairwise = std::move(tension.pairwise);
+  }
   Material water;
   water.referenceDensity = rho;
   water.dynamicViscosity = o.viscosity;
-  water.soundSpeed = o.soundSpeedFactor * 10 * std::sqrt(7.06 * sigma / (rho * o.cutoffOverDx * dx));
+  // The scene rule: 10 × the fastest speed, here the PF-SPH bulk pressure's or the free fall's over the depth.
+  water.soundSpeed = o.soundSpeedFactor * 10 *
+                     (sigma > 0 ? std::sqrt(7.06 * sigma / (rho * o.cutoffOverDx * dx)) : std::sqrt(2 * o.gravity * depth));
   Domain domain;
   domain.lower = Vec3(0, 0, 0);
   domain.upper = Vec3(L, 2 * L, 0);
@@ -84,7 +93,7 @@ inline WaveRun runCapillaryWave(const WaveOptions& o) {
     s.fluid().add(moved, Vec3::Zero(), latticeParticleMass(rho, dx, 2), 0, id++);
   }
   WaveRun run;
-  run.omega0 = std::sqrt(sigma * k * k * k / rho);
+  run.omega0 = sigma > 0 ? std::sqrt(sigma * k * k * k / rho) : std::sqrt(o.gravity * k * std::tanh(k * depth));
   run.calibration = tension.calibration.factor;
   const Real period = 2 * std::numbers::pi / run.omega0, every = period / 40;
   auto amplitudeNow = [&] {
