@@ -16,27 +16,15 @@ using namespace sph;
 
 namespace {
 
-// Composite Simpson rule of f on [0, H] with n (even) intervals.
-template <class F>
-double simpson(F f, double H, int n) {
-  const double step = H / n;
-  double sum = f(0) + f(H);
-  for (int i = 1; i < n; ++i) sum += f(i * step) * (i % 2 ? 4 : 2);
-  return sum * step / 3;
-}
-
-TEST(PairwiseForce, LambdaMatchesQuadratureAndReferenceFigures) {
-  for (const double H : {1.0, 3.5e-5, 0.2}) {
-    const PairForceLaw cosine(PairForceProfile::Cosine, H);
-    const double q3 = -std::numbers::pi / 8 * simpson([&](double r) { return std::pow(r, 4) * cosine.shape(r); }, H, 20000);
-    const double q2 = -1.0 / 3 * simpson([&](double r) { return std::pow(r, 3) * cosine.shape(r); }, H, 20000);
-    EXPECT_NEAR(pairwiseForceLambda(3, H) / q3, 1.0, 1e-10) << H;
-    EXPECT_NEAR(pairwiseForceLambda(2, H) / q2, 1.0, 1e-10) << H;
-  }
-  // ../shared/refs/physics.md §10: 0.0423574 H⁵ and 0.0475678 H⁴.
+// pairwiseForceLambda is the cosine law's λ (checked against quadrature in pair_force_law_test.cpp),
+// with the closed-form figures 0.0423574 H⁵ and 0.0475678 H⁴.
+TEST(PairwiseForce, LambdaIsTheCosineLawsWithItsReferenceFigures) {
+  for (const double H : {1.0, 3.5e-5, 0.2})
+    for (const int dim : {2, 3}) EXPECT_EQ(pairwiseForceLambda(dim, H), PairForceLaw(PairForceProfile::Cosine, H).lambda(dim));
   EXPECT_NEAR(pairwiseForceLambda(3, 1.0), 0.0423574, 1e-7);
   EXPECT_NEAR(pairwiseForceLambda(2, 1.0), 0.0475678, 1e-7);
   EXPECT_THROW(pairwiseForceLambda(1, 1.0), std::invalid_argument);
+  EXPECT_THROW(pairwiseForceLambda(3, 0.0), std::invalid_argument);
 }
 
 TEST(PairwiseForce, FreeSurfaceStrengthsReproduceSigmaAndContactAngle) {
