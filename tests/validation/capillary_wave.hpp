@@ -1,8 +1,11 @@
 // A standing capillary wave on a flat free surface (2D): a liquid layer periodic in x over one
-// wavelength L, depth D = L/2 over a free-slip mirror plane, no gravity, started at rest with its
-// surface at y = D + a0 cos(kx): the lattice moved by the wave's own divergence-free displacement,
+// wavelength L, depth D = L/2 over a free-slip mirror plane, no gravity. The lattice (optionally first
+// settled flat under damping, a −= u/τ with τ = 0.2 ms, into the compression its pair forces hold it
+// at) is moved by the wave's own divergence-free displacement,
 //   ξ = a0 (−sin(kx) cosh(ky), cos(kx) sinh(ky)) / sinh(kD),
-// so that the liquid starts at its rest density. The amplitude of the first Fourier mode,
+// which puts the surface at y = D + a0 cos(kx) without compressing the liquid, and released at rest;
+// times count from the release. Each sample also holds the kinetic energy of all particles and of the
+// wave's own velocity field, to tell the wave's energy from what goes into particle motion. The amplitude of the first Fourier mode,
 //   a(t) = (2 dx²/L) Σ_i cos(k x_i)            (∫ η cos(kx) dx over the wavelength is a L/2),
 // is compared with Prosperetti's initial-value solution (scripts/validation/capillary_wave.py, free
 // surface: ω0² = σk³/ρ less its viscous shift, decay ≈ 2νk² and its correction). The set-up is the
@@ -36,10 +39,15 @@ struct WaveOptions {
   //! 0: a capillary wave (σ of water, no gravity); g > 0: a gravity wave of plain SPH (σ = 0, gravity g),
   //! the same free surface without the pair forces, ω0² = g k tanh(kD).
   Real gravity = 0;
+  Real settleTime = 0;  //!< [s] of damped settling of the flat layer before the wave starts
 };
 
 struct WaveSample {
   Real time = 0, amplitude = 0;  //!< [s], a(t) [m]
+  //! Kinetic energy of all particles, and of the wave's own velocity field, the projection of u onto
+  //! the mode ξ/a0 above [J per m of depth]: what is in neither went into particle noise.
+  Real kinetic = 0, modeKinetic = 0;
+  Vec3 meanVelocity = Vec3::Zero();  //!< of the layer [m/s]: a drift, not the wave
 };
 
 struct WaveRun {
@@ -79,6 +87,7 @@ inline WaveRun runCapillaryWave(const WaveOptions& o) {
   // The scene rule: 10 × the fastest speed, here the PF-SPH bulk pressure's or the free fall's over the depth.
   water.soundSpeed = o.soundSpeedFactor * 10 *
                      (sigma > 0 ? std::sqrt(7.06 * sigma / (rho * o.cutoffOverDx * dx)) : std::sqrt(2 * o.gravity * depth));
+  st.damping = {0, o.settleTime, 2e-4};
   Domain domain;
   domain.lower = Vec3(0, 0, 0);
   domain.upper = Vec3(L, 2 * L, 0);
@@ -87,28 +96,44 @@ inline WaveRun runCapillaryWave(const WaveOptions& o) {
   Solver s(st, MaterialTable({water}), domain);
   const Real a0 = o.amplitude * L;
   GlobalId id = 0;
-  for (const auto& p : latticePoints(Vec3(0, 0, 0), Vec3(L, depth, 0), dx, 2)) {
-    const Real scale = a0 / std::sinh(k * depth);
-    const Vec3 moved = p + scale * Vec3(-std::sin(k * p.x()) * std::cosh(k * p.y()), std::cos(k * p.x()) * std::sinh(k * p.y()), 0);
-    s.fluid().add(moved, Vec3::Zero(), latticeParticleMass(rho, dx, 2), 0, id++);
+  for (const auto& p : latticePoints(Vec3(0, 0, 0), Vec3(L, depth, 0), dx, 2))
+    s.fluid().add(p, Vec3::Zero(), latticeParticleMass(rho, dx, 2), 0, id++);
+  while (s.time() < o.settleTime) s.step();
+  const Real scale = a0 / std::sinh(k * depth);
+  for (Index i = 0; i < s.fluid().ownedCount(); ++i) {
+    Vec3& p = s.fluid().position[i];
+    p += scale * Vec3(-std::sin(k * p.x()) * std::cosh(k * p.y()), std::cos(k * p.x()) * std::sinh(k * p.y()), 0);
+    s.fluid().velocity[i] = Vec3::Zero();
   }
+  const Real start = s.time();
   WaveRun run;
   run.omega0 = sigma > 0 ? std::sqrt(sigma * k * k * k / rho) : std::sqrt(o.gravity * k * std::tanh(k * depth));
   run.calibration = tension.calibration.factor;
   const Real period = 2 * std::numbers::pi / run.omega0, every = period / 40;
-  auto amplitudeNow = [&] {
+  auto sampleNow = [&] {
     const auto& f = s.fluid();
-    Real sum = 0;
-    for (Index i = 0; i < f.ownedCount(); ++i) sum += std::cos(k * f.position[i].x());
-    return 2 * dx * dx / L * sum;
+    Real sum = 0, kinetic = 0, projection = 0, norm = 0, mass = 0;
+    Vec3 momentum = Vec3::Zero();
+    for (Index i = 0; i < f.ownedCount(); ++i) {
+      const Vec3& x = f.position[i];
+      sum += std::cos(k * x.x());
+      kinetic += 0.5 * f.mass[i] * f.velocity[i].squaredNorm();
+      momentum += f.mass[i] * f.velocity[i];
+      mass += f.mass[i];
+      const Vec3 mode = Vec3(-std::sin(k * x.x()) * std::cosh(k * x.y()), std::cos(k * x.x()) * std::sinh(k * x.y()), 0) /
+                        std::sinh(k * depth);
+      projection += f.mass[i] * f.velocity[i].dot(mode);
+      norm += f.mass[i] * mode.squaredNorm();
+    }
+    return WaveSample{s.time() - start, 2 * dx * dx / L * sum, kinetic, 0.5 * projection * projection / norm, momentum / mass};
   };
-  run.samples.push_back({0, amplitudeNow()});
+  run.samples.push_back(sampleNow());
   Real next = every;
-  while (s.time() < o.periods * period) {
+  while (s.time() - start < o.periods * period) {
     s.step();
-    if (s.time() < next) continue;
+    if (s.time() - start < next) continue;
     next += every;
-    run.samples.push_back({s.time(), amplitudeNow()});
+    run.samples.push_back(sampleNow());
   }
   return run;
 }

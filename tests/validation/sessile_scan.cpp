@@ -5,7 +5,7 @@
 //   a free drop started as an ellipse, or in 3D a spheroid (elliptic_drop.hpp):
 //     `sessile_scan ellipse e R0/dx end_time viscosity [anneal] [c0, m/s] [H_pf/dx] [continuity (0|1)] [quarter (1) | whole drop (0)] [h/dx] [dimension 2|3] [quartic zero q0 (0: cosine)] [shifting A (0: off)] [time-step scale]`;
 //   a standing capillary wave on a flat free surface (capillary_wave.hpp), printing t and a(t):
-//     `sessile_scan wave L/dx periods [amplitude a0/L] [viscosity] [model] [H_pf/dx] [continuity (0|1)] [c0 factor] [h/dx] [shifting A] [gravity g: a gravity wave without surface tension] [wavelength, m]`;
+//     `sessile_scan wave L/dx periods [amplitude a0/L] [viscosity] [model] [H_pf/dx] [continuity (0|1)] [c0 factor] [h/dx] [shifting A] [gravity g: a gravity wave without surface tension] [wavelength, m] [settling time, s]`;
 //   a flat slab with the continuum λ (flat_slab.hpp), which measures λ_eff/λ for
 //   sph/pairwise_calibration.hpp: `sessile_scan slab dimension vacuum|gas|cohesive_gas H_pf/dx seed [summation (0|1)] [end time, s]`
 //   (a free-surface slab has continuity density unless summation is 1; with an end time every sample is printed);
@@ -40,9 +40,10 @@ int main(int argc, char** argv) {
     if (argc > 11) o.shifting = std::atof(argv[11]);
     if (argc > 12) o.gravity = std::atof(argv[12]);
     if (argc > 13) o.wavelength = std::atof(argv[13]);
+    if (argc > 14) o.settleTime = std::atof(argv[14]);
     const auto run = capillary_wave::runCapillaryWave(o);
-    std::cout << "# omega0 " << run.omega0 << " calibration " << run.calibration << "\nt,a\n";
-    for (const auto& x : run.samples) std::cout << x.time << "," << x.amplitude << "\n";
+    std::cout << "# omega0 " << run.omega0 << " calibration " << run.calibration << "\nt,a,kinetic,mode_kinetic,mean_ux,mean_uy\n";
+    for (const auto& x : run.samples) std::cout << x.time << "," << x.amplitude << "," << x.kinetic << "," << x.modeKinetic << "," << x.meanVelocity.x() << "," << x.meanVelocity.y() << "\n";
     const auto w = capillary_wave::analyseWave(run.samples);
     std::cerr << "wave: " << w.zeroCrossings << " zero crossings, omega " << w.omega << " rad/s, decay " << w.decay
               << " 1/s, second half's mean a/a0 " << w.frozenAt << "\n";
