@@ -10,6 +10,7 @@
 #include <fstream>
 #include <set>
 #include <sstream>
+#include <stdexcept>
 
 #include "scene_limits.hpp"
 
@@ -431,11 +432,10 @@ SceneDescription readScene(const YAML::Node& root, const std::filesystem::path& 
     r.allowOnly(models, "models", {"surface_tension"});
     if (const auto v = models["surface_tension"]) {
       s.surfaceTensionModel = r.text(v, "models.surface_tension");
-      const auto known = sph::builtInSurfaceTensionModels().names();
-      if (std::find(known.begin(), known.end(), s.surfaceTensionModel) == known.end()) {
-        std::string list;
-        for (const auto& name : known) list += (list.empty() ? "" : ", ") + name;
-        r.fail(v, "models.surface_tension", "unknown model '" + s.surfaceTensionModel + "' (known: " + list + ")");
+      try {
+        sph::builtInSurfaceTensionModels().model(s.surfaceTensionModel);  // the registry names the known ones
+      } catch (const std::invalid_argument& e) {
+        r.fail(v, "models.surface_tension", e.what());
       }
     }
   }

@@ -44,9 +44,10 @@ Real computeParticleShifts(const FluidState& s, const ParticleShiftingSettings& 
   for (Index i = 0; i < n; ++i) {
     Vec3 gradient = Vec3::Zero(), weighted = Vec3::Zero();
     forEachNeighbour(s, i, [&](const Vec3& rij, Real volume) {
-      const Real dWdrOverR = kernel.derivativeOverR(rij.norm());
+      const Real r = rij.norm();
+      const Real dWdrOverR = kernel.derivativeOverR(r);
       if (dWdrOverR == 0) return;
-      const Real ratio = kernel.value(rij.norm()) / referenceW;
+      const Real ratio = kernel.value(r) / referenceW;
       const Vec3 gradW = dWdrOverR * rij;
       gradient += volume * gradW;
       weighted += (volume * (1 + o.antiClumping * ratio * ratio * ratio * ratio)) * gradW;

@@ -46,6 +46,7 @@ TEST(PairForceLaw, CosineRepelsInsideAThirdOfTheCutoffAndAttractsBeyond) {
   EXPECT_NEAR(law.shape(1.0), 0, 1e-15);
   EXPECT_LT(law.shape(2.0), 0);
   EXPECT_NEAR(law.shape(H), 0, 1e-15);
+  EXPECT_EQ(law.forceOverDistance(1.0, 3.01), 0.0);  // beyond the cutoff
 }
 
 TEST(PairForceLaw, QuarticHasItsZerosAndAFlatEndAtTheCutoff) {
