@@ -110,7 +110,6 @@ struct Lanes {
   Lanes(V x) : v(x) {}  // NOLINT(google-explicit-constructor): the raw register is the value
   explicit Lanes(double x) : v(_mm256_set1_pd(x)) {}
 };
-inline Lanes operator+(Lanes a, Lanes b) { return _mm256_add_pd(a.v, b.v); }
 inline Lanes operator-(Lanes a, Lanes b) { return _mm256_sub_pd(a.v, b.v); }
 inline Lanes operator*(Lanes a, Lanes b) { return _mm256_mul_pd(a.v, b.v); }
 inline Lanes operator/(Lanes a, Lanes b) { return _mm256_div_pd(a.v, b.v); }
