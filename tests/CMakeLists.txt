@@ -77,8 +77,10 @@ pfsph_add_test(NAME physics_tests LABEL physics TIMEOUT 900 SOURCES
   wall/leak_test.cpp
   wall/wettability_reduced_test.cpp
   validation/capillary_wave_reduced_test.cpp
+  validation/shear_creep_test.cpp
   KNOWN_MISSES
     CapillaryWaveReduced.FollowsProsperettiAtThirtyTwoParticlesPerWavelength
+    ShearCreep.CosineAtFourSpacingsFlowsAtEveryStress
 )
 target_compile_definitions(physics_tests PRIVATE PFSPH_MESH_DIR="${PROJECT_SOURCE_DIR}/meshes")
 # 3 h per test: the longest, the 30° cap at R0/dx = 16 with H_pf = 8 dx, takes 1.8 h on one core.

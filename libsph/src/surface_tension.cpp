@@ -13,6 +13,8 @@ PairwiseSurfaceTension::PairwiseSurfaceTension(std::string name, PairForceProfil
 std::string PairwiseSurfaceTension::summary() const {
   if (profile_ == PairForceProfile::Cosine)
     return "pairwise force cos(3 pi r / 2H) (Tartakovsky & Panchenko 2016, the seed paper's eq. 7)";
+  if (profile_ == PairForceProfile::Attractive)
+    return "pairwise attraction -q (1 - q)^3, no repulsive core (Nugent & Posch 2000)";
   return "pairwise force (1 - q)^2 (1 + 2q + c q^2), zero at q = " + std::to_string(repulsiveCore_) +
          " and flat at the cutoff (Whebell et al. 2025)";
 }

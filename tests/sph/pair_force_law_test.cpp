@@ -21,7 +21,7 @@ double simpson(F f, double H, int n) {
   return sum * step / 3;
 }
 
-const PairForceProfile kProfiles[] = {PairForceProfile::Cosine, PairForceProfile::Quartic};
+const PairForceProfile kProfiles[] = {PairForceProfile::Cosine, PairForceProfile::Quartic, PairForceProfile::Attractive};
 
 }  // namespace
 
@@ -71,6 +71,46 @@ TEST(PairForceLaw, QuarticHasItsZerosAndAFlatEndAtTheCutoff) {
   const PairForceLaw half(PairForceProfile::Quartic, 1.0, 0.5);
   for (const double q : {0.1, 0.3, 0.7, 0.9})
     EXPECT_NEAR(half.shape(q), 1 - 11 * q * q + 18 * q * q * q - 8 * q * q * q * q, 1e-14) << q;  // terms up to 18: round-off
+}
+
+TEST(PairForceLaw, AttractiveIsTheWendlandGradientWithoutACore) {
+  const double H = 2.8;
+  const PairForceLaw law(PairForceProfile::Attractive, H);
+  for (int k = 0; k <= 1000; ++k) {
+    const double q = k / 1000.0;
+    EXPECT_NEAR(law.shape(q * H), -q * (1 - q) * (1 - q) * (1 - q), 1e-15) << q;
+    if (k > 0 && k < 1000) {
+      EXPECT_LT(law.shape(q * H), 0) << "attraction everywhere inside, q = " << q;
+    }
+  }
+  // The Wendland C2 kernel (1 − q)⁴ (1 + 4q) has the derivative −20 q (1 − q)³.
+  const double d = 1e-6;
+  for (const double q : {0.1, 0.25, 0.5, 0.8}) {
+    const auto wendland = [](double x) { return std::pow(1 - x, 4) * (1 + 4 * x); };
+    EXPECT_NEAR((wendland(q + d) - wendland(q - d)) / (2 * d), 20 * law.shape(q * H), 1e-8) << q;
+  }
+  // Its λ in closed form: 3D (π/8) B(6, 4) H⁵ = π H⁵ / 4032, 2D B(5, 4) H⁴ / 3 = H⁴ / 840.
+  EXPECT_NEAR(PairForceLaw(PairForceProfile::Attractive, 1.0).lambda(3), std::numbers::pi / 4032, 1e-15);
+  EXPECT_NEAR(PairForceLaw(PairForceProfile::Attractive, 1.0).lambda(2), 1.0 / 840, 1e-15);
+}
+
+TEST(PairForceLaw, VirialIsTheCohesionPressureOverStrengthAndDensitySquared) {
+  // p = (1/2d) ∫ r f(r) dV per unit s n², by quadrature, for every profile.
+  for (const auto profile : kProfiles) {
+    const double H = 0.7;
+    const PairForceLaw law(profile, H);
+    const double v3 = 2 * std::numbers::pi / 3 * simpson([&](double r) { return r * r * r * law.shape(r); }, H, 20000);
+    const double v2 = std::numbers::pi / 2 * simpson([&](double r) { return r * r * law.shape(r); }, H, 20000);
+    EXPECT_NEAR(law.virial(3) / v3, 1.0, 1e-10);
+    EXPECT_NEAR(law.virial(2) / v2, 1.0, 1e-10);
+  }
+  // The cosine's bulk pressure, 7.056 σ/H in 3D: virial/λ with σ = λ s n² (seed eq. 10).
+  const PairForceLaw cosine(PairForceProfile::Cosine, 1.0);
+  EXPECT_NEAR(cosine.virial(3) / cosine.lambda(3), -7.0561, 1e-4);
+  // The attraction's, 3D: (2π/3) B(5, 4) / (π/4032) = 9.6 σ/H; 2D: (π/2) B(4, 4) · 840 = 3π σ/H.
+  const PairForceLaw attraction(PairForceProfile::Attractive, 1.0);
+  EXPECT_NEAR(attraction.virial(3) / attraction.lambda(3), -9.6, 1e-12);
+  EXPECT_NEAR(attraction.virial(2) / attraction.lambda(2), -3 * std::numbers::pi, 1e-12);
 }
 
 TEST(PairForceLaw, ForceOverDistanceIsZeroOutsideTheOpenSupport) {

@@ -3,9 +3,11 @@
 //                      [initial cap angle, deg] [dimension] [profile.csv] [viscosity, Pa s] [no-slip (0|1)] [wall spacing / dx] [c0, m/s] [guard (0|1)] [anneal / √(σ/ρR0)] [anneal friction time, s] [H_pf/dx] [h/dx] [time-step scale] [jitter seed]`;
 //   one ridge on a tube (tests/wall/part_wettability.hpp): `sessile_scan ridge θ0 R0/dx end_time [H_pf/dx h/dx]`;
 //   a free drop started as an ellipse, or in 3D a spheroid (elliptic_drop.hpp):
-//     `sessile_scan ellipse e R0/dx end_time viscosity [anneal] [c0, m/s] [H_pf/dx] [continuity (0|1)] [quarter (1) | whole drop (0)] [h/dx] [dimension 2|3] [quartic zero q0 (0: cosine)] [shifting A (0: off)] [time-step scale]`;
+//     `sessile_scan ellipse e R0/dx end_time viscosity [anneal] [c0, m/s] [H_pf/dx] [continuity (0|1)] [quarter (1) | whole drop (0)] [h/dx] [dimension 2|3] [quartic zero q0 (0: cosine) | attractive] [shifting A (0: off)] [time-step scale]`;
 //   a standing capillary wave on a flat free surface (capillary_wave.hpp), printing t and a(t):
 //     `sessile_scan wave L/dx periods [amplitude a0/L] [viscosity] [model] [H_pf/dx] [continuity (0|1)] [c0 factor] [h/dx] [shifting A] [gravity g: a gravity wave without surface tension] [wavelength, m] [settling time, s]`;
+//   a periodic bulk under the Kolmogorov force (shear_creep.hpp), printing the response u0 over the
+//   Newtonian one: `sessile_scan creep L/dx τ0/(σ/R) [pair forces (0|1)] [p_b, Pa (−1: 7.06 σ/H_pf)] [H_pf/dx] [h/dx] [c0, m/s (−1: scene rule)] [viscosity] [quartic zero q0 (0: cosine) | attractive] [viscous times] [jitter/dx]`;
 //   a flat slab with the continuum λ (flat_slab.hpp), which measures λ_eff/λ for
 //   sph/pairwise_calibration.hpp: `sessile_scan slab dimension vacuum|gas|cohesive_gas H_pf/dx seed [summation (0|1)] [end time, s]`
 //   (a free-surface slab has continuity density unless summation is 1; with an end time every sample is printed);
@@ -23,6 +25,7 @@
 #include "elliptic_drop.hpp"
 #include "flat_slab.hpp"
 #include "sessile_drop.hpp"
+#include "shear_creep.hpp"
 #include "wall_film.hpp"
 
 int main(int argc, char** argv) {
@@ -49,6 +52,27 @@ int main(int argc, char** argv) {
               << " 1/s, second half's mean a/a0 " << w.frozenAt << "\n";
     return 0;
   }
+  if (argc >= 4 && std::strcmp(argv[1], "creep") == 0) {
+    shear_creep::CreepOptions o;
+    o.boxOverDx = std::atof(argv[2]);
+    o.stress = std::atof(argv[3]);
+    if (argc > 4) o.pairForces = std::atoi(argv[4]) != 0;
+    if (argc > 5) o.bulkPressure = std::atof(argv[5]);
+    if (argc > 6) o.cutoffOverDx = std::atof(argv[6]);
+    if (argc > 7) o.smoothingOverDx = std::atof(argv[7]);
+    if (argc > 8) o.soundSpeed = std::atof(argv[8]);
+    if (argc > 9) o.viscosity = std::atof(argv[9]);
+    if (argc > 10 && std::strcmp(argv[10], "attractive") == 0) o.profile = sph::PairForceProfile::Attractive;
+    else if (argc > 10 && std::atof(argv[10]) > 0) {
+      o.profile = sph::PairForceProfile::Quartic;
+      o.repulsiveCore = std::atof(argv[10]);
+    }
+    if (argc > 11) o.viscousTimes = std::atof(argv[11]);
+    if (argc > 12) o.jitter = std::atof(argv[12]);
+    const auto r = shear_creep::runShearCreep(o);
+    std::cout << "response " << r.response << " noise " << r.noise << " newtonian_u0 " << r.newtonian << "\n";
+    return 0;
+  }
   if (argc >= 6 && std::strcmp(argv[1], "ellipse") == 0) {
     elliptic_drop::EllipticDropOptions o;
     o.elongation = std::atof(argv[2]);
@@ -62,7 +86,8 @@ int main(int argc, char** argv) {
     if (argc > 10) o.quarter = std::atoi(argv[10]) != 0;
     if (argc > 11) o.smoothingLengthRatio = std::atof(argv[11]);
     if (argc > 12) o.dimension = std::atoi(argv[12]);
-    if (argc > 13 && std::atof(argv[13]) > 0) {
+    if (argc > 13 && std::strcmp(argv[13], "attractive") == 0) o.profile = sph::PairForceProfile::Attractive;
+    else if (argc > 13 && std::atof(argv[13]) > 0) {
       o.profile = sph::PairForceProfile::Quartic;
       o.repulsiveCore = std::atof(argv[13]);
     }

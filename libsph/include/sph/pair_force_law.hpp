@@ -11,6 +11,10 @@
 //! - Quartic, p(q) = (1 − q)² (1 + 2q + c q²), q = r/H, c = −(1 + 2 q0)/q0² (the polynomial family of
 //!   Whebell et al., JFM 2025, arXiv 2412.03810): p(0) = 1, p'(0) = 0, p(q0) = 0, and p = p' = 0 at
 //!   H, so the force and its slope vanish at the cutoff. q0 = 1/3 puts its zero where the cosine's is.
+//! - Attractive, −q (1 − q)³, the gradient of a Wendland C2 kernel of support H: cohesion without a
+//!   repulsive core (the van der Waals attraction of Nugent & Posch, Phys. Rev. E 62, 2000), so the
+//!   liquid's own pressure is its only short-range repulsion. Zero with its slope at r = 0 and, with
+//!   two more derivatives, at H.
 //!
 //! The generic code below is written over a lane type L with arithmetic operators and the free
 //! functions mulAdd, negMulAdd, floorOf, select, lessThan, greaterThan, equalTo, maskAnd and maskOr:
@@ -18,6 +22,7 @@
 //! AVX2 translation unit defines them for its four-lane type, found by argument-dependent lookup. That
 //! unit instantiates the laws only for its lane type, so no scalar function is compiled there with
 //! AVX2 instructions (src/fluid_rows_simd.hpp explains why that matters).
+#include <array>
 #include <concepts>
 #include <stdexcept>
 
@@ -40,6 +45,7 @@ inline bool maskOr(bool a, bool b) { return a || b; }
 enum class PairForceProfile {
   Cosine,   //!< cos(3π r/(2H)), seed eq. (7)
   Quartic,  //!< (1 − q)² (1 + 2q + c q²), zero at q0 (Whebell et al. 2025)
+  Attractive,  //!< −q (1 − q)³, attraction only (Nugent & Posch 2000)
 };
 
 //! One pair law: a profile at a cutoff. Cheap to copy; the force loops take it by value.
@@ -47,7 +53,7 @@ class PairForceLaw {
  public:
   PairForceLaw() = default;
   //! `repulsiveCore` is q0 of the quartic (its force changes sign at q0 H), in (0, 1); the cosine's
-  //! is 1/3 by its form and the argument must be 1/3 for it.
+  //! is 1/3 by its form and the argument must be 1/3 for it; the attractive profile ignores it.
   PairForceLaw(PairForceProfile profile, double cutoff, double repulsiveCore = 1.0 / 3)
       : profile_(profile), cutoff_(cutoff), inverseCutoff_(cutoff > 0 ? 1 / cutoff : 0), repulsiveCore_(repulsiveCore) {
     if (!(cutoff >= 0)) throw std::invalid_argument("pairwise-force cutoff must not be negative");
@@ -55,12 +61,15 @@ class PairForceLaw {
       throw std::invalid_argument("the pair force's repulsive core must lie strictly between 0 and the cutoff");
     if (profile == PairForceProfile::Cosine && !(repulsiveCore > 0.3333333 && repulsiveCore < 0.3333334))
       throw std::invalid_argument("the cosine pair force changes sign at H/3 by its form");
+    if (profile == PairForceProfile::Attractive) {
+      // −q (1 − q)³ = −q + 3q² − 3q³ + q⁴
+      polynomial_ = {0, -1, 3, -3, 1};
+      return;
+    }
     const double q0 = repulsiveCore;
     const double c = -(1 + 2 * q0) / (q0 * q0);
     // (1 − q)² (1 + 2q + c q²) = 1 + (c − 3) q² + (2 − 2c) q³ + c q⁴
-    quartic2_ = c - 3;
-    quartic3_ = 2 - 2 * c;
-    quartic4_ = c;
+    polynomial_ = {1, 0, c - 3, 2 - 2 * c, c};
   }
 
   PairForceProfile profile() const { return profile_; }
@@ -71,7 +80,8 @@ class PairForceLaw {
   template <class L> L shape(L r) const {
     if (profile_ == PairForceProfile::Cosine) return cosineShape(r);
     const L q = r * L(inverseCutoff_);
-    return mulAdd(q * q, mulAdd(q, mulAdd(q, L(quartic4_), L(quartic3_)), L(quartic2_)), L(1));
+    const auto& a = polynomial_;
+    return mulAdd(mulAdd(mulAdd(mulAdd(L(a[4]), q, L(a[3])), q, L(a[2])), q, L(a[1])), q, L(a[0]));
   }
 
   //! s f(r)/r for 0 < r < H, exactly 0 elsewhere: the factor of r_ij in the pair force. The one
@@ -88,6 +98,12 @@ class PairForceLaw {
   //! λ of seed eq. (10) for a flat interface with pair correlation 1:
   //!   3D: −(π/8) ∫₀ᴴ r⁴ f(r) dr,   2D: −(1/3) ∫₀ᴴ r³ f(r) dr.
   double lambda(int dimension) const;
+
+  //! The bulk pressure that the pairs' cohesion takes off a uniform liquid of pair correlation 1,
+  //! per unit s n² (the virial: 3D (2π/3) ∫₀ᴴ r³ f dr, 2D (π/2) ∫₀ᴴ r² f dr; negative for a cohesive
+  //! law). A drop's interior sits at −s n² × this (plus the Laplace pressure): the pressure its
+  //! equation of state must hold (7.06 σ/H for the cosine in 3D).
+  double virial(int dimension) const;
 
  private:
   // cos(3π r/(2H)) without libm (the pair loops call it for every pair within H, about 250 per
@@ -120,9 +136,12 @@ class PairForceLaw {
     return select(negative, L(0) - magnitude, magnitude);
   }
 
+  double moment(int m) const;  //!< ∫₀¹ q^m f(q) dq
+  void checkMoments(int dimension) const;
+
   PairForceProfile profile_ = PairForceProfile::Cosine;
   double cutoff_ = 0, inverseCutoff_ = 0, repulsiveCore_ = 1.0 / 3;
-  double quartic2_ = 0, quartic3_ = 0, quartic4_ = 0;
+  std::array<double, 5> polynomial_{};  //!< a_k of the polynomial profiles, p(q) = Σ a_k q^k
 };
 
 }  // namespace sph
