@@ -22,6 +22,7 @@
 #include "sph/lattice.hpp"
 #include "sph/pairwise_calibration.hpp"
 #include "sph/solver.hpp"
+#include "sph/surface_tension.hpp"
 #include "wall/particle_wall.hpp"
 #include "wall/primitives.hpp"
 
@@ -106,9 +107,14 @@ BenchScene droplet(int radiusOverDx, bool withAir, bool resting = false) {
   water.referenceDensity = 1000;
   water.dynamicViscosity = 1e-3;
   // c0 as the scene builder chooses it: 10 x the fastest of the impact speed, the capillary speed and
-  // the speed of the PF-SPH bulk pressure 7.06 sigma/H.
+  // the speed of the cohesion's bulk pressure (7.06 sigma/H for the cosine).
+  sph::SurfaceTensionInputs cohesionInputs;
+  cohesionInputs.spacing = dx;
+  cohesionInputs.cutoffOverSpacing = H / dx;
+  cohesionInputs.surfaceTension = sigma;
+  const Real cohesion = sph::builtInSurfaceTensionModels().model(sph::kDefaultSurfaceTensionModel).bulkPressure(cohesionInputs);
   water.soundSpeed = 10 * std::max({U, std::sqrt(2 * sigma / (water.referenceDensity * R)),
-                                    std::sqrt(7.06 * sigma / (water.referenceDensity * H))});
+                                    std::sqrt(cohesion / water.referenceDensity)});
   water.bordersVacuum = !withAir;
   std::vector<sph::Material> phases{water};
   if (withAir) {

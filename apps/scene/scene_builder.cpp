@@ -300,17 +300,21 @@ BuiltScene buildScene(const SceneDescription& s) {
            "the free-fall speed over the domain's height");
   if (liquid.surfaceTension > 0 && num.haveDroplet)
     consider(std::sqrt(2 * liquid.surfaceTension / (liquid.density * 0.5 * num.diameter)), "the capillary speed sqrt(2 sigma/(rho R))");
-  // The pairwise cohesion holds the bulk at about +7.06 sigma/H_pf (physics.md §1.3), more than a
+  // The model's cohesion holds the bulk at a pressure (7.06 sigma/H_pf for the cosine) above any
   // Laplace jump at any resolution; c0 must keep the compression it causes near 1 %.
-  if (liquid.surfaceTension > 0)
-    consider(std::sqrt(7.06 * liquid.surfaceTension / (liquid.density * s.pairwiseCutoffRatio * dx)),
-             "the speed of the PF-SPH bulk pressure sqrt(7.06 sigma/(rho H_pf))");
+  const sph::SurfaceTensionRegistry models = sph::builtInSurfaceTensionModels();
+  sph::SurfaceTensionInputs cohesionInputs;
+  cohesionInputs.spacing = dx;
+  cohesionInputs.cutoffOverSpacing = s.pairwiseCutoffRatio;
+  cohesionInputs.surfaceTension = liquid.surfaceTension;
+  const Real cohesion = liquid.surfaceTension > 0 ? models.model(s.surfaceTensionModel).bulkPressure(cohesionInputs) : 0;
+  if (cohesion > 0)
+    consider(std::sqrt(cohesion / liquid.density), "the speed of the cohesion's bulk pressure sqrt(p_cohesion/rho)");
   if (liquid.soundSpeed) {
     water.soundSpeed = *liquid.soundSpeed;
     built.soundSpeedReason = "given in the scene";
     // The strength_cutoff stability map (docs/validation.md): a drop holds while the cohesion's bulk
-    // pressure 7.06 sigma/H_pf stays below about 0.15 of the Tait stiffness rho c0^2/7; at 0.4 it clusters.
-    const Real cohesion = 7.06 * liquid.surfaceTension / (s.pairwiseCutoffRatio * dx);
+    // pressure stays below about 0.15 of the Tait stiffness rho c0^2/7; at 0.4 it clusters.
     const Real stiffness = liquid.density * water.soundSpeed * water.soundSpeed / water.taitExponent;
     if (cohesion > 0.15 * stiffness)
       built.warnings.push_back(fmt::format(
@@ -381,7 +385,6 @@ BuiltScene buildScene(const SceneDescription& s) {
     in.phases = s.gas ? 2 : 1;  // the gas, phase 1, carries no pairwise force
     in.surfaceTension = liquid.surfaceTension;
     in.contactAngles = angles;
-    const sph::SurfaceTensionRegistry models = sph::builtInSurfaceTensionModels();
     sph::SurfaceTensionSetup tension = models.model(s.surfaceTensionModel).build(in);
     if (!tension.calibration.measured)
       built.warnings.push_back(fmt::format(

@@ -44,6 +44,12 @@ SurfaceTensionSetup PairwiseSurfaceTension::build(const SurfaceTensionInputs& in
   return out;
 }
 
+Real PairwiseSurfaceTension::bulkPressure(const SurfaceTensionInputs& in) const {
+  if (!(in.spacing > 0)) throw std::invalid_argument("surface tension: the particle spacing must be positive");
+  const PairForceLaw law(profile_, in.cutoffOverSpacing * in.spacing, repulsiveCore_);
+  return -in.surfaceTension * law.virial(in.dimension) / law.lambda(in.dimension);
+}
+
 void SurfaceTensionRegistry::add(std::unique_ptr<SurfaceTensionModel> model) {
   for (const auto& m : models_)
     if (m->name() == model->name()) throw std::invalid_argument("surface-tension model '" + model->name() + "' is registered twice");

@@ -69,6 +69,18 @@ TEST(SurfaceTension, EachModelBuildsSigmaAndTheContactAnglesFromItsOwnLaw) {
   EXPECT_EQ(registry.model("pairwise_quartic").build(in).calibration.factor, 1.0);
 }
 
+TEST(SurfaceTension, BulkPressureIsEachLawsContinuumCohesion) {
+  // The cosine's 7.06 σ/H_pf in 3D (the sound-speed rule's scale); the quartic with its zero at H/3,
+  // p = 1 − 18q² + 32q³ − 15q⁴, by its moments: (2π/3) ∫q³p / ((π/8) ∫q⁴p) = 7.5 σ/H_pf.
+  const SurfaceTensionRegistry registry = builtInSurfaceTensionModels();
+  const SurfaceTensionInputs in = freeSurfaceDrop();
+  const Real H = in.cutoffOverSpacing * in.spacing;
+  EXPECT_NEAR(registry.model("pairwise_cosine").bulkPressure(in) * H / in.surfaceTension, 7.0561, 1e-4);
+  const Real m3 = 1.0 / 4 - 18.0 / 6 + 32.0 / 7 - 15.0 / 8, m4 = 1.0 / 5 - 18.0 / 7 + 32.0 / 8 - 15.0 / 9;
+  EXPECT_NEAR(registry.model("pairwise_quartic").bulkPressure(in) * H / in.surfaceTension, 16.0 / 3 * m3 / m4, 1e-9);
+  EXPECT_NEAR(16.0 / 3 * m3 / m4, 7.5, 1e-12);
+}
+
 TEST(SurfaceTension, ImpossibleInputsAreRefused) {
   const SurfaceTensionRegistry registry = builtInSurfaceTensionModels();
   SurfaceTensionInputs in = freeSurfaceDrop();

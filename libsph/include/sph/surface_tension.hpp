@@ -49,6 +49,10 @@ class SurfaceTensionModel {
   virtual std::string summary() const = 0;
   //! Throws std::invalid_argument naming an impossible input.
   virtual SurfaceTensionSetup build(const SurfaceTensionInputs& in) const = 0;
+  //! The pressure [Pa] that the model's cohesion holds a liquid's interior at, beyond the Laplace
+  //! jump: what the equation of state must carry, so the scale of the sound-speed rule. Needs only
+  //! the dimension, spacing, cutoff ratio and σ of `in`; 0 for a model without bulk cohesion.
+  virtual Real bulkPressure(const SurfaceTensionInputs& in) const = 0;
 };
 
 //! Pairwise-force SPH (Tartakovsky & Panchenko 2016): s_ll from σ by seed eq. (10) with λ of the pair
@@ -60,6 +64,9 @@ class PairwiseSurfaceTension final : public SurfaceTensionModel {
   std::string name() const override { return name_; }
   std::string summary() const override;
   SurfaceTensionSetup build(const SurfaceTensionInputs& in) const override;
+  //! The continuum cohesion pressure of a liquid of tension σ under the law (pair correlation 1):
+  //! −σ × PairForceLaw::virial / λ, 7.06 σ/H_pf for the cosine in 3D.
+  Real bulkPressure(const SurfaceTensionInputs& in) const override;
 
  private:
   std::string name_;
