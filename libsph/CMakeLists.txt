@@ -22,6 +22,7 @@ add_library(pfsph_sph
   src/pairwise_calibration.cpp
   src/surface_tension.cpp
   src/particle_shifting.cpp
+  src/continuum_surface_force.cpp
   src/virial.cpp
   src/pairwise_energy.cpp
   src/droplet_shape.cpp

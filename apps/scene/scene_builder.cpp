@@ -353,8 +353,11 @@ BuiltScene buildScene(const SceneDescription& s) {
   // contact angles move far towards non-wetting (90° → 106°, 120° → 156°, measured), while summation
   // keeps them within a few degrees at 60°–90° (docs/ARCHITECTURE.md, "Surface tension").
   // With a gas, summation with per-phase reference densities (seed eq. 4), which keeps the densities
-  // right on both sides of a 1000:1 interface.
-  settings.densityUpdate = liquid.surfaceTension > 0 || s.gas ? sph::DensityUpdate::Summation : sph::DensityUpdate::Continuity;
+  // right on both sides of a 1000:1 interface. A surface-tension model may ask for its own free-surface
+  // density (the continuum surface force needs continuity).
+  settings.densityUpdate = s.gas ? sph::DensityUpdate::Summation
+                           : liquid.surfaceTension > 0 ? models.model(s.surfaceTensionModel).freeSurfaceDensity()
+                                                       : sph::DensityUpdate::Continuity;
 
   // Surfaces: one global id per (wall, STL surface), each with its contact angle.
   std::vector<Real> angles;
@@ -385,10 +388,15 @@ BuiltScene buildScene(const SceneDescription& s) {
     in.phases = s.gas ? 2 : 1;  // the gas, phase 1, carries no pairwise force
     in.surfaceTension = liquid.surfaceTension;
     in.contactAngles = angles;
-    sph::SurfaceTensionSetup tension = models.model(s.surfaceTensionModel).build(in);
+    sph::SurfaceTensionSetup tension;
+    try {
+      tension = models.model(s.surfaceTensionModel).build(in);
+    } catch (const std::invalid_argument& e) {
+      fail(s.surfaceTensionModelLine, "models.surface_tension", e.what());
+    }
     if (!tension.calibration.measured)
       built.warnings.push_back(fmt::format(
-          "the PF-SPH surface tension is not calibrated for this set-up ({}, {} density, {}, h/dx = {}, "
+          "the surface tension is not calibrated for this set-up ({}, {} density, {}, h/dx = {}, "
           "H_pf/dx = {}): {} (docs/ARCHITECTURE.md, 'Surface tension')",
           s.surfaceTensionModel, settings.densityUpdate == sph::DensityUpdate::Summation ? "summation" : "continuity",
           s.gas ? "in gas" : "free surface", settings.smoothingLengthRatio, s.pairwiseCutoffRatio,
@@ -397,6 +405,7 @@ BuiltScene buildScene(const SceneDescription& s) {
               : "measured, the effective sigma is 0.95-1.06 x sigma on a flat slab and 1.05-1.07 x on the "
                 "validation's static droplets (R/dx = 10-16, mean of five packings; docs/validation.md, section 4)"));
     settings.pairwise = std::move(tension.pairwise);
+    settings.surfaceForce = tension.surfaceForce;
     // A resting drop's shape is held by the particle packing's yield, whose hold grows with R/H_pf
     // (at H_pf = R/2 the 30° cap at R/dx = 16 reaches 30.7°).
     if (num.haveDroplet && !angles.empty() && num.particlesPerRadius > kYieldFreeRadiusOverCutoff * s.pairwiseCutoffRatio)

@@ -102,6 +102,7 @@ struct SceneDescription {
   Real pairwiseCutoffRatio = 4;          //!< H_pf/dx
   //! models.surface_tension: a name of sph::builtInSurfaceTensionModels
   std::string surfaceTensionModel = sph::kDefaultSurfaceTensionModel;
+  int surfaceTensionModelLine = 0;       //!< of models.surface_tension (0: not given)
   Real timeStepFactor = 1;               //!< scales every safety coefficient of sph::TimeStepCoefficients
   bool wallNoSlip = true;                //!< wall_slip: no_slip (Adami's ghost velocity) or free_slip
   Vec3 gravity = Vec3(0, 0, -9.81);

@@ -432,6 +432,7 @@ SceneDescription readScene(const YAML::Node& root, const std::filesystem::path& 
     r.allowOnly(models, "models", {"surface_tension"});
     if (const auto v = models["surface_tension"]) {
       s.surfaceTensionModel = r.text(v, "models.surface_tension");
+      s.surfaceTensionModelLine = v.Mark().line + 1;
       try {
         sph::builtInSurfaceTensionModels().model(s.surfaceTensionModel);  // the registry names the known ones
       } catch (const std::invalid_argument& e) {

@@ -313,7 +313,14 @@ void Solver::evaluateAt(Real t) {
   FluidState s = prepareFields(t);
   ++evaluations_;
   double start = omp_get_wtime();
-  const long long forcePairs = computeAccelerations(s);
+  long long forcePairs = computeAccelerations(s);
+  if (settings_.surfaceForce.enabled) {
+    forcePairs += computeColourNormals(s, settings_.surfaceForce, colourNormal_);
+    refreshMirrorVectors(colourNormal_);
+    forcePairs += computeSurfaceCurvature(s, settings_.surfaceForce, colourNormal_, curvature_);
+    refreshHalo(curvature_);
+    forcePairs += addContinuumSurfaceForce(s, settings_.surfaceForce, colourNormal_, curvature_);
+  }
   account(Stage::Forces, start, forcePairs);
   if (settings_.densityUpdate == DensityUpdate::Continuity) {
     start = omp_get_wtime();
@@ -344,8 +351,8 @@ TimeStepChoice Solver::chooseTimeStep() const {
   }
   TimeStepInputs in{kernel_.smoothingLength(), materials_.maxSoundSpeed(),          std::sqrt(maxSpeed2),
                     materials_.maxKinematicViscosity(), std::sqrt(maxAccel2), settings_.maxTimeStep};
-  if (settings_.pairwise.enabled()) {
-    in.surfaceTension = settings_.pairwise.surfaceTension();
+  if (settings_.pairwise.enabled() || settings_.surfaceForce.enabled) {
+    in.surfaceTension = settings_.pairwise.enabled() ? settings_.pairwise.surfaceTension() : settings_.surfaceForce.surfaceTension;
     Real lightest = materials_[0].referenceDensity, heaviest = lightest;
     for (int ph = 1; ph < materials_.size(); ++ph) {
       lightest = std::min(lightest, materials_[ph].referenceDensity);

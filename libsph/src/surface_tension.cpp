@@ -50,6 +50,26 @@ Real PairwiseSurfaceTension::bulkPressure(const SurfaceTensionInputs& in) const 
   return -in.surfaceTension * law.virial(in.dimension) / law.lambda(in.dimension);
 }
 
+std::string ContinuumSurfaceTension::summary() const {
+  return "continuum surface force -sigma kappa n on the colour gradient (Brackbill et al. 1992, Morris 2000; curvature "
+         "normalised as in Adami et al. 2010), continuity density, no contact angle at walls; at a free surface it "
+         "needs a viscous liquid (unstable at water's viscosity, docs/validation.md)";
+}
+
+SurfaceTensionSetup ContinuumSurfaceTension::build(const SurfaceTensionInputs& in) const {
+  if (!(in.spacing > 0)) throw std::invalid_argument("surface tension: the particle spacing must be positive");
+  if (!in.contactAngles.empty())
+    throw std::invalid_argument("surface tension: the csf model imposes no contact angle at walls; a scene with wall "
+                                "surfaces needs a pairwise model (" + std::string(kDefaultSurfaceTensionModel) + ")");
+  SurfaceTensionSetup out;
+  out.model = name();
+  out.surfaceForce.enabled = in.surfaceTension > 0;
+  out.surfaceForce.liquidPhase = in.liquidPhase;
+  out.surfaceForce.surfaceTension = in.surfaceTension;
+  out.surfaceForce.freeSurface = in.surroundings == LiquidSurroundings::Vacuum;
+  return out;
+}
+
 void SurfaceTensionRegistry::add(std::unique_ptr<SurfaceTensionModel> model) {
   for (const auto& m : models_)
     if (m->name() == model->name()) throw std::invalid_argument("surface-tension model '" + model->name() + "' is registered twice");
@@ -74,6 +94,7 @@ SurfaceTensionRegistry builtInSurfaceTensionModels() {
   SurfaceTensionRegistry registry;
   registry.add(std::make_unique<PairwiseSurfaceTension>(kDefaultSurfaceTensionModel, PairForceProfile::Cosine));
   registry.add(std::make_unique<PairwiseSurfaceTension>("pairwise_quartic", PairForceProfile::Quartic));
+  registry.add(std::make_unique<ContinuumSurfaceTension>());
   return registry;
 }
 

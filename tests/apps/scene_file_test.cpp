@@ -125,10 +125,20 @@ TEST(SceneFile, SurfaceTensionModelIsChosenByName) {
   EXPECT_TRUE(std::any_of(quartic.warnings.begin(), quartic.warnings.end(),
                           [](const std::string& w) { return w.find("pairwise_quartic") != std::string::npos; }));
   const std::string unknown =
-      errorOf("model_bad.yaml", replaceLine(validScene(), 18, "gravity: [0.0, 0.0, 0.0]\nmodels: {surface_tension: csf}"));
+      errorOf("model_bad.yaml", replaceLine(validScene(), 18, "gravity: [0.0, 0.0, 0.0]\nmodels: {surface_tension: vof}"));
   EXPECT_NE(unknown.find(":19:"), std::string::npos) << unknown;
   EXPECT_NE(unknown.find("models.surface_tension"), std::string::npos) << unknown;
   EXPECT_NE(unknown.find("pairwise_cosine"), std::string::npos) << unknown;
+  // The continuum surface force imposes no contact angle: a scene with walls is refused where the
+  // model is named.
+  std::string refused;
+  try {
+    buildScene(loadScene(writeScene("model_csf.yaml", replaceLine(validScene(), 18, "gravity: [0.0, 0.0, 0.0]\nmodels: {surface_tension: csf}"))));
+  } catch (const std::exception& e) {
+    refused = e.what();
+  }
+  EXPECT_NE(refused.find(":19:"), std::string::npos) << refused;
+  EXPECT_NE(refused.find("contact angle"), std::string::npos) << refused;
 }
 
 TEST(SceneFile, SeriesIntervalIsOptionalPositiveAndBounded) {

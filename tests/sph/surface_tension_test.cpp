@@ -29,10 +29,10 @@ SurfaceTensionInputs freeSurfaceDrop() {
 
 TEST(SurfaceTension, RegistryNamesItsModelsAndRefusesOthers) {
   const SurfaceTensionRegistry registry = builtInSurfaceTensionModels();
-  EXPECT_EQ(registry.names(), (std::vector<std::string>{"pairwise_cosine", "pairwise_quartic"}));
+  EXPECT_EQ(registry.names(), (std::vector<std::string>{"pairwise_cosine", "pairwise_quartic", "csf"}));
   EXPECT_EQ(registry.model(kDefaultSurfaceTensionModel).name(), "pairwise_cosine");
   try {
-    registry.model("csf");
+    registry.model("css");
     FAIL() << "an unknown model was found";
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("pairwise_quartic"), std::string::npos) << e.what();
@@ -79,6 +79,30 @@ TEST(SurfaceTension, BulkPressureIsEachLawsContinuumCohesion) {
   const Real m3 = 1.0 / 4 - 18.0 / 6 + 32.0 / 7 - 15.0 / 8, m4 = 1.0 / 5 - 18.0 / 7 + 32.0 / 8 - 15.0 / 9;
   EXPECT_NEAR(registry.model("pairwise_quartic").bulkPressure(in) * H / in.surfaceTension, 16.0 / 3 * m3 / m4, 1e-9);
   EXPECT_NEAR(16.0 / 3 * m3 / m4, 7.5, 1e-12);
+}
+
+TEST(SurfaceTension, ContinuumSurfaceForceHasNoPairsNoBulkPressureAndNoWalls) {
+  const SurfaceTensionRegistry registry = builtInSurfaceTensionModels();
+  SurfaceTensionInputs in = freeSurfaceDrop();
+  const SurfaceTensionModel& csf = registry.model("csf");
+  EXPECT_EQ(csf.bulkPressure(in), 0.0);
+  EXPECT_EQ(csf.freeSurfaceDensity(), DensityUpdate::Continuity);
+  EXPECT_EQ(registry.model(kDefaultSurfaceTensionModel).freeSurfaceDensity(), DensityUpdate::Summation);
+  // The drop's two wall surfaces need contact angles, which the model cannot impose.
+  try {
+    csf.build(in);
+    FAIL() << "csf accepted wall surfaces";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("contact angle"), std::string::npos) << e.what();
+  }
+  in.contactAngles.clear();
+  const SurfaceTensionSetup setup = csf.build(in);
+  EXPECT_FALSE(setup.pairwise.enabled());
+  EXPECT_TRUE(setup.surfaceForce.enabled);
+  EXPECT_EQ(setup.surfaceForce.surfaceTension, in.surfaceTension);
+  EXPECT_TRUE(setup.surfaceForce.freeSurface);
+  in.surroundings = LiquidSurroundings::Gas;
+  EXPECT_FALSE(csf.build(in).surfaceForce.freeSurface);
 }
 
 TEST(SurfaceTension, ImpossibleInputsAreRefused) {

@@ -10,7 +10,7 @@
 // is compared with Prosperetti's initial-value solution (scripts/validation/capillary_wave.py, free
 // surface: ω0² = σk³/ρ less its viscous shift, decay ≈ 2νk² and its correction). The set-up is the
 // scene default: Wendland C2 at h = 1.4 dx, the pairwise surface tension of the chosen model at
-// H_pf = 4 dx with summation density, c0 by the scene rule 10 √(7.06 σ/(ρ H_pf)).
+// H_pf = 4 dx with summation density, c0 by the scene rule (10 √(7.06 σ/(ρ H_pf)) for the cosine).
 #pragma once
 #include <cmath>
 #include <numbers>
@@ -80,13 +80,16 @@ inline WaveRun runCapillaryWave(const WaveOptions& o) {
   if (sigma > 0) {
     tension = models.model(o.model).build(in);
     st.pairwise = std::move(tension.pairwise);
+    st.surfaceForce = tension.surfaceForce;
   }
   Material water;
   water.referenceDensity = rho;
   water.dynamicViscosity = o.viscosity;
-  // The scene rule: 10 × the fastest speed, here the PF-SPH bulk pressure's or the free fall's over the depth.
+  // The scene rule: 10 × the fastest speed, here the model's bulk pressure's (7.06 σ/H_pf for the
+  // cosine), the wave's phase speed or the free fall's over the depth.
+  const Real cohesion = sigma > 0 ? models.model(o.model).bulkPressure(in) : 0;
   water.soundSpeed = o.soundSpeedFactor * 10 *
-                     (sigma > 0 ? std::sqrt(7.06 * sigma / (rho * o.cutoffOverDx * dx)) : std::sqrt(2 * o.gravity * depth));
+                     (sigma > 0 ? std::max(std::sqrt(cohesion / rho), std::sqrt(sigma * k / rho)) : std::sqrt(2 * o.gravity * depth));
   st.damping = {0, o.settleTime, 2e-4};
   Domain domain;
   domain.lower = Vec3(0, 0, 0);

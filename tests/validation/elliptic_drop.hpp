@@ -14,6 +14,7 @@
 #include "sph/diagnostics.hpp"
 #include "sph/lattice.hpp"
 #include "sph/solver.hpp"
+#include "sph/surface_tension.hpp"
 #include "langevin_anneal.hpp"
 
 namespace elliptic_drop {
@@ -37,6 +38,8 @@ struct EllipticDropOptions {
   Real repulsiveCore = 1.0 / 3;
   Real shifting = 0;  //!< A of the particle shifting (sph/particle_shifting.hpp); 0: off
   Real timeStepScale = 1;  //!< multiplies every time-step coefficient
+  //! A model of sph::builtInSurfaceTensionModels (its own calibration) instead of the profile above.
+  const char* model = nullptr;
 };
 
 struct AspectSample {
@@ -64,10 +67,23 @@ inline std::vector<AspectSample> runEllipticDrop(const EllipticDropOptions& o) {
   water.soundSpeed = o.soundSpeed;
   water.dynamicViscosity = o.viscosity;
   const Real n = 1 / std::pow(dx, dim);
-  const PairForceLaw law(o.profile, cutoff, o.repulsiveCore);
-  st.pairwise = PairwiseForceTable(law, 1, 0);
-  st.pairwise.setFluidFluid(0, 0, sigma / (law.lambda(dim) * n * n));
-  st.pairwise.setSurfaceTension(sigma);
+  if (o.model) {
+    SurfaceTensionInputs in;
+    in.dimension = dim;
+    in.smoothingOverSpacing = o.smoothingLengthRatio;
+    in.spacing = dx;
+    in.cutoffOverSpacing = o.cutoffOverDx;
+    in.density = o.density;
+    in.surfaceTension = sigma;
+    SurfaceTensionSetup tension = builtInSurfaceTensionModels().model(o.model).build(in);
+    st.pairwise = std::move(tension.pairwise);
+    st.surfaceForce = tension.surfaceForce;
+  } else {
+    const PairForceLaw law(o.profile, cutoff, o.repulsiveCore);
+    st.pairwise = PairwiseForceTable(law, 1, 0);
+    st.pairwise.setFluidFluid(0, 0, sigma / (law.lambda(dim) * n * n));
+    st.pairwise.setSurfaceTension(sigma);
+  }
   Domain domain;
   if (o.quarter)
     for (int k = 0; k < dim; ++k) domain.symmetryPlanes.push_back({k, 0.0, +1});

@@ -36,7 +36,8 @@ struct SlabResult {
 //! the velocities are damped over its first half and σ sampled over the second.
 inline SlabResult runSlab(LiquidSurroundings around, unsigned seed, int dim = 3, bool calibrated = true,
                           Real gasDensity = 1000, Real cutoffOverDx = 4,
-                          DensityUpdate vacuumDensity = DensityUpdate::Continuity, Real endTime = 0.008) {
+                          DensityUpdate vacuumDensity = DensityUpdate::Continuity, Real endTime = 0.008,
+                          PairForceProfile profile = PairForceProfile::Cosine) {
   const bool gas = around != LiquidSurroundings::Vacuum;
   const Real dx = 1e-4, sigma = 0.0728, cutoff = cutoffOverDx * dx;
   // A periodic side must hold three interaction radii (the neighbour search's minimum): 16 dx up to
@@ -53,11 +54,13 @@ inline SlabResult runSlab(LiquidSurroundings around, unsigned seed, int dim = 3,
     st.densityUpdate = vacuumDensity;
     st.densityDiffusion = 0;
   }
-  const auto calibration = calibrated ? lambdaCalibration(dim, st.kernel, st.smoothingLengthRatio, cutoff / dx, st.densityUpdate, around)
+  const auto calibration = calibrated ? lambdaCalibration(dim, st.kernel, st.smoothingLengthRatio, cutoff / dx, st.densityUpdate,
+                                                         around, profile)
                                       : LambdaCalibration{};
   const Real n = 1 / std::pow(dx, dim);
-  st.pairwise = PairwiseForceTable(cutoff, gas ? 2 : 1, 0);
-  const Real lambda = calibration.factor * pairwiseForceLambda(dim, cutoff), sll = sigma / (lambda * n * n);
+  const PairForceLaw law(profile, cutoff);
+  st.pairwise = PairwiseForceTable(law, gas ? 2 : 1, 0);
+  const Real lambda = calibration.factor * law.lambda(dim), sll = sigma / (lambda * n * n);
   st.pairwise.setFluidFluid(0, 0, sll);
   if (around == LiquidSurroundings::CohesiveGas) {
     st.pairwise.setFluidFluid(1, 1, sll);

@@ -3,13 +3,13 @@
 //                      [initial cap angle, deg] [dimension] [profile.csv] [viscosity, Pa s] [no-slip (0|1)] [wall spacing / dx] [c0, m/s] [guard (0|1)] [anneal / √(σ/ρR0)] [anneal friction time, s] [H_pf/dx] [h/dx] [time-step scale] [jitter seed]`;
 //   one ridge on a tube (tests/wall/part_wettability.hpp): `sessile_scan ridge θ0 R0/dx end_time [H_pf/dx h/dx]`;
 //   a free drop started as an ellipse, or in 3D a spheroid (elliptic_drop.hpp):
-//     `sessile_scan ellipse e R0/dx end_time viscosity [anneal] [c0, m/s] [H_pf/dx] [continuity (0|1)] [quarter (1) | whole drop (0)] [h/dx] [dimension 2|3] [quartic zero q0 (0: cosine) | attractive] [shifting A (0: off)] [time-step scale]`;
+//     `sessile_scan ellipse e R0/dx end_time viscosity [anneal] [c0, m/s] [H_pf/dx] [continuity (0|1)] [quarter (1) | whole drop (0)] [h/dx] [dimension 2|3] [quartic zero q0 (0: cosine) | attractive | csf] [shifting A (0: off)] [time-step scale]`;
 //   a standing capillary wave on a flat free surface (capillary_wave.hpp), printing t and a(t):
 //     `sessile_scan wave L/dx periods [amplitude a0/L] [viscosity] [model] [H_pf/dx] [continuity (0|1)] [c0 factor] [h/dx] [shifting A] [gravity g: a gravity wave without surface tension] [wavelength, m] [settling time, s]`;
 //   a periodic bulk under the Kolmogorov force (shear_creep.hpp), printing the response u0 over the
-//   Newtonian one: `sessile_scan creep L/dx τ0/(σ/R) [pair forces (0|1)] [p_b, Pa (−1: 7.06 σ/H_pf)] [H_pf/dx] [h/dx] [c0, m/s (−1: scene rule)] [viscosity] [quartic zero q0 (0: cosine) | attractive] [viscous times] [jitter/dx]`;
+//   Newtonian one: `sessile_scan creep L/dx τ0/(σ/R) [pair forces (0|1)] [p_b, Pa (−1: 7.06 σ/H_pf)] [H_pf/dx] [h/dx] [c0, m/s (−1: scene rule)] [viscosity] [quartic zero q0 (0: cosine) | attractive] [viscous times] [jitter/dx] [dimension 2|3]`;
 //   a flat slab with the continuum λ (flat_slab.hpp), which measures λ_eff/λ for
-//   sph/pairwise_calibration.hpp: `sessile_scan slab dimension vacuum|gas|cohesive_gas H_pf/dx seed [summation (0|1)] [end time, s]`
+//   sph/pairwise_calibration.hpp: `sessile_scan slab dimension vacuum|gas|cohesive_gas H_pf/dx seed [summation (0|1)] [end time, s] [cosine|attractive]`
 //   (a free-surface slab has continuity density unless summation is 1; with an end time every sample is printed);
 //   a flat film on a wall (wall_film.hpp), the contact angle's flat-interface limit by the pressure tensor:
 //     `sessile_scan film θ0 dimension H_pf/dx end_time [thickness/dx] [h/dx] [anneal speed, m/s] [jitter / dx] [pair force in the wall pressure (0|1)]`.
@@ -69,6 +69,7 @@ int main(int argc, char** argv) {
     }
     if (argc > 11) o.viscousTimes = std::atof(argv[11]);
     if (argc > 12) o.jitter = std::atof(argv[12]);
+    if (argc > 13) o.dimension = std::atoi(argv[13]);
     const auto r = shear_creep::runShearCreep(o);
     std::cout << "response " << r.response << " noise " << r.noise << " newtonian_u0 " << r.newtonian << "\n";
     return 0;
@@ -87,6 +88,7 @@ int main(int argc, char** argv) {
     if (argc > 11) o.smoothingLengthRatio = std::atof(argv[11]);
     if (argc > 12) o.dimension = std::atoi(argv[12]);
     if (argc > 13 && std::strcmp(argv[13], "attractive") == 0) o.profile = sph::PairForceProfile::Attractive;
+    else if (argc > 13 && std::strcmp(argv[13], "csf") == 0) o.model = argv[13];
     else if (argc > 13 && std::atof(argv[13]) > 0) {
       o.profile = sph::PairForceProfile::Quartic;
       o.repulsiveCore = std::atof(argv[13]);
@@ -122,7 +124,7 @@ int main(int argc, char** argv) {
               << r.guardBounces << "\n";
     return 0;
   }
-  if (argc >= 6 && argc <= 8 && std::strcmp(argv[1], "slab") == 0) {
+  if (argc >= 6 && argc <= 9 && std::strcmp(argv[1], "slab") == 0) {
     const auto around = std::strcmp(argv[3], "gas") == 0            ? sph::LiquidSurroundings::Gas
                         : std::strcmp(argv[3], "cohesive_gas") == 0 ? sph::LiquidSurroundings::CohesiveGas
                                                                     : sph::LiquidSurroundings::Vacuum;
@@ -130,7 +132,9 @@ int main(int argc, char** argv) {
     const sph::Real endTime = argc > 7 ? std::atof(argv[7]) : 0.008;
     const auto r = slab::runSlab(around,
                                  static_cast<unsigned>(std::atoi(argv[5])), std::atoi(argv[2]), false, 1000, std::atof(argv[4]),
-                                 density, endTime);
+                                 density, endTime,
+                                 argc > 8 && std::strcmp(argv[8], "attractive") == 0 ? sph::PairForceProfile::Attractive
+                                                                                     : sph::PairForceProfile::Cosine);
     if (argc > 7)
       for (std::size_t k = 0; k < r.sampleTimes.size(); ++k)
         std::cout << "t " << r.sampleTimes[k] << " lambda_eff/lambda " << r.sampleRatios[k] << "\n";

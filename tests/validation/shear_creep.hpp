@@ -1,4 +1,4 @@
-// Is the particle packing a liquid? A periodic 2D box of bulk liquid (no surface) driven by the
+// Is the particle packing a liquid? A periodic 2D box (or 3D slab) of bulk liquid (no surface) driven by the
 // Kolmogorov body force f(y) = f0 sin(ky) x̂, k = 2π/L. A Newtonian liquid settles to
 //   u_x(y) = u0 sin(ky),  u0 = f0 / (ν k²),
 // whatever f0; a packing with a yield stress does not move until the stress amplitude
@@ -35,6 +35,8 @@ struct CreepOptions {
   Real soundSpeed = -1;         //!< c0 [m/s]; < 0: the scene rule 10 √(7.06 σ/(ρ H_pf))
   Real viscousTimes = 4;        //!< run length in 1/(ν k²)
   Real jitter = 0.1;            //!< random start offsets / dx
+  int dimension = 2;            //!< 3: a periodic slab L × L × depthOverDx dx
+  Real depthOverDx = 14;  //!< at least three interaction radii at H_pf = 4 dx
 };
 
 struct CreepResult {
@@ -48,11 +50,12 @@ inline CreepResult runShearCreep(const CreepOptions& o) {
   const Real k = 2 * std::numbers::pi / L, nu = o.viscosity / rho;
   const Real cutoff = o.cutoffOverDx * dx;
   const PairForceLaw law(o.profile, cutoff, o.repulsiveCore);
-  const Real n = 1 / (dx * dx);
-  const Real strength = sigma / (law.lambda(2) * n * n);
-  const Real cohesion = -strength * n * n * law.virial(2);
+  const int dim = o.dimension;
+  const Real n = 1 / std::pow(dx, dim);
+  const Real strength = sigma / (law.lambda(dim) * n * n);
+  const Real cohesion = -strength * n * n * law.virial(dim);
   SolverSettings st;
-  st.dimension = 2;
+  st.dimension = dim;
   st.particleSpacing = dx;
   st.smoothingLengthRatio = o.smoothingOverDx;
   st.gravity = Vec3::Zero();
@@ -70,15 +73,16 @@ inline CreepResult runShearCreep(const CreepOptions& o) {
   water.backgroundPressure = o.bulkPressure >= 0 ? o.bulkPressure : cohesion;
   Domain domain;
   domain.lower = Vec3::Zero();
-  domain.upper = Vec3(L, L, 0);
-  domain.periodic = {true, true, false};
+  const Real depth = dim == 3 ? o.depthOverDx * dx : 0;
+  domain.upper = Vec3(L, L, depth);
+  domain.periodic = {true, true, dim == 3};
   Solver s(st, MaterialTable({water}), domain);
   std::mt19937 rng(5);
   std::uniform_real_distribution<Real> jitter(-o.jitter * dx, o.jitter * dx);
   GlobalId id = 0;
-  for (auto p : latticePoints(Vec3::Zero(), Vec3(L, L, 0), dx, 2)) {
-    p += Vec3(jitter(rng), jitter(rng), 0);
-    s.fluid().add(domain.wrap(p), Vec3::Zero(), latticeParticleMass(rho, dx, 2), 0, id++);
+  for (auto p : latticePoints(Vec3::Zero(), Vec3(L, L, depth), dx, dim)) {
+    p += Vec3(jitter(rng), jitter(rng), dim == 3 ? jitter(rng) : 0);
+    s.fluid().add(domain.wrap(p), Vec3::Zero(), latticeParticleMass(rho, dx, dim), 0, id++);
   }
   const Real tau0 = o.stress * sigma / R, f0 = tau0 * k / rho;
   CreepResult out;

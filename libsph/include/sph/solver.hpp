@@ -18,6 +18,7 @@
 #include "sph/material.hpp"
 #include "sph/neighbor_list.hpp"
 #include "sph/pairwise_force.hpp"
+#include "sph/continuum_surface_force.hpp"
 #include "sph/particle_shifting.hpp"
 #include "sph/particles.hpp"
 #include "sph/time_step.hpp"
@@ -81,6 +82,9 @@ struct SolverSettings {
   bool wallNoSlip = true;
   //! Particle shifting after each step (sph/particle_shifting.hpp); off by default.
   ParticleShiftingSettings shifting;
+  //! Surface tension as a continuum surface force (sph/continuum_surface_force.hpp), the alternative
+  //! to the pair forces; off by default.
+  ContinuumSurfaceForceSettings surfaceForce;
 };
 
 //! The stages of a force evaluation, for the cost accounting below (docs/performance.md).
@@ -130,6 +134,9 @@ class Solver {
   //! Shepard sum of each fluid particle at the latest evaluation (free-surface layer < 0.95); exact
   //! below 0.95, a lower bound above it for particles proven interior (computeKernelCompleteness).
   const std::vector<Real>& kernelCompleteness() const { return completeness_; }
+  //! Interface curvature κ of each particle at the latest evaluation with the continuum surface force
+  //! (SolverSettings::surfaceForce; 0 where the normal is unresolved, empty without it).
+  const std::vector<Real>& surfaceCurvature() const { return curvature_; }
 
   //! Couples a wall (not owned; must outlive the solver).
   void addWall(WallCoupling& wall);
@@ -253,6 +260,8 @@ class Solver {
   std::vector<Vec3> pairAcceleration_;  //!< SolverSettings::pairForceInWallPressure's body force
   std::vector<Vec3> fluidPairForce_;    //!< its fluid part near walls, which the force pass reuses
   std::vector<unsigned char> fluidPairForceKnown_;
+  std::vector<Vec3> colourNormal_;     //!< SolverSettings::surfaceForce's n, halo included
+  std::vector<Real> curvature_;        //!< and its κ
   std::vector<Vec3> shift_;            //!< SolverSettings::shifting's δr, per owned particle
   std::vector<Real> concentration_;    //!< and the concentration it follows, halo included
   long long lastReorderStep_ = -1;

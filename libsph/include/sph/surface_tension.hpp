@@ -3,13 +3,14 @@
 //! and a static contact angle per wall surface, with the numerical set-up (dimension, kernel, h/dx,
 //! cutoff, density model, what lies beyond the liquid), and builds what the solver runs: for a
 //! pairwise-force model the strengths and pair law of every pair of classes, with the lattice
-//! calibration it applied. Scenes choose a model by name from a SurfaceTensionRegistry; a new model
+//! calibration it applied; for the continuum surface force its settings. Scenes choose a model by name from a SurfaceTensionRegistry; a new model
 //! is one class and one registration (builtInSurfaceTensionModels).
 #include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "sph/continuum_surface_force.hpp"
 #include "sph/pairwise_calibration.hpp"
 #include "sph/pairwise_force.hpp"
 
@@ -38,6 +39,8 @@ struct SurfaceTensionSetup {
   std::string model;
   PairwiseForceTable pairwise;
   LambdaCalibration calibration;
+  //! The continuum surface force (disabled for a pairwise model).
+  ContinuumSurfaceForceSettings surfaceForce;
 };
 
 class SurfaceTensionModel {
@@ -53,6 +56,9 @@ class SurfaceTensionModel {
   //! jump: what the equation of state must carry, so the scale of the sound-speed rule. Needs only
   //! the dimension, spacing, cutoff ratio and σ of `in`; 0 for a model without bulk cohesion.
   virtual Real bulkPressure(const SurfaceTensionInputs& in) const = 0;
+  //! The density model the model runs with at a free surface (summation for the pair forces, the
+  //! seed's eq. 4; with a gas every model takes summation).
+  virtual DensityUpdate freeSurfaceDensity() const { return DensityUpdate::Summation; }
 };
 
 //! Pairwise-force SPH (Tartakovsky & Panchenko 2016): s_ll from σ by seed eq. (10) with λ of the pair
@@ -72,6 +78,19 @@ class PairwiseSurfaceTension final : public SurfaceTensionModel {
   std::string name_;
   PairForceProfile profile_;
   Real repulsiveCore_;
+};
+
+//! The continuum surface force (sph/continuum_surface_force.hpp) for a liquid against vacuum or a
+//! gas: no pair force, so no cohesive bulk pressure. It imposes no contact angle yet, so it refuses
+//! set-ups with wall surfaces.
+class ContinuumSurfaceTension final : public SurfaceTensionModel {
+ public:
+  std::string name() const override { return "csf"; }
+  std::string summary() const override;
+  SurfaceTensionSetup build(const SurfaceTensionInputs& in) const override;
+  Real bulkPressure(const SurfaceTensionInputs&) const override { return 0; }
+  //! With summation the surface layer's truncated density lets surface particles escape.
+  DensityUpdate freeSurfaceDensity() const override { return DensityUpdate::Continuity; }
 };
 
 //! The models a run can choose from, by name. Owned by whoever builds scenes: no global state.
