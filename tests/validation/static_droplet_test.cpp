@@ -168,11 +168,12 @@ TEST(StaticDroplet, AtAWideCutoffInteriorPressureFollowsCurvature) {
 }
 
 // The elliptic drop at R0/dx = 16 (elliptic_drop.hpp; tolerance as in the reduced test, aspect within
-// 0.02 of 1): with c0 = 15 m/s, what the sessile validation uses, and with 40 m/s. Measured
-// (session 11): 1.085 with 15 m/s, a miss (the packing's yield, docs/ARCHITECTURE.md), and 0.996
-// with 40 m/s.
+// 0.02 of 1): with c0 = 15 m/s, what the sessile validation uses, 40 and 60 m/s. Measured: 1.085 with
+// 15 m/s, a miss (the packing's yield, docs/ARCHITECTURE.md); 0.996 with 40 m/s, where a violent start
+// happens to leave it near round; 0.947 with 60 m/s (and 1.086 with 25 or 30 m/s): where the drop
+// stops depends on its start, the mark of a yield stress.
 TEST(EllipticDrop, RelaxesToACircleAtSixteenParticlesPerRadius) {
-  for (const double soundSpeed : {15.0, 40.0}) {
+  for (const double soundSpeed : {15.0, 40.0, 60.0}) {
     elliptic_drop::EllipticDropOptions o;
     o.radiusOverDx = 16;
     o.soundSpeed = soundSpeed;
