@@ -97,7 +97,9 @@ pfsph_add_test(NAME validation_tests LABEL validation TIMEOUT 10800 SOURCES
   wall/leak_scan_test.cpp
   wall/wettability_test.cpp
   validation/capillary_wave_test.cpp
+  validation/shear_creep_3d_test.cpp
   KNOWN_MISSES
+    ShearCreep3D.CosineAtFourSpacingsFlows
     CapillaryWave.FollowsProsperettiAtTwoResolutions
     EllipticDrop.RelaxesToACircleAtSixteenParticlesPerRadius
     StaticDroplet.FreeSurfaceOctantFollowsLaplace
