@@ -154,6 +154,10 @@ if(PFSPH_BUILD_APPS)
     -DSCENE=${scenes}/impact_on_tube.yaml -DNAME=impact_on_tube -DDIR=${CMAKE_CURRENT_BINARY_DIR}/render_impact)
   pfsph_add_program_test(pfsph_wait_policy unit 120 check_wait_policy.cmake)
   pfsph_add_program_test(pfsph_example_scenes unit 300 check_scenes.cmake -DSCENES=${scenes})
+  # A known miss (docs/validation.md): the demo's impact on the tube ends with 60 guard bounces.
+  pfsph_add_program_test(pfsph_demo_without_guard physics 600 check_guard.cmake -DSCENE=${scenes}/impact_on_tube.yaml
+    -DDIR=${CMAKE_CURRENT_BINARY_DIR}/demo_without_guard)
+  set_tests_properties(pfsph_demo_without_guard PROPERTIES WILL_FAIL TRUE)
   pfsph_add_program_test(pfsph_full_disk unit 300 check_full_disk.cmake -DSCENE=${scenes}/static_droplet.yaml
     -DNAME=static_droplet -DDIR=${CMAKE_CURRENT_BINARY_DIR}/full_disk)
   # Release only (label physics): under the sanitizers the two runs take minutes.
