@@ -7,7 +7,7 @@
 //   a standing capillary wave on a flat free surface (capillary_wave.hpp), printing t and a(t):
 //     `sessile_scan wave L/dx periods [amplitude a0/L] [viscosity] [model] [H_pf/dx] [continuity (0|1)] [c0 factor] [h/dx] [shifting A] [gravity g: a gravity wave without surface tension] [wavelength, m] [settling time, s]`;
 //   a periodic bulk under the Kolmogorov force (shear_creep.hpp), printing the response u0 over the
-//   Newtonian one: `sessile_scan creep L/dx τ0/(σ/R) [pair forces (0|1)] [p_b, Pa (−1: 7.06 σ/H_pf)] [H_pf/dx] [h/dx] [c0, m/s (−1: scene rule)] [viscosity] [quartic zero q0 (0: cosine) | attractive] [viscous times] [jitter/dx] [dimension 2|3]`;
+//   Newtonian one: `sessile_scan creep L/dx τ0/(σ/R) [pair forces (0|1)] [p_b, Pa (−1: the pair law's cohesion pressure)] [H_pf/dx] [h/dx] [c0, m/s (−1: scene rule)] [viscosity] [quartic zero q0 (0: cosine) | attractive] [viscous times] [jitter/dx] [dimension 2|3]`;
 //   a flat slab with the continuum λ (flat_slab.hpp), which measures λ_eff/λ for
 //   sph/pairwise_calibration.hpp: `sessile_scan slab dimension vacuum|gas|cohesive_gas H_pf/dx seed [summation (0|1)] [end time, s] [cosine|attractive]`
 //   (a free-surface slab has continuity density unless summation is 1; with an end time every sample is printed);
@@ -27,6 +27,16 @@
 #include "sessile_drop.hpp"
 #include "shear_creep.hpp"
 #include "wall_film.hpp"
+
+// A profile argument: "attractive", a quartic's zero q0 > 0, or 0 for the cosine (left as it is).
+static void readProfile(const char* arg, sph::PairForceProfile& profile, sph::Real& repulsiveCore) {
+  if (std::strcmp(arg, "attractive") == 0) {
+    profile = sph::PairForceProfile::Attractive;
+  } else if (std::atof(arg) > 0) {
+    profile = sph::PairForceProfile::Quartic;
+    repulsiveCore = std::atof(arg);
+  }
+}
 
 int main(int argc, char** argv) {
   if (argc >= 4 && std::strcmp(argv[1], "wave") == 0) {
@@ -62,11 +72,7 @@ int main(int argc, char** argv) {
     if (argc > 7) o.smoothingOverDx = std::atof(argv[7]);
     if (argc > 8) o.soundSpeed = std::atof(argv[8]);
     if (argc > 9) o.viscosity = std::atof(argv[9]);
-    if (argc > 10 && std::strcmp(argv[10], "attractive") == 0) o.profile = sph::PairForceProfile::Attractive;
-    else if (argc > 10 && std::atof(argv[10]) > 0) {
-      o.profile = sph::PairForceProfile::Quartic;
-      o.repulsiveCore = std::atof(argv[10]);
-    }
+    if (argc > 10) readProfile(argv[10], o.profile, o.repulsiveCore);
     if (argc > 11) o.viscousTimes = std::atof(argv[11]);
     if (argc > 12) o.jitter = std::atof(argv[12]);
     if (argc > 13) o.dimension = std::atoi(argv[13]);
@@ -87,12 +93,8 @@ int main(int argc, char** argv) {
     if (argc > 10) o.quarter = std::atoi(argv[10]) != 0;
     if (argc > 11) o.smoothingLengthRatio = std::atof(argv[11]);
     if (argc > 12) o.dimension = std::atoi(argv[12]);
-    if (argc > 13 && std::strcmp(argv[13], "attractive") == 0) o.profile = sph::PairForceProfile::Attractive;
-    else if (argc > 13 && std::strcmp(argv[13], "csf") == 0) o.model = argv[13];
-    else if (argc > 13 && std::atof(argv[13]) > 0) {
-      o.profile = sph::PairForceProfile::Quartic;
-      o.repulsiveCore = std::atof(argv[13]);
-    }
+    if (argc > 13 && std::strcmp(argv[13], "csf") == 0) o.model = argv[13];
+    else if (argc > 13) readProfile(argv[13], o.profile, o.repulsiveCore);
     if (argc > 14) o.shifting = std::atof(argv[14]);
     if (argc > 15) o.timeStepScale = std::atof(argv[15]);
     for (const auto& a : elliptic_drop::runEllipticDrop(o))
