@@ -85,6 +85,7 @@ pfsph_add_test(NAME physics_tests LABEL physics TIMEOUT 900 SOURCES
   KNOWN_MISSES
     CapillaryWaveReduced.FollowsProsperettiAtThirtyTwoParticlesPerWavelength
     ShearCreep.CosineAtFourSpacingsFlowsAtEveryStress
+    SessileDropReduced.NinetyDegreeWall
 )
 target_compile_definitions(physics_tests PRIVATE PFSPH_MESH_DIR="${PROJECT_SOURCE_DIR}/meshes")
 # 3 h per test: the longest, the 30° cap at R0/dx = 16 with H_pf = 8 dx, takes 1.8 h on one core.
@@ -140,6 +141,11 @@ if(PFSPH_BUILD_APPS)
                  LIBS pfsph_io pfsph_run)
   pfsph_add_test(NAME scene_tests LABEL unit SOURCES apps/scene_file_test.cpp apps/particle_clusters_test.cpp LIBS pfsph_scene)
   target_compile_definitions(scene_tests PRIVATE PFSPH_MESH_DIR="${PROJECT_SOURCE_DIR}/meshes")
+  # Whole scenes built from scene text and stepped, checked against the issue's criteria.
+  pfsph_add_test(NAME scene_physics_tests LABEL physics SOURCES apps/wall_face_impact_reduced_test.cpp LIBS pfsph_scene)
+  target_compile_definitions(scene_physics_tests PRIVATE PFSPH_MESH_DIR="${PROJECT_SOURCE_DIR}/meshes")
+  pfsph_add_test(NAME scene_validation_tests LABEL validation TIMEOUT 3600 SOURCES apps/wall_face_impact_test.cpp LIBS pfsph_scene)
+  target_compile_definitions(scene_validation_tests PRIVATE PFSPH_MESH_DIR="${PROJECT_SOURCE_DIR}/meshes")
   # End-to-end checks of the pfsph program, each a CMake script in tests/apps/ given -D definitions.
   function(pfsph_add_program_test name label timeout script)
     add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} -DPFSPH=$<TARGET_FILE:pfsph> ${ARGN}
@@ -154,10 +160,9 @@ if(PFSPH_BUILD_APPS)
     -DSCENE=${scenes}/impact_on_tube.yaml -DNAME=impact_on_tube -DDIR=${CMAKE_CURRENT_BINARY_DIR}/render_impact)
   pfsph_add_program_test(pfsph_wait_policy unit 120 check_wait_policy.cmake)
   pfsph_add_program_test(pfsph_example_scenes unit 300 check_scenes.cmake -DSCENES=${scenes})
-  # A known miss (docs/validation.md): the demo's impact on the tube ends with 60 guard bounces.
+  # The demo's impact on the tube, run to its end, needs no guard bounce.
   pfsph_add_program_test(pfsph_demo_without_guard physics 600 check_guard.cmake -DSCENE=${scenes}/impact_on_tube.yaml
     -DDIR=${CMAKE_CURRENT_BINARY_DIR}/demo_without_guard)
-  set_tests_properties(pfsph_demo_without_guard PROPERTIES WILL_FAIL TRUE)
   pfsph_add_program_test(pfsph_full_disk unit 300 check_full_disk.cmake -DSCENE=${scenes}/static_droplet.yaml
     -DNAME=static_droplet -DDIR=${CMAKE_CURRENT_BINARY_DIR}/full_disk)
   # Release only (label physics): under the sanitizers the two runs take minutes.

@@ -253,6 +253,16 @@ void Solver::keepOnFluidSide() {
       }
 }
 
+void Solver::pushWallFacesBack() {
+  const auto owned = static_cast<std::size_t>(fluid_.ownedCount());
+  faceSoundSpeed_.resize(owned);
+  for (std::size_t i = 0; i < owned; ++i) faceSoundSpeed_[i] = materials_[fluid_.phase[i]].soundSpeed;
+  for (auto& w : walls_)
+    addWallFaceRepulsion(std::span<const Vec3>(fluid_.position.data(), owned), std::span<const Vec3>(fluid_.velocity.data(), owned),
+                         std::span<const Real>(fluid_.mass.data(), owned), faceSoundSpeed_,
+                         std::span(fluid_.acceleration.data(), owned), w, domain_, settings_.dimension);
+}
+
 void Solver::keepOutOfWalls(Real dt) {
   const auto owned = static_cast<std::size_t>(fluid_.ownedCount());
   for (auto& w : walls_)
@@ -314,6 +324,7 @@ void Solver::evaluateAt(Real t) {
   ++evaluations_;
   double start = omp_get_wtime();
   long long forcePairs = computeAccelerations(s);
+  if (settings_.wallFaceRepulsion) pushWallFacesBack();
   if (settings_.surfaceForce.enabled) {
     forcePairs += computeColourNormals(s, settings_.surfaceForce, colourNormal_);
     refreshMirrorVectors(colourNormal_);

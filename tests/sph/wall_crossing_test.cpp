@@ -1,7 +1,9 @@
-// The no-penetration guard of particle walls (sph/wall_crossing.hpp): a fluid particle that has gone
-// through the wall's first layer (more than one spacing behind the surface) is mirrored back across
-// that plane and bounces, the wall receives the momentum, and fluid in front of the surface, in the
-// first layer's hollows and holes, or beside a convex edge is left alone.
+// What keeps fluid on its side of a particle wall's face (sph/wall_crossing.hpp). The face's
+// repulsion: a particle behind the face is pushed out by a critically damped spring as stiff as the
+// liquid's compression, never pulled, and the wall takes the reaction. The no-penetration guard: a
+// particle that has gone through the wall's first layer (more than one spacing behind the surface) is
+// mirrored back across that plane and bounces, the wall receives the momentum, and fluid in front of
+// the surface, in the first layer's hollows and holes, or beside a convex edge is left alone.
 #include <gtest/gtest.h>
 
 #include <vector>
@@ -42,6 +44,14 @@ struct Plate {
   long long guard(Real dt = 1e-4) {
     return reflectOutOfWall(fluidPosition, fluidVelocity, fluidMass, wall, domain, 3, dt);
   }
+  //! The face's repulsion at sound speed c0 for every particle; returns how many it pushed.
+  long long repel(Real c0) {
+    soundSpeed.assign(fluidPosition.size(), c0);
+    acceleration.assign(fluidPosition.size(), Vec3::Zero());
+    return addWallFaceRepulsion(fluidPosition, fluidVelocity, fluidMass, soundSpeed, acceleration, wall, domain, 3);
+  }
+  std::vector<Real> soundSpeed;
+  std::vector<Vec3> acceleration;
   Vec3 totalWallForce() const {
     Vec3 sum = Vec3::Zero();
     for (const auto& f : wall.force) sum += f;
@@ -91,6 +101,41 @@ TEST(WallCrossing, AParticleLeavingTheWallIsMovedOutButKeepsItsVelocity) {
   EXPECT_EQ(plate.guard(), 1);
   EXPECT_NEAR(plate.fluidPosition[0].z(), -0.7 * dx, 1e-15);
   EXPECT_DOUBLE_EQ(plate.fluidVelocity[0].z(), 0.2);
+  EXPECT_EQ(plate.totalWallForce(), Vec3::Zero());
+}
+
+TEST(WallFaceRepulsion, AParticleBehindTheFaceIsPushedOutAsStiffAsTheLiquidAndTheWallTakesTheReaction) {
+  // At rest 0.2 dx behind the face: a = ω² δ with ω = c0/dx. Approaching at 0.5 m/s: 2ω × 0.5 more.
+  const Real c0 = 20, omega = c0 / dx;
+  Plate plate({Vec3(3.2 * dx, 2.9 * dx, -0.2 * dx), Vec3(1.4 * dx, 4.6 * dx, -0.2 * dx)});
+  plate.fluidVelocity[0] = Vec3(0.1, 0, 0);
+  EXPECT_EQ(plate.repel(c0), 2);
+  EXPECT_NEAR(plate.acceleration[0].z(), omega * omega * 0.2 * dx, 1e-9 * omega * omega * dx);
+  EXPECT_NEAR(plate.acceleration[1].z(), omega * omega * 0.2 * dx + 2 * omega * 0.5, 1e-9 * omega * omega * dx);
+  EXPECT_DOUBLE_EQ(plate.acceleration[0].x(), 0);  // along the face nothing changes
+  EXPECT_DOUBLE_EQ(plate.acceleration[0].y(), 0);
+  const Vec3 fluidForce = 1e-3 * (plate.acceleration[0] + plate.acceleration[1]);
+  EXPECT_NEAR((plate.totalWallForce() + fluidForce).norm(), 0, 1e-12 * fluidForce.norm());
+}
+
+TEST(WallFaceRepulsion, NothingInFrontOfTheFaceBesideAConvexEdgeOrForAWallWithoutDepths) {
+  const std::vector<Vec3> fluid{Vec3(2.5 * dx, 2.5 * dx, 0.5 * dx), Vec3(4.1 * dx, 1.3 * dx, 1e-6 * dx),
+                                Vec3(-0.5 * dx, 3.5 * dx, -1.3 * dx)};
+  Plate plate(fluid);
+  EXPECT_EQ(plate.repel(20), 0);
+  for (const auto& a : plate.acceleration) EXPECT_EQ(a, Vec3::Zero());
+  EXPECT_EQ(plate.totalWallForce(), Vec3::Zero());
+  Plate withoutDepths({Vec3(3.2 * dx, 2.9 * dx, -0.3 * dx)}, /*withDepth=*/false);
+  EXPECT_EQ(withoutDepths.repel(20), 0);
+}
+
+TEST(WallFaceRepulsion, ItNeverPullsAParticleThatIsLeavingFastEnough) {
+  // 0.1 dx behind, leaving at u_n > ω δ / 2: the damping would outweigh the spring, so no force.
+  const Real c0 = 20, omega = c0 / dx;
+  Plate plate({Vec3(3.2 * dx, 2.9 * dx, -0.1 * dx)});
+  plate.fluidVelocity[0] = Vec3(0, 0, 0.6 * omega * 0.1 * dx);
+  EXPECT_EQ(plate.repel(c0), 0);
+  EXPECT_EQ(plate.acceleration[0], Vec3::Zero());
   EXPECT_EQ(plate.totalWallForce(), Vec3::Zero());
 }
 

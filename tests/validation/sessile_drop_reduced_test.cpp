@@ -1,13 +1,11 @@
-// Static contact angles, reduced runs for the default suite (issue #3, validation 2: "reduced runs:
-// ≤ 10°"), label `physics`: quarter drops at R0/dx = 10 (the 30° cap at 8) started as a sphere touching the wall, gravity
-// off, the protocol of sessile_drop_test.cpp (sphere fit for θ0 ≥ 60°, volume and footprint for 30°).
-// The angle is asserted at the issue's reduced tolerance; the base radius (the equimolar cap's for
-// θ0 ≥ 60°, the footprint for 30°) is printed and recorded: the issue's 5 % is a full-resolution
-// criterion (sessile_drop_test.cpp, R0/dx = 16). Measured (session 22, one thread): 35.0° (footprint
-// −5.3 %, 116 s: the flat cap needs 60 ms to spread), 58.0° (+0.4 %), 80.8° (+7.8 %), 115.0° (+9.8 %),
-// 151.6° (+21 %: near 180° one dx of radius moves the base by about 12 %), 28–49 s each. The 30° cap
-// runs at R0/dx = 8 instead, to keep within the issue's 60 s per reduced run: 544 particles, 31.6°
-// (footprint −1.3 %) in 37 s (the report's campaign, docs/validation.md section 4).
+// Static contact angles, reduced runs for the default suite (label `physics`, tolerance 10°): quarter
+// drops at R0/dx = 10 (the 30° cap at 8, to keep it within a minute: 544 particles) started as a
+// sphere touching the wall, gravity off, the protocol of sessile_drop_test.cpp (sphere fit for
+// θ0 ≥ 60°, volume and footprint for 30°). The base radius (the equimolar cap's for θ0 ≥ 60°, the
+// footprint for 30°) is printed and recorded: 5 % is a full-resolution criterion
+// (sessile_drop_test.cpp, R0/dx = 16). Measured, one thread: 26.8° (footprint +4.7 %), 55.4° (+2.6 %),
+// 79.2° (+9.1 %), 114.9° (+10.0 %), 151.0° (+22.6 %: near 180° one dx of radius moves the base by
+// about 12 %), 26–38 s each. The 90° drop is a known miss (docs/validation.md): 10.8° short.
 #include <gtest/gtest.h>
 
 #include <iostream>

@@ -80,6 +80,9 @@ struct SolverSettings {
   bool pairForceInWallPressure = true;
   //! No-slip walls (the default) or free-slip ones (no shear stress; the wall stays impermeable).
   bool wallNoSlip = true;
+  //! A wall's face pushes back a fluid particle that has gone behind it (sph/wall_crossing.hpp,
+  //! addWallFaceRepulsion); walls that know their particles' depths only.
+  bool wallFaceRepulsion = true;
   //! Particle shifting after each step (sph/particle_shifting.hpp); off by default.
   ParticleShiftingSettings shifting;
   //! Surface tension as a continuum surface force (sph/continuum_surface_force.hpp), the alternative
@@ -222,6 +225,7 @@ class Solver {
   void keepOnFluidSide();
   //! sph::reflectOutOfWall for every wall; counts into wallReflections_.
   void keepOutOfWalls(Real dt);
+  void pushWallFacesBack();  //!< SolverSettings::wallFaceRepulsion
   //! Moves the owned particles by computeParticleShifts at the end of a step.
   void shiftParticles();
   void predictDensity(Real dt);
@@ -262,6 +266,7 @@ class Solver {
   std::vector<unsigned char> fluidPairForceKnown_;
   std::vector<Vec3> colourNormal_;     //!< SolverSettings::surfaceForce's n, halo included
   std::vector<Real> curvature_;        //!< and its κ
+  std::vector<Real> faceSoundSpeed_;   //!< c0 of each owned particle's phase, for the wall faces' repulsion
   std::vector<Vec3> shift_;            //!< SolverSettings::shifting's δr, per owned particle
   std::vector<Real> concentration_;    //!< and the concentration it follows, halo included
   long long lastReorderStep_ = -1;

@@ -1,15 +1,18 @@
 #pragma once
-//! The last line of defence of a particle wall: a fluid particle found to have gone through the
-//! wall's first layer is put back by an elastic bounce, like AQUAgpusph's "elastic bounce"
-//! boundary. (Only removing the approaching velocity, an inelastic constraint, leaves the particle
-//! on the surface, where a wetting wall's pull takes it across again next step: forty times the
-//! bounces, and a faster-spreading drop.)
+//! What keeps fluid particles on the fluid side of a particle wall's face, besides the wall's
+//! pressure (Adami, Hu & Adams 2012) and the pairwise force's short-range repulsion:
+//! - the face's repulsion (addWallFaceRepulsion), a force on any particle behind the face;
+//! - the last line of defence (reflectOutOfWall): a particle found to have gone through the wall's
+//!   first layer is put back by an elastic bounce, like AQUAgpusph's "elastic bounce" boundary, and
+//!   counted. Only removing the approaching velocity, an inelastic constraint, would leave it on the
+//!   surface, where a wetting wall's pull takes it across again next step.
 //!
-//! The wall's pressure (Adami, Hu & Adams 2012) and the pairwise force's short-range repulsion keep
-//! the fluid out, but neither is a hard barrier: wall particles are fixed, so a fluid particle that
-//! squeezes through a gap of the first layer sits among them with no net force pushing it back, and
-//! a wetting wall's adhesion pulls it further in. At θ0 = 30° and R/dx = 10 a spreading drop had
-//! lost 5 % of its particles into the plate by t = 1.2 τ, some of them through all four layers.
+//! Neither the pressure nor the pair force is a hard barrier: wall particles are fixed, so a fluid
+//! particle that squeezes into a gap of the first layer sits among them with no net force pushing it
+//! back, and a wetting wall's adhesion pulls it further in. Without the face's repulsion a 2.5 m/s
+//! impact of a R/dx = 16 drop on a 90° plate ends with 8 % of its particles behind the face, down to
+//! 0.97 dx, and the guard bounces 81 of them; with it, none is more than 0.05 dx behind
+//! (tests/apps/wall_face_impact_test.cpp).
 #include <span>
 
 #include "sph/domain.hpp"
@@ -18,27 +21,54 @@
 
 namespace sph {
 
-//! For each of the particles `position[i]` with a wall neighbour in `wall.fluidToWall.near(i)`: the
-//! nearest wall particle k stands for the surface point s = x_k + depth_k n_k and its tangent
-//! plane; the guard plane lies one spacing Δ_k = V_k^(1/dim) behind it, between the first layer's
-//! centres and the second's. If the particle lies behind the guard plane (n·(x − s) < −Δ_k) and
-//! within the wall particle's own patch (tangential offset below 0.75 Δ_k, so that fluid beside a
-//! convex edge, whose nearest wall particle stands for the other face, is left alone), its position
-//! is mirrored across the guard plane and its velocity's normal part relative to the wall, if
+//! The wall's face as a fluid particle at x sees it: its nearest wall particle k among `row` stands
+//! for the surface point s = x_k + depth_k n_k and its tangent plane.
+struct NearestWallFace {
+  Index particle = -1;  //!< k; −1 if the row is empty
+  Vec3 normal = Vec3::Zero();
+  Real height = 0;      //!< n·(x − s): above the face > 0, behind it < 0 [m]
+  Real spacing = 0;     //!< Δ_k = V_k^(1/dim), the wall's particle spacing there [m]
+  //! The tangential offset from s is below 0.75 Δ_k: x lies over k's own patch of the face, so that
+  //! fluid beside a convex edge, whose nearest wall particle stands for the other face, is left alone.
+  bool overOwnPatch = false;
+};
+NearestWallFace nearestWallFace(const Vec3& x, std::span<const Index> row, const WallParticlesView& view,
+                                const Domain& domain, Real inverseDimension);
+
+//! The wall's answer to a fluid particle behind its face: the face pushes it back as the liquid
+//! answers the same compression. Each of the particles `position[i]` with a wall neighbour in
+//! `wall.fluidToWall.near(i)` that lies a distance δ behind its nearest wall face, over that wall
+//! particle's own patch (nearestWallFace), receives in `acceleration[i]`
+//!   a = (ω² δ − 2ω u_n) n,  ω = c0/Δ,  c0 = soundSpeed[i],
+//! u_n its velocity along n relative to the wall, and never a pull (a ≥ 0): a spring as stiff as
+//! the Tait pressure of a compression δ/Δ, critically damped, so that an impact is stopped rather
+//! than bounced. At the acoustic time step (C = 0.25) ω Δt = 0.25 h/Δ, well inside the explicit
+//! limit of 2. A boundary force in the sense of Monaghan & Kajtar (Comput. Phys. Commun. 180,
+//! 2009), acting only behind the face.
+//!
+//! Why the wall's pressure does not suffice: Adami's wall force is (p_i + p_w) ∇W, and in a thin
+//! spreading film both pressures are near zero (a film thinner than the kernel support is short of
+//! neighbours, so its summation density sits below ρ0 until it has sunk into the wall's first layer
+//! and borrowed the wall's), so a film rests with its bottom layer up to one spacing behind the face.
+//! The reaction −m a goes to the wall particle k (wall.force), so fluid and wall balance. Returns the
+//! number of particles pushed. Does nothing for a wall without depths.
+long long addWallFaceRepulsion(std::span<const Vec3> position, std::span<const Vec3> velocity, std::span<const Real> mass,
+                               std::span<const Real> soundSpeed, std::span<Vec3> acceleration, WallNeighbourhood& wall,
+                               const Domain& domain, int dimension);
+
+//! For each of the particles `position[i]` with a wall neighbour in `wall.fluidToWall.near(i)`: its
+//! nearest wall face (nearestWallFace); the guard plane lies one spacing Δ_k behind it, between the
+//! first layer's centres and the second's. If the particle lies behind the guard plane
+//! (height < −Δ_k) and over its wall particle's own patch, its position is mirrored across the guard
+//! plane and its velocity's normal part relative to the wall, if
 //! approaching, reversed.
 //!
-//! Why not nearer the surface: on a wetting wall the contact line's particles settle in the hollows
-//! over the first layer and in its holes (sessile drops at R0/dx = 8 without the guard: at 90°, 8
-//! of 544 particles up to 0.42 dx behind the surface; at 60°, 10 in the first layer's plane,
-//! 0.50–0.58 dx behind it), and that is where they rest. A guard at the surface bounced the 90°
-//! drop's contact line 6866 times in 30 ms and spread it to 77.6° instead of 79.9°; one at the
-//! first layer's centres made the 60° drop's resting particles chatter (4574 bounces, max |u| 0.46
-//! √(σ/ρR0) against 0.03). With the plane one spacing deep, none of these drops is touched (0
-//! bounces at 30°, 60°, 90°), while a particle that has gone through the first layer, as in a fast
-//! spreading or impact, is put back. The momentum it loses, m Δu, goes to that wall particle as the
-//! force m Δu / dt added to `wall.force` (the force the wall receives for this step), so fluid and
-//! wall still balance. Does nothing for a wall without depths. Returns how many particles were put
-//! back.
+//! Why one spacing deep: a guard at the surface or at the first layer's centres would bounce the
+//! particles that rest there for a moment (a contact line advancing over the first layer, a film
+//! pressed by an impact) and make them chatter, while one through the first layer has left the
+//! liquid. The momentum it loses, m Δu, goes to that wall particle as the force m Δu / dt added to
+//! `wall.force` (the force the wall receives for this step), so fluid and wall still balance. Does
+//! nothing for a wall without depths. Returns how many particles were put back.
 long long reflectOutOfWall(std::span<Vec3> position, std::span<Vec3> velocity, std::span<const Real> mass,
                            WallNeighbourhood& wall, const Domain& domain, int dimension, Real dt);
 
