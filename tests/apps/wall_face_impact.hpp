@@ -3,7 +3,10 @@
 // symmetry, at the scene defaults: how far its particles get behind the plate's face, and how often
 // the no-penetration guard has to put one back (sph/wall_crossing.hpp). The drop's particles are
 // checked every 10 steps until `endTime`.
+#include <gtest/gtest.h>
+
 #include <algorithm>
+#include <iostream>
 #include <string>
 
 #include "scene_builder.hpp"
@@ -61,6 +64,15 @@ inline FaceImpactResult impactOnPlate(int particlesPerRadius, double endTime) {
   }
   r.guardBounces = solver.wallReflections();
   return r;
+}
+
+//! The criterion: no liquid particle more than 0.25 dx behind the face, and no guard bounce.
+inline void expectDropStaysInFrontOfThePlate(int particlesPerRadius, double endTime) {
+  const auto r = impactOnPlate(particlesPerRadius, endTime);
+  std::cout << r.particles << " particles: deepest " << r.deepestBehindFace << " dx behind the face, at most "
+            << r.mostBehindFace << " behind it at once, " << r.guardBounces << " guard bounces\n";
+  EXPECT_LE(r.deepestBehindFace, 0.25);
+  EXPECT_EQ(r.guardBounces, 0);
 }
 
 }  // namespace face_impact

@@ -1,16 +1,6 @@
 // The wall keeps an impacting drop in front of its face at the resolution: a 2.5 m/s impact on
 // a 90° plate at R/dx = 16 through the spreading to 1.5 ms; no liquid particle more than 0.25 dx behind
 // the face and no guard bounce (label validation).
-#include <gtest/gtest.h>
-
-#include <iostream>
-
 #include "wall_face_impact.hpp"
 
-TEST(WallFaceImpact, DropAtSixteenPerRadiusStaysInFrontOfThePlate) {
-  const auto r = face_impact::impactOnPlate(16, 1.5e-3);
-  std::cout << r.particles << " particles: deepest " << r.deepestBehindFace << " dx behind the face, at most "
-            << r.mostBehindFace << " behind it at once, " << r.guardBounces << " guard bounces\n";
-  EXPECT_LE(r.deepestBehindFace, 0.25);
-  EXPECT_EQ(r.guardBounces, 0);
-}
+TEST(WallFaceImpact, DropAtSixteenPerRadiusStaysInFrontOfThePlate) { face_impact::expectDropStaysInFrontOfThePlate(16, 1.5e-3); }
