@@ -143,9 +143,11 @@ if(PFSPH_BUILD_APPS)
   target_compile_definitions(scene_tests PRIVATE PFSPH_MESH_DIR="${PROJECT_SOURCE_DIR}/meshes")
   # Whole scenes built from scene text and stepped, checked against the issue's criteria.
   pfsph_add_test(NAME scene_physics_tests LABEL physics SOURCES apps/wall_face_impact_reduced_test.cpp LIBS pfsph_scene)
-  target_compile_definitions(scene_physics_tests PRIVATE PFSPH_MESH_DIR="${PROJECT_SOURCE_DIR}/meshes")
+  target_compile_definitions(scene_physics_tests PRIVATE PFSPH_MESH_DIR="${PROJECT_SOURCE_DIR}/meshes"
+                                                         PFSPH_SCENE_DIR="${PROJECT_SOURCE_DIR}/apps/scenes")
   pfsph_add_test(NAME scene_validation_tests LABEL validation TIMEOUT 3600 SOURCES apps/wall_face_impact_test.cpp LIBS pfsph_scene)
-  target_compile_definitions(scene_validation_tests PRIVATE PFSPH_MESH_DIR="${PROJECT_SOURCE_DIR}/meshes")
+  target_compile_definitions(scene_validation_tests PRIVATE PFSPH_MESH_DIR="${PROJECT_SOURCE_DIR}/meshes"
+                                                            PFSPH_SCENE_DIR="${PROJECT_SOURCE_DIR}/apps/scenes")
   # End-to-end checks of the pfsph program, each a CMake script in tests/apps/ given -D definitions.
   function(pfsph_add_program_test name label timeout script)
     add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} -DPFSPH=$<TARGET_FILE:pfsph> ${ARGN}

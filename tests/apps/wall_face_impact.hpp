@@ -1,8 +1,8 @@
 #pragma once
-// A water drop (R = 1 mm) hitting meshes/flat_plate.stl at 2.5 m/s on a 90° wall, a quarter by
-// symmetry, at the scene defaults: how far its particles get behind the plate's face, and how often
-// the no-penetration guard has to put one back (sph/wall_crossing.hpp). The drop's particles are
-// checked every 10 steps until `endTime`.
+// How far a scene's liquid gets behind its walls' faces (measured to each wall's mesh), and how often
+// the no-penetration guard has to put a particle back (sph/wall_crossing.hpp), checked every 10 steps
+// to the end time: a water drop (R = 1 mm) hitting meshes/flat_plate.stl at 2.5 m/s on a 90° wall, a
+// quarter by symmetry, at the scene defaults, and the example scenes on curved parts.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -43,12 +43,10 @@ domain:
 )";
 }
 
-inline FaceImpactResult impactOnPlate(int particlesPerRadius, double endTime) {
-  const auto scene = pfsph_scene::loadSceneText(plateImpactScene(particlesPerRadius, endTime), "plate_impact_90.yaml");
-  auto built = pfsph_scene::buildScene(scene);
+//! Steps a built scene to `endTime`, checking its liquid against every fixed wall's mesh every 10 steps.
+inline FaceImpactResult runAndMeasure(const pfsph_scene::SceneDescription& scene, pfsph_scene::BuiltScene& built,
+                                      double endTime) {
   auto& solver = *built.solver;
-  const wall::WallMesh& plate = *built.meshes.at(0);
-  const double dx = scene.dx;
   FaceImpactResult r;
   r.particles = static_cast<std::size_t>(solver.fluid().ownedCount());
   while (solver.time() < endTime) {
@@ -56,9 +54,12 @@ inline FaceImpactResult impactOnPlate(int particlesPerRadius, double endTime) {
     int behind = 0;
     for (sph::Index i = 0; i < solver.fluid().ownedCount(); ++i) {
       const auto& x = solver.fluid().position[i];
-      if (!plate.inside(x)) continue;
-      ++behind;
-      r.deepestBehindFace = std::max(r.deepestBehindFace, plate.nearest(x).distance / dx);
+      for (std::size_t k = 0; k < built.meshes.size(); ++k) {
+        // A vessel's fluid is inside its mesh: behind its face is outside.
+        if (built.meshes[k]->inside(x) == scene.walls[k].fluidInside) continue;
+        ++behind;
+        r.deepestBehindFace = std::max(r.deepestBehindFace, built.meshes[k]->nearest(x).distance / scene.dx);
+      }
     }
     r.mostBehindFace = std::max(r.mostBehindFace, behind);
   }
@@ -66,13 +67,29 @@ inline FaceImpactResult impactOnPlate(int particlesPerRadius, double endTime) {
   return r;
 }
 
-//! The issue's criterion: no liquid particle more than 0.25 dx behind the face, and no guard bounce.
-inline void expectDropStaysInFrontOfThePlate(int particlesPerRadius, double endTime) {
-  const auto r = impactOnPlate(particlesPerRadius, endTime);
-  std::cout << r.particles << " particles: deepest " << r.deepestBehindFace << " dx behind the face, at most "
-            << r.mostBehindFace << " behind it at once, " << r.guardBounces << " guard bounces\n";
+inline FaceImpactResult impactOnPlate(int particlesPerRadius, double endTime) {
+  const auto scene = pfsph_scene::loadSceneText(plateImpactScene(particlesPerRadius, endTime), "plate_impact_90.yaml");
+  auto built = pfsph_scene::buildScene(scene);
+  return runAndMeasure(scene, built, endTime);
+}
+
+//! An example scene (apps/scenes/NAME.yaml) run to its end time.
+inline FaceImpactResult runExampleScene(const std::string& name) {
+  const auto scene = pfsph_scene::loadScene(std::string(PFSPH_SCENE_DIR) + "/" + name + ".yaml");
+  auto built = pfsph_scene::buildScene(scene);
+  return runAndMeasure(scene, built, scene.endTime);
+}
+
+inline void expectInFrontOfTheWalls(const FaceImpactResult& r) {
+  std::cout << r.particles << " particles: deepest " << r.deepestBehindFace << " dx behind a face, at most "
+            << r.mostBehindFace << " behind one at once, " << r.guardBounces << " guard bounces\n";
   EXPECT_LE(r.deepestBehindFace, 0.25);
   EXPECT_EQ(r.guardBounces, 0);
+}
+
+//! The issue's criterion: no liquid particle more than 0.25 dx behind the face, and no guard bounce.
+inline void expectDropStaysInFrontOfThePlate(int particlesPerRadius, double endTime) {
+  expectInFrontOfTheWalls(impactOnPlate(particlesPerRadius, endTime));
 }
 
 }  // namespace face_impact

@@ -4,3 +4,6 @@
 #include "wall_face_impact.hpp"
 
 TEST(WallFaceImpact, ReducedDropStaysInFrontOfThePlate) { face_impact::expectDropStaysInFrontOfThePlate(8, 0.8e-3); }
+
+// The demo: a drop falling at 1 m/s on the outside of a tube (meshes/pipe_straight.stl, 60°), 4 ms.
+TEST(WallFaceImpact, TubeDemoStaysInFrontOfTheTube) { face_impact::expectInFrontOfTheWalls(face_impact::runExampleScene("impact_on_tube")); }
