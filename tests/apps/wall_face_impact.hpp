@@ -16,6 +16,8 @@ namespace face_impact {
 
 struct FaceImpactResult {
   double deepestBehindFace = 0;  //!< [dx], over the run
+  sph::Vec3 deepestAt = sph::Vec3::Zero();  //!< where [m]
+  double deepestTime = 0;         //!< and when [s]
   int mostBehindFace = 0;        //!< most particles behind the face at one check
   long long guardBounces = 0;
   std::size_t particles = 0;
@@ -58,7 +60,8 @@ inline FaceImpactResult runAndMeasure(const pfsph_scene::SceneDescription& scene
         // A vessel's fluid is inside its mesh: behind its face is outside.
         if (built.meshes[k]->inside(x) == scene.walls[k].fluidInside) continue;
         ++behind;
-        r.deepestBehindFace = std::max(r.deepestBehindFace, built.meshes[k]->nearest(x).distance / scene.dx);
+        const double depth = built.meshes[k]->nearest(x).distance / scene.dx;
+        if (depth > r.deepestBehindFace) r.deepestBehindFace = depth, r.deepestAt = x, r.deepestTime = solver.time();
       }
     }
     r.mostBehindFace = std::max(r.mostBehindFace, behind);
@@ -81,7 +84,8 @@ inline FaceImpactResult runExampleScene(const std::string& name) {
 }
 
 inline void expectInFrontOfTheWalls(const FaceImpactResult& r) {
-  std::cout << r.particles << " particles: deepest " << r.deepestBehindFace << " dx behind a face, at most "
+  std::cout << r.particles << " particles: deepest " << r.deepestBehindFace << " dx behind a face (at "
+            << r.deepestAt.transpose() << " m, t = " << r.deepestTime << " s), at most "
             << r.mostBehindFace << " behind one at once, " << r.guardBounces << " guard bounces\n";
   EXPECT_LE(r.deepestBehindFace, 0.25);
   EXPECT_EQ(r.guardBounces, 0);
