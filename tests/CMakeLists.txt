@@ -107,6 +107,7 @@ pfsph_add_test(NAME validation_tests LABEL validation TIMEOUT 10800 SOURCES
     StaticDroplet.InteriorPressureAgainstCurvatureOverThreeRadii
     SessileDrop.ContactAnglesFollowYoungAtReducedResolution
     SessileDrop.HundredFiftyDegreeDropAtFullResolution
+    SessileDrop.NinetyDegreeDropSettlesAlikeFromWiderAndNarrowerStarts
     PartWettability.DropsOnATwoSurfacePlateTakeEachSurfaceAngleReduced
 )
 target_compile_definitions(validation_tests PRIVATE PFSPH_MESH_DIR="${PROJECT_SOURCE_DIR}/meshes")
@@ -165,6 +166,10 @@ if(PFSPH_BUILD_APPS)
   # The demo's impact on the tube, run to its end, needs no guard bounce.
   pfsph_add_program_test(pfsph_demo_without_guard physics 600 check_guard.cmake -DSCENE=${scenes}/impact_on_tube.yaml
     -DDIR=${CMAKE_CURRENT_BINARY_DIR}/demo_without_guard)
+  # Every example scene run to its end (label validation: the soft plate and the scenes in air take
+  # longest, more than ten minutes each on one core).
+  pfsph_add_program_test(pfsph_examples_without_guard validation 10800 check_guard.cmake -DSCENES=${scenes}
+    -DDIR=${CMAKE_CURRENT_BINARY_DIR}/examples_without_guard)
   pfsph_add_program_test(pfsph_full_disk unit 300 check_full_disk.cmake -DSCENE=${scenes}/static_droplet.yaml
     -DNAME=static_droplet -DDIR=${CMAKE_CURRENT_BINARY_DIR}/full_disk)
   # Release only (label physics): under the sanitizers the two runs take minutes.

@@ -108,4 +108,22 @@ TEST(SessileDrop, HundredFiftyDegreeDropAtTwentyEightParticlesPerRadius) {
   runContactAngles(28, {{4.5, 5, 5, 5, 8}, 0.05}, 150, 0.06);
 }
 
+// No pinning: the 90° drop at R0/dx = 16 with the scene defaults (H_pf = 4 dx), started once as a 60°
+// cap (spread wider than its equilibrium) and once as a 120° cap (narrower), both of the drop's
+// volume, should settle within 3° of each other by the sphere fit at 30 ms. A known miss: 60.9° and
+// 87.1° (84.8° from a sphere), the wider start does not pull back; about 4 min per start on one core.
+TEST(SessileDrop, NinetyDegreeDropSettlesAlikeFromWiderAndNarrowerStarts) {
+  double angle[2] = {0, 0};
+  for (int k = 0; k < 2; ++k) {
+    sessile::SessileOptions options;
+    options.initialCapAngleDeg = k == 0 ? 60 : 120;
+    const auto r = sessile::runSessileDrop(90, 16, 0.03, options);
+    angle[k] = r.fittedAngleDeg;
+    std::cout << "90 deg wall, R0/dx = 16, started as a " << options.initialCapAngleDeg << " deg cap: fit " << r.fittedAngleDeg
+              << " deg, equimolar a/R0 = " << r.equimolarBaseRadius << " (equilibrium " << r.targetBaseRadius
+              << "), max |u|/sqrt(sigma/(rho R0)) late = " << r.maxSpeedLate << "\n";
+  }
+  EXPECT_NEAR(angle[0], angle[1], 3.0);
+}
+
 }  // namespace
