@@ -82,7 +82,7 @@ TEST(SessileDrop, ContactAnglesFollowYoungAtReducedResolution) {
 // grows with the pairs inside H_pf, and its ratio to the yield scales with H_pf / R0. At H_pf = 4 dx
 // the 30° cap stops at 40.1° (footprint −10 %), a miss; R0/dx = 8 with the default 4 dx has the same
 // ratio. Measured at 8 dx (session 27, one core): 30.7° by volume and footprint −0.6 % (6,439 s),
-// 56.2° / +2.4 % (1,304 s), 85.7° / +3.8 %, 118.4° / +4.6 %; session 28: 150.5°, but the equimolar
+// 55.8° / +2.7 % (1,603 s), 85.4° / +4.0 % (1,432 s), 118.4° / +4.6 %; session 28: 150.5°, but the equimolar
 // base +15.1 % (778 s), a miss of the 5 % as at 4 dx (+13.6 %): at R0/dx = 16 one dx of radius moves
 // the 150° base by 12 %, which the R0/dx = 28 test below resolves; its equimolar angle is 145.1°, the
 // wall's wetting bias (+0.04–0.07 in cos θ at 60–150°), which the centre fit's tilt hides there.
