@@ -81,13 +81,11 @@ TEST(SessileDrop, ContactAnglesFollowYoungAtReducedResolution) {
 // (docs/ARCHITECTURE.md, "A wide cutoff with the default kernel"): the cohesion that drives a drop to its angle
 // grows with the pairs inside H_pf, and its ratio to the yield scales with H_pf / R0. At H_pf = 4 dx
 // the 30° cap stops at 40.1° (footprint −10 %), a miss; R0/dx = 8 with the default 4 dx has the same
-// ratio. Measured at 8 dx (session 27, one core): 30.7° by volume and footprint −0.6 % (6,439 s),
-// 55.8° / +2.7 % (1,603 s), 85.4° / +4.0 % (1,432 s), 118.4° / +4.6 %; session 28: 150.5°, but the equimolar
-// base +15.1 % (778 s), a miss of the 5 % as at 4 dx (+13.6 %): at R0/dx = 16 one dx of radius moves
+// ratio. Measured at 8 dx (one core): 30.7° by volume and footprint −0.6 % (6,439 s), 55.8° / +2.7 %
+// (1,603 s), 85.4° / +4.0 % (1,432 s), 118.4° / +4.6 %, 150.5° but the equimolar base +15.1 % (778 s), a miss of the 5 % as at 4 dx (+13.6 %): at R0/dx = 16 one dx of radius moves
 // the 150° base by 12 %, which the R0/dx = 28 test below resolves; its equimolar angle is 145.1°, the
 // wall's wetting bias (+0.04–0.07 in cos θ at 60–150°), which the centre fit's tilt hides there.
-// Every angle passed as a ctest run (sessions 28–29; the 30° cap in 7,060 s on a shared core, the same
-// 30.66°). The wide cutoff costs about 8× the pairs. One test per angle, so that `ctest -j2` runs two
+// Every angle passed as a ctest run (the 30° cap in 7,060 s on a shared core, the same 30.66°). The wide cutoff costs about 8× the pairs. One test per angle, so that `ctest -j2` runs two
 // at a time.
 constexpr double kFullResolution = 16, kFullResolutionCutoff = kFullResolution / 2;
 const Tolerances kFullTolerances{{4.5, 5, 5, 5, 8}, 0.05};
