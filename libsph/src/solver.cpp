@@ -260,7 +260,8 @@ void Solver::pushWallFacesBack() {
   for (auto& w : walls_)
     addWallFaceRepulsion(std::span<const Vec3>(fluid_.position.data(), owned), std::span<const Vec3>(fluid_.velocity.data(), owned),
                          std::span<const Real>(fluid_.mass.data(), owned), faceSoundSpeed_,
-                         std::span(fluid_.acceleration.data(), owned), w, domain_, settings_.dimension);
+                         std::span(fluid_.acceleration.data(), owned), w, domain_, settings_.dimension, faceReaction_,
+                         facePushedBy_);
 }
 
 void Solver::keepOutOfWalls(Real dt) {

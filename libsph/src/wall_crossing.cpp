@@ -32,13 +32,14 @@ NearestWallFace nearestWallFace(const Vec3& x, std::span<const Index> row, const
 
 long long addWallFaceRepulsion(std::span<const Vec3> position, std::span<const Vec3> velocity, std::span<const Real> mass,
                                std::span<const Real> soundSpeed, std::span<Vec3> acceleration, WallNeighbourhood& wall,
-                               const Domain& domain, int dimension) {
+                               const Domain& domain, int dimension, std::vector<Vec3>& reaction,
+                               std::vector<Index>& pushedBy) {
   const WallParticlesView& view = wall.view;
   if (view.depth.empty() || view.size() == 0) return 0;
   const auto n = static_cast<Index>(position.size());
   const Real inverseDimension = Real(1) / dimension;
-  std::vector<Vec3> reaction(position.size(), Vec3::Zero());
-  std::vector<Index> pushedBy(position.size(), -1);
+  reaction.assign(position.size(), Vec3::Zero());
+  pushedBy.assign(position.size(), -1);
   long long pushed = 0;
 #pragma omp parallel for schedule(dynamic, 256) reduction(+ : pushed)
   for (Index i = 0; i < n; ++i) {

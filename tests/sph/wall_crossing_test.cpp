@@ -48,10 +48,12 @@ struct Plate {
   long long repel(Real c0) {
     soundSpeed.assign(fluidPosition.size(), c0);
     acceleration.assign(fluidPosition.size(), Vec3::Zero());
-    return addWallFaceRepulsion(fluidPosition, fluidVelocity, fluidMass, soundSpeed, acceleration, wall, domain, 3);
+    return addWallFaceRepulsion(fluidPosition, fluidVelocity, fluidMass, soundSpeed, acceleration, wall, domain, 3, reaction,
+                                pushedBy);
   }
   std::vector<Real> soundSpeed;
-  std::vector<Vec3> acceleration;
+  std::vector<Vec3> acceleration, reaction;
+  std::vector<Index> pushedBy;
   Vec3 totalWallForce() const {
     Vec3 sum = Vec3::Zero();
     for (const auto& f : wall.force) sum += f;

@@ -267,6 +267,8 @@ class Solver {
   std::vector<Vec3> colourNormal_;     //!< SolverSettings::surfaceForce's n, halo included
   std::vector<Real> curvature_;        //!< and its κ
   std::vector<Real> faceSoundSpeed_;   //!< c0 of each owned particle's phase, for the wall faces' repulsion
+  std::vector<Vec3> faceReaction_;     //!< and its scratch
+  std::vector<Index> facePushedBy_;
   std::vector<Vec3> shift_;            //!< SolverSettings::shifting's δr, per owned particle
   std::vector<Real> concentration_;    //!< and the concentration it follows, halo included
   long long lastReorderStep_ = -1;

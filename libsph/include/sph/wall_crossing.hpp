@@ -14,6 +14,7 @@
 //! 0.97 dx, and the guard bounces 81 of them; with it, none is more than 0.05 dx behind
 //! (tests/apps/wall_face_impact_test.cpp).
 #include <span>
+#include <vector>
 
 #include "sph/domain.hpp"
 #include "sph/types.hpp"
@@ -51,10 +52,12 @@ NearestWallFace nearestWallFace(const Vec3& x, std::span<const Index> row, const
 //! neighbours, so its summation density sits below ρ0 until it has sunk into the wall's first layer
 //! and borrowed the wall's), so a film rests with its bottom layer up to one spacing behind the face.
 //! The reaction −m a goes to the wall particle k (wall.force), so fluid and wall balance. Returns the
-//! number of particles pushed. Does nothing for a wall without depths.
+//! number of particles pushed. Does nothing for a wall without depths. `reaction` and `pushedBy` are
+//! scratch, one entry per particle, that the caller keeps across steps so that a step allocates nothing.
 long long addWallFaceRepulsion(std::span<const Vec3> position, std::span<const Vec3> velocity, std::span<const Real> mass,
                                std::span<const Real> soundSpeed, std::span<Vec3> acceleration, WallNeighbourhood& wall,
-                               const Domain& domain, int dimension);
+                               const Domain& domain, int dimension, std::vector<Vec3>& reaction,
+                               std::vector<Index>& pushedBy);
 
 //! For each of the particles `position[i]` with a wall neighbour in `wall.fluidToWall.near(i)`: its
 //! nearest wall face (nearestWallFace); the guard plane lies one spacing Δ_k behind it, between the
