@@ -4,7 +4,7 @@ find_package(fmt REQUIRED)
 find_package(yaml-cpp REQUIRED)
 
 # Output library: HDF5 snapshots with an XDMF index (files stay out of libsph).
-add_library(pfsph_io io/src/snapshot_writer.cpp io/src/checkpoint_file.cpp io/src/checkpoint_frame.cpp io/src/run_files.cpp)
+add_library(pfsph_io io/src/snapshot_writer.cpp io/src/checkpoint_file.cpp io/src/checkpoint_frame.cpp io/src/run_files.cpp io/src/durable_file.cpp io/src/memory_file.cpp)
 target_include_directories(pfsph_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/io/include)
 target_link_libraries(pfsph_io PUBLIC pfsph::sph PRIVATE hdf5::hdf5)
 pfsph_project_options(pfsph_io)

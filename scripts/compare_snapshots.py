@@ -12,8 +12,14 @@ import numpy as np
 
 
 def items(h5):
+    """Every group and dataset by path. A snapshot index's top-level entries are external links to
+    one file per snapshot, which visititems does not follow: each is opened and walked on its own."""
     found = {}
-    h5.visititems(lambda name, obj: found.__setitem__(name, obj))
+    for key in h5:
+        top = h5[key]
+        found[key] = top
+        if isinstance(top, h5py.Group):
+            top.visititems(lambda name, obj, key=key: found.__setitem__(f"{key}/{name}", obj))
     return found
 
 

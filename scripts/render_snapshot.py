@@ -25,8 +25,21 @@ import numpy as np  # noqa: E402
 
 
 def snapshot_groups(h5):
-    """Step groups in time order."""
-    return sorted((name for name in h5 if name.startswith("step_")), key=lambda n: h5[n].attrs["time"])
+    """Step groups in time order. Each is an external link to a file in NAME_snapshots/ beside the
+    index: a missing one is named, not left to HDF5's message."""
+    names = [name for name in h5 if name.startswith("step_")]
+    for name in names:
+        link = h5.get(name, getlink=True)
+        if isinstance(link, h5py.ExternalLink):
+            target = os.path.join(os.path.dirname(os.path.abspath(h5.filename)), link.filename)
+            if not os.path.isfile(target):
+                raise ValueError(f"{h5.filename}: snapshot {name} is missing: {link.filename} is not beside the index "
+                                 "(copy the index with its _snapshots folder)")
+        try:
+            h5[name].attrs["time"]
+        except (OSError, KeyError) as e:
+            raise ValueError(f"{h5.filename}: snapshot {name} is not readable ({e})") from None
+    return sorted(names, key=lambda n: h5[n].attrs["time"])
 
 
 def walls_of(group):

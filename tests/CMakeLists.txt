@@ -182,8 +182,13 @@ if(PFSPH_BUILD_APPS)
     -DNAME=static_droplet -DDIR=${CMAKE_CURRENT_BINARY_DIR}/end_state)
   pfsph_add_program_test(pfsph_restart_refuses_other_scenes unit 120 check_restart_refusals.cmake -DSCENE=${scenes}/static_droplet.yaml
     -DOTHER=${scenes}/impact_on_tube.yaml -DDIR=${CMAKE_CURRENT_BINARY_DIR}/restart_refusals)
-  pfsph_add_program_test(pfsph_full_disk unit 300 check_full_disk.cmake -DSCENE=${scenes}/static_droplet.yaml
-    -DNAME=static_droplet -DDIR=${CMAKE_CURRENT_BINARY_DIR}/full_disk)
+  # A full disk at each write call of a short run in turn (an LD_PRELOAD shim fails the call).
+  add_library(failing_writes MODULE support/failing_writes.c)
+  target_link_libraries(failing_writes PRIVATE ${CMAKE_DL_LIBS})
+  add_test(NAME pfsph_full_disk COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/apps/full_disk_every_write.py
+           $<TARGET_FILE:pfsph> $<TARGET_FILE:failing_writes> ${scenes}/static_droplet.yaml static_droplet
+           ${CMAKE_CURRENT_BINARY_DIR}/full_disk)
+  set_tests_properties(pfsph_full_disk PROPERTIES LABELS unit TIMEOUT 300)
   # Release only (label physics): under the sanitizers the two runs take minutes.
   pfsph_add_program_test(pfsph_determinism_threads physics 600 check_determinism.cmake
     -DSCENE=${scenes}/impact_on_tube.yaml -DNAME=impact_on_tube -DDIR=${CMAKE_CURRENT_BINARY_DIR}/determinism
@@ -194,6 +199,18 @@ if(PFSPH_BUILD_APPS)
   pfsph_add_program_test(pfsph_restart_bit_identical unit 300 check_restart.cmake
     -DSCENE=${CMAKE_CURRENT_SOURCE_DIR}/apps/data/block_in_tank.yaml -DDIR=${CMAKE_CURRENT_BINARY_DIR}/restart -DEND=2.0e-3 -DHALF=1.0e-3
     -DCOMPARE=${PROJECT_SOURCE_DIR}/scripts/compare_snapshots.py)
+  # Stopped by SIGINT at random steps and restarted: bit for bit as the run that went through. The
+  # block in the tank (free body, contact springs) and the impact on the tube (STL wall, PF-SPH,
+  # symmetry planes: mirror images in the lists).
+  set(restart_check ${CMAKE_CURRENT_SOURCE_DIR}/apps/restart_after_interrupt.py)
+  add_test(NAME pfsph_restart_after_interrupt COMMAND /usr/bin/python3 ${restart_check} $<TARGET_FILE:pfsph>
+           ${CMAKE_CURRENT_SOURCE_DIR}/apps/data/block_in_tank.yaml ${PROJECT_SOURCE_DIR}/scripts/compare_snapshots.py
+           ${CMAKE_CURRENT_BINARY_DIR}/restart_after_interrupt 2.0e-3 2.0e-4 3)
+  set_tests_properties(pfsph_restart_after_interrupt PROPERTIES LABELS unit TIMEOUT 300)
+  add_test(NAME pfsph_restart_after_interrupt_impact COMMAND /usr/bin/python3 ${restart_check} $<TARGET_FILE:pfsph>
+           ${scenes}/impact_on_tube.yaml ${PROJECT_SOURCE_DIR}/scripts/compare_snapshots.py
+           ${CMAKE_CURRENT_BINARY_DIR}/restart_after_interrupt_impact 1.0e-3 2.0e-4 3)
+  set_tests_properties(pfsph_restart_after_interrupt_impact PROPERTIES LABELS physics TIMEOUT 300)
   # Issue #7's spreading case (scripts/validation/spreading.py) reduced to R/dx = 8 and two walls:
   # alpha falls from 30 to 150 deg and is 0.5 +- 0.15 at 30 deg (full case: R/dx >= 20, five walls, 0.1).
   add_test(NAME validation_spreading_reduced

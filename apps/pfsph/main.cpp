@@ -279,6 +279,7 @@ int main(int argc, char** argv) {
       }
       pfsph_io::checkRunFiles(inputs, {{"snapshot file", pfsph_io::SnapshotWriter::hdf5PathFor(directory, stem)},
                                        {"snapshot index", pfsph_io::SnapshotWriter::xdmfPathFor(directory, stem)},
+                                       {"snapshot folder", pfsph_io::SnapshotWriter::stepDirectoryFor(directory, stem)},
                                        {"time series", pfsph_scene::RunSeries::pathFor(directory, stem)},
                                        {"checkpoint", options.checkpointFile},
                                        {"previous checkpoint", pfsph_io::previousCheckpointPath(options.checkpointFile)}});

@@ -79,36 +79,25 @@ void Solver::addWall(WallCoupling& wall) {
   evaluated_ = false;
 }
 
+bool Solver::listsAreCurrent() const {
+  return !positionsAtBuild_.empty() && particlesAtBuild_ == fluid_.position.size() &&
+         positionsAtBuild_.size() == static_cast<std::size_t>(fluid_.ownedCount());
+}
+
 bool Solver::fluidMovedBeyondSkin() const {
+  if (!listsAreCurrent()) return true;
   const Index n = fluid_.ownedCount();  // a mirror image moves exactly as its source
-  if (positionsAtBuild_.empty() || particlesAtBuild_ != fluid_.position.size() ||
-      positionsAtBuild_.size() != static_cast<std::size_t>(n))
-    return true;
-  const Real limit = 0.5 * neighbourSkin() - buildRoundOff_;
-  if (!(limit > 0)) return true;
+  const Real limit = 0.5 * neighbourSkin();
   const Real limit2 = limit * limit;
-  const Vec3 origin = buildOrigin_;
   int beyond = 0;
 #pragma omp parallel for reduction(| : beyond)
-  for (Index i = 0; i < n; ++i)
-    beyond |= domain_.displacement(fluid_.position[i], origin + positionsAtBuild_[i].cast<Real>()).squaredNorm() > limit2;
+  for (Index i = 0; i < n; ++i) beyond |= domain_.displacement(fluid_.position[i], positionsAtBuild_[i]).squaredNorm() > limit2;
   return beyond != 0;
 }
 
 void Solver::rememberPositionsAtBuild() {
   const Index n = fluid_.ownedCount();
-  buildOrigin_ = n > 0 ? fluid_.position[0] : Vec3::Zero();
-  positionsAtBuild_.resize(static_cast<std::size_t>(n));
-  Real farthest = 0;
-#pragma omp parallel for reduction(max : farthest)
-  for (Index i = 0; i < n; ++i) {
-    const Vec3 offset = fluid_.position[i] - buildOrigin_;
-    positionsAtBuild_[i] = offset.cast<float>();
-    farthest = std::max(farthest, offset.cwiseAbs().maxCoeff());
-  }
-  // Rounding to float moves each coordinate by at most half an ulp, 2^-24 of its magnitude; the
-  // double sums of the test add far less. Doubled for margin.
-  buildRoundOff_ = 2 * std::sqrt(3.0) * farthest * std::ldexp(1.0, -24);
+  positionsAtBuild_.assign(fluid_.position.begin(), fluid_.position.begin() + n);
   particlesAtBuild_ = fluid_.position.size();
 }
 
@@ -462,13 +451,14 @@ void Solver::checkStability() const {
   }
 }
 
-SolverCheckpoint Solver::checkpoint() {
-  if (!evaluated_) evaluate();  // the stored acceleration must be the one the next step predicts with
+SolverCheckpoint Solver::checkpoint() const {
   SolverCheckpoint c;
   c.time = time_;
   c.steps = steps_;
   c.lastReorderStep = lastReorderStep_;
   c.removed = removed_;
+  c.evaluated = evaluated_;
+  c.wallReflections = wallReflections_;
   const auto n = static_cast<std::size_t>(fluid_.ownedCount());
   auto owned = [n](const auto& field) { return std::vector(field.begin(), field.begin() + static_cast<std::ptrdiff_t>(n)); };
   c.position = owned(fluid_.position);
@@ -479,9 +469,8 @@ SolverCheckpoint Solver::checkpoint() {
   c.mass = owned(fluid_.mass);
   c.phase = owned(fluid_.phase);
   c.id = owned(fluid_.id);
+  if (listsAreCurrent()) c.positionsAtBuild = positionsAtBuild_;
   for (const auto& w : walls_) c.walls.push_back(w.wall->saveState());
-  dropMirrorHalo();
-  positionsAtBuild_.clear();
   return c;
 }
 
@@ -519,8 +508,18 @@ void Solver::restore(const SolverCheckpoint& c) {
   steps_ = c.steps;
   lastReorderStep_ = c.lastReorderStep;
   removed_ = c.removed;
+  wallReflections_ = c.wallReflections;
   positionsAtBuild_.clear();
-  evaluated_ = true;
+  if (!c.positionsAtBuild.empty()) {
+    if (c.positionsAtBuild.size() != n) throw std::invalid_argument("checkpoint: list-build positions differ in length");
+    // The lists (their pairs, row order and mirror images) as the run built them: from where the
+    // particles were then. The current positions come back after, as the run had them.
+    std::copy(c.positionsAtBuild.begin(), c.positionsAtBuild.end(), fluid_.position.begin());
+    updateNeighbourhoods();
+    std::copy(c.position.begin(), c.position.end(), fluid_.position.begin());
+    refreshMirrorKinematics();
+  }
+  evaluated_ = c.evaluated;
 }
 
 // The density rides the same predictor–corrector as the velocity: ρ* = ρ⁰ + Δt/2 ρ̇(previous), then

@@ -5,13 +5,15 @@
 file(REMOVE_RECURSE ${DIR})
 file(MAKE_DIRECTORY ${DIR})
 file(WRITE ${DIR}/garbled.csv "# pfsph\ntime_s,kinetic_energy_J\n1.0,abc\n")
-# The first 2,000 bytes of a run's snapshot file: the HDF5 signature, then nothing.
+# The first 2,000 bytes of a snapshot file: the HDF5 signature, then nothing. And the run's index
+# copied without the folder of snapshot files it links to.
 execute_process(COMMAND ${PFSPH} run ${SCENE} --end-time 1e-5 --output ${DIR}/run --quiet RESULT_VARIABLE ran)
 if(NOT ran EQUAL 0)
   message(FATAL_ERROR "the run that makes a snapshot file failed (${ran})")
 endif()
 execute_process(COMMAND /usr/bin/python3 -c "import sys; open(sys.argv[2], 'wb').write(open(sys.argv[1], 'rb').read()[:2000])"
-                        ${DIR}/run/${NAME}.h5 ${DIR}/truncated.h5)
+                        ${DIR}/run/${NAME}_snapshots/step_00000000.h5 ${DIR}/truncated.h5)
+file(COPY ${DIR}/run/${NAME}.h5 DESTINATION ${DIR}/index_alone)
 function(expect_one_line what file pattern)
   execute_process(COMMAND ${PFSPH} ${what} ${file} ${DIR}/picture RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err)
   string(STRIP "${err}" err)
@@ -29,3 +31,4 @@ expect_one_line(plot ${DIR}/garbled.csv "garbled\\.csv: not a readable pfsph tim
 expect_one_line(render /dev/zero "/dev/zero: not a regular file")
 expect_one_line(render ${CSV} "not an HDF5 file")
 expect_one_line(render ${DIR}/truncated.h5 "truncated\\.h5: not a readable pfsph snapshot file")
+expect_one_line(render ${DIR}/index_alone/${NAME}.h5 "snapshot step_00000000 is missing: ${NAME}_snapshots/step_00000000\\.h5 is not beside the index")

@@ -55,10 +55,13 @@ TEST(SnapshotWriter, RoundTripsFluidArraysAndIndexesThemInXdmf) {
   text << xmf.rdbuf();
   const std::string s = text.str();
   EXPECT_NE(s.find("CollectionType=\"Temporal\""), std::string::npos);
-  EXPECT_NE(s.find("case.h5:/step_00000001/fluid/position"), std::string::npos);
-  EXPECT_NE(s.find("case.h5:/step_00000000/wall_0/pressure"), std::string::npos);
+  EXPECT_NE(s.find("case_snapshots/step_00000001.h5:/fluid/position"), std::string::npos);
+  EXPECT_NE(s.find("case_snapshots/step_00000000.h5:/wall_0/pressure"), std::string::npos);
   EXPECT_NE(s.find("NumberOfElements=\"125\""), std::string::npos);
   EXPECT_THROW(pfsph_io::readFluidSnapshot(dir / "case.h5", 5), std::out_of_range);
+  // No temporary file stays behind: each output was renamed into place whole.
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(dir))
+    EXPECT_NE(entry.path().extension(), ".writing") << entry.path();
   EXPECT_THROW(pfsph_io::SnapshotWriter("/proc/pfsph_cannot_write_here", "x"), std::runtime_error);
 }
 
@@ -98,6 +101,6 @@ TEST(SnapshotWriter, WritesSurfacesWithFaceFields) {
   const std::string s = text.str();
   EXPECT_NE(s.find("Grid Name=\"plate_faces\""), std::string::npos) << s;
   EXPECT_NE(s.find("TopologyType=\"Triangle\" NumberOfElements=\"2\""), std::string::npos) << s;
-  EXPECT_NE(s.find("faces.h5:/step_00000000/surface_0/triangles"), std::string::npos) << s;
+  EXPECT_NE(s.find("faces_snapshots/step_00000000.h5:/surface_0/triangles"), std::string::npos) << s;
   EXPECT_NE(s.find("Name=\"pressure\" AttributeType=\"Scalar\" Center=\"Cell\""), std::string::npos) << s;
 }

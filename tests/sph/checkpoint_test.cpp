@@ -62,24 +62,24 @@ void expectIdentical(const FluidParticles& a, const FluidParticles& b) {
   }
 }
 
+// A run never checkpointed against runs stopped at steps that fall between list builds (a stop
+// can come at any step), each restarted in a fresh scene.
 void checkRestartIsBitIdentical(DensityUpdate density, int reorderInterval = 1000) {
-  const int N = 40;
-  DropOnPlate straight(density, reorderInterval), first(density, reorderInterval);
-  for (int n = 0; n < N; ++n) {
-    straight.solver->step();
-    first.solver->step();
+  const int total = 80;
+  DropOnPlate straight(density, reorderInterval);
+  for (int n = 0; n < total; ++n) straight.solver->step();
+  for (const int stop : {13, 40, 57}) {
+    DropOnPlate first(density, reorderInterval);
+    for (int n = 0; n < stop; ++n) first.solver->step();
+    const SolverCheckpoint saved = first.solver->checkpoint();
+    DropOnPlate restarted(density, reorderInterval);  // a fresh process: the scene rebuilt, then the checkpoint loaded
+    restarted.solver->restore(saved);
+    for (int n = stop; n < total; ++n) restarted.solver->step();
+    SCOPED_TRACE("stopped at step " + std::to_string(stop));
+    EXPECT_EQ(restarted.solver->time(), straight.solver->time());
+    EXPECT_EQ(restarted.solver->stepCount(), total);
+    expectIdentical(straight.solver->fluid(), restarted.solver->fluid());
   }
-  straight.solver->checkpoint();  // a run that writes a checkpoint and goes on
-  const SolverCheckpoint saved = first.solver->checkpoint();
-  DropOnPlate restarted(density, reorderInterval);  // a fresh process: the scene rebuilt, then the checkpoint loaded
-  restarted.solver->restore(saved);
-  for (int n = 0; n < N; ++n) {
-    straight.solver->step();
-    restarted.solver->step();
-  }
-  EXPECT_EQ(restarted.solver->time(), straight.solver->time());
-  EXPECT_EQ(restarted.solver->stepCount(), 2 * N);
-  expectIdentical(straight.solver->fluid(), restarted.solver->fluid());
   // The droplet has reached the plate: the wall forces took part.
   EXPECT_GT(straight.plate.totalFluidForce().norm(), 0);
 }

@@ -1,17 +1,16 @@
 #include "pfsph_io/checkpoint_file.hpp"
 
-#include <fcntl.h>
 #include <hdf5.h>
-#include <sys/stat.h>
-#include <unistd.h>
 
-#include <cerrno>
+#include <algorithm>
 #include <cstring>
 #include <fstream>
 #include <system_error>
 #include <vector>
 
+#include "durable_file.hpp"
 #include "hdf5_helpers.hpp"
+#include "memory_file.hpp"
 
 namespace pfsph_io {
 
@@ -81,37 +80,9 @@ std::vector<sph::WallState> readWallStates(hid_t h5) {
   return walls;
 }
 
-[[noreturn]] void systemFault(const fs::path& file, const std::string& what) {
-  throw std::runtime_error("cannot " + what + " '" + file.string() + "': " + std::strerror(errno));
-}
-
-// A POSIX descriptor that closes itself.
-struct Descriptor {
-  int fd;
-  ~Descriptor() {
-    if (fd >= 0) ::close(fd);
-  }
-};
-
-// Fills the HDF5 user block with the frame header over the bytes after it, then syncs the file.
-void seal(const fs::path& file) {
-  Descriptor d{::open(file.c_str(), O_RDWR)};
-  if (d.fd < 0) systemFault(file, "open");
-  struct stat info {};
-  if (::fstat(d.fd, &info) != 0) systemFault(file, "stat");
-  const auto size = static_cast<std::uint64_t>(info.st_size);
-  if (size < kCheckpointHeaderSize) throw std::runtime_error("HDF5 wrote no user block to '" + file.string() + "'");
-  std::vector<std::byte> chunk(1 << 20);
-  std::uint64_t sum = kFnvOffsetBasis;
-  for (std::uint64_t at = kCheckpointHeaderSize; at < size;) {
-    const ssize_t got = ::pread(d.fd, chunk.data(), chunk.size(), static_cast<off_t>(at));
-    if (got <= 0) systemFault(file, "read back");
-    sum = fnv1a64(std::span(chunk).first(static_cast<std::size_t>(got)), sum);
-    at += static_cast<std::uint64_t>(got);
-  }
-  const auto header = makeCheckpointHeader(size - kCheckpointHeaderSize, sum);
-  if (::pwrite(d.fd, header.data(), header.size(), 0) != static_cast<ssize_t>(header.size())) systemFault(file, "write the header of");
-  if (::fsync(d.fd) != 0) systemFault(file, "sync");
+bool startsWithHdf5Signature(std::span<const std::byte> bytes) {
+  constexpr unsigned char signature[8] = {0x89, 'H', 'D', 'F', '\r', '\n', 0x1a, '\n'};
+  return bytes.size() >= 8 && std::memcmp(bytes.data(), signature, 8) == 0;
 }
 
 // The whole file, refused early if it is no regular file or too short to hold a header.
@@ -159,20 +130,16 @@ void keepAsPrevious(const fs::path& file) {
   if (!fs::exists(file) || !frameIsIntact(file)) return;
   const fs::path previous = previousCheckpointPath(file), linking = previous.string() + ".linking";
   fs::remove(linking);
-  std::error_code noLink;
-  fs::create_hard_link(file, linking, noLink);
-  if (noLink) fs::copy_file(file, linking, fs::copy_options::overwrite_existing);
-  fs::rename(linking, previous);
-}
-
-// An HDF5 file handle on verified bytes in memory: HDF5 never reads the file on disk itself. HDF5
-// finds the superblock after the user block as it would in the file.
-hid_t openImage(std::vector<std::byte>& image) {
-  Handle access(H5Pcreate(H5P_FILE_ACCESS), H5Pclose, "create file access list");
-  check(H5Pset_fapl_core(access, 1 << 16, false), "select the in-memory driver");
-  check(H5Pset_file_image(access, image.data(), image.size()), "hand over the file image");  // HDF5 copies it
-  // The in-memory driver refuses a name that exists on disk; nothing can exist below /dev/null.
-  return H5Fopen("/dev/null/pfsph-checkpoint-image", H5F_ACC_RDONLY, access);
+  try {
+    std::error_code noLink;
+    fs::create_hard_link(file, linking, noLink);
+    if (noLink) fs::copy_file(file, linking, fs::copy_options::overwrite_existing);
+    renameDurably(linking, previous);
+  } catch (...) {
+    std::error_code ignored;
+    fs::remove(linking, ignored);
+    throw;
+  }
 }
 
 }  // namespace
@@ -181,34 +148,49 @@ fs::path previousCheckpointPath(const fs::path& file) { return file.string() + "
 
 void writeCheckpoint(const fs::path& file, const sph::SolverCheckpoint& c, const std::string& provenance) {
   const fs::path temporary = file.string() + ".writing";
-  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors are reported by exceptions, not printed
   try {
     if (!file.parent_path().empty()) fs::create_directories(file.parent_path());
+    std::vector<std::byte> image;
     {
       Handle create(H5Pcreate(H5P_FILE_CREATE), H5Pclose, "create file creation list");
       check(H5Pset_userblock(create, kCheckpointHeaderSize), "reserve the header");
-      Handle h5(H5Fcreate(temporary.c_str(), H5F_ACC_TRUNC, create, H5P_DEFAULT), H5Fclose, "create " + temporary.string());
-      Handle fluid(H5Gcreate2(h5, "fluid", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose, "create group fluid");
-      const auto n = static_cast<hsize_t>(c.position.size());
-      writeVectors(fluid, "position", c.position);
-      writeVectors(fluid, "velocity", c.velocity);
-      writeVectors(fluid, "acceleration", c.acceleration);
-      writeDataset(fluid, "density", c.density.data(), n, 1);
-      writeDataset(fluid, "density_rate", c.densityRate.data(), n, 1);
-      writeDataset(fluid, "mass", c.mass.data(), n, 1);
-      writeDataset(fluid, "phase", c.phase.data(), n, 1);
-      std::vector<long long> ids(c.id.begin(), c.id.end());
-      writeDataset(fluid, "id", ids.data(), n, 1);
+      MemoryFile h5(create);
+      {
+        Handle fluid(H5Gcreate2(h5, "fluid", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose, "create group fluid");
+        const auto n = static_cast<hsize_t>(c.position.size());
+        writeVectors(fluid, "position", c.position);
+        writeVectors(fluid, "velocity", c.velocity);
+        writeVectors(fluid, "acceleration", c.acceleration);
+        writeDataset(fluid, "density", c.density.data(), n, 1);
+        writeDataset(fluid, "density_rate", c.densityRate.data(), n, 1);
+        writeDataset(fluid, "mass", c.mass.data(), n, 1);
+        writeDataset(fluid, "phase", c.phase.data(), n, 1);
+        std::vector<long long> ids(c.id.begin(), c.id.end());
+        writeDataset(fluid, "id", ids.data(), n, 1);
+        writeVectors(fluid, "position_at_list_build", c.positionsAtBuild);
+      }
       writeAttribute(h5, "time", c.time);
       writeAttribute(h5, "steps", c.steps);
       writeAttribute(h5, "last_reorder_step", c.lastReorderStep);
       writeAttribute(h5, "removed", c.removed);
+      writeAttribute(h5, "evaluated", static_cast<int>(c.evaluated));
+      writeAttribute(h5, "wall_reflections", c.wallReflections);
       writeText(h5, "provenance", provenance);
       writeWallStates(h5, c.walls);
+      image = h5.close();
     }
-    seal(temporary);
+    // The core driver's image leaves the user block out (HDF5 1.10); one that held it would start
+    // with the block's zeros instead of the HDF5 signature.
+    if (startsWithHdf5Signature(image)) image.insert(image.begin(), kCheckpointHeaderSize, std::byte{0});
+    if (image.size() < kCheckpointHeaderSize || !startsWithHdf5Signature(std::span(image).subspan(kCheckpointHeaderSize)))
+      throw std::runtime_error("HDF5 made no user block");
+    const auto payload = std::span<const std::byte>(image).subspan(kCheckpointHeaderSize);
+    const auto header = makeCheckpointHeader(payload.size(), fnv1a64(payload));
+    std::copy(header.begin(), header.end(), image.begin());
+    // Read back from disk as a restart would read it: frame, checksum and every dataset.
+    writeVerified(temporary, image, [](const fs::path& written) { readCheckpoint(written); });
     keepAsPrevious(file);
-    fs::rename(temporary, file);  // atomic on one file system: the old checkpoint stays until here
+    renameDurably(temporary, file);  // atomic on one file system: the old checkpoint stays until here
   } catch (const std::exception& e) {
     std::error_code ignored;
     fs::remove(temporary, ignored);
@@ -236,6 +218,15 @@ sph::SolverCheckpoint readCheckpoint(const fs::path& file, std::string* provenan
     c.phase = readDataset<int>(fluid, "phase", n, 1);
     const auto ids = readDataset<long long>(fluid, "id", n, 1);
     c.id.assign(ids.begin(), ids.end());
+    // Files written before these were kept restart with lists rebuilt and the counters at zero.
+    if (H5Lexists(fluid, "position_at_list_build", H5P_DEFAULT) > 0) {
+      const hsize_t rows = datasetRows(fluid, "position_at_list_build");
+      if (rows != 0 && rows != n)
+        throw std::runtime_error("position_at_list_build has " + std::to_string(rows) + " rows for " + std::to_string(n) + " particles");
+      c.positionsAtBuild = toVectors(readDataset<double>(fluid, "position_at_list_build", rows, 3));
+    }
+    if (H5Aexists(h5, "evaluated") > 0) c.evaluated = readAttribute<int>(h5, "evaluated") != 0;
+    if (H5Aexists(h5, "wall_reflections") > 0) c.wallReflections = readAttribute<long long>(h5, "wall_reflections");
     c.time = readAttribute<double>(h5, "time");
     c.steps = readAttribute<long long>(h5, "steps");
     c.lastReorderStep = readAttribute<long long>(h5, "last_reorder_step");

@@ -2,10 +2,12 @@
 
 #include <hdf5.h>
 
+#include "durable_file.hpp"
 #include "hdf5_helpers.hpp"
+#include "memory_file.hpp"
 
 #include <cstdio>
-#include <fstream>
+#include <span>
 #include <sstream>
 #include <stdexcept>
 
@@ -26,40 +28,29 @@ std::string dataItem(const std::string& file, const std::string& path, long long
   return s.str();
 }
 
-// File access properties with HDF5's metadata cache held at a fixed 1 MB. Its default adapts upward
-// with the number of objects in the open file (each snapshot adds groups and datasets), so a long run's
-// resident memory would creep by about 0.1 MB per snapshot; the soak check measures it.
-void boundMetadataCache(hid_t access) {
-  H5AC_cache_config_t config;
-  config.version = H5AC__CURR_CACHE_CONFIG_VERSION;
-  check(H5Pget_mdc_config(access, &config), "read the metadata cache configuration");
-  config.set_initial_size = true;
-  config.initial_size = 1 << 20;
-  config.min_size = 1 << 20;
-  config.max_size = 1 << 20;
-  config.incr_mode = H5C_incr__off;
-  config.flash_incr_mode = H5C_flash_incr__off;
-  config.decr_mode = H5C_decr__off;
-  check(H5Pset_mdc_config(access, &config), "bound the metadata cache");
+std::span<const std::byte> bytesOf(const std::string& text) { return std::as_bytes(std::span(text.data(), text.size())); }
+
+// The snapshot's bytes must open in HDF5 before they go to disk (writeVerified then shows the disk
+// holds exactly these bytes).
+void checkOpens(std::span<const std::byte> image, const fs::path& file) {
+  const hid_t opened = openImage(image);
+  if (opened < 0) throw std::runtime_error("HDF5 cannot read back the snapshot made for " + file.string());
+  H5Fclose(opened);
 }
 
 }  // namespace
 
 SnapshotWriter::SnapshotWriter(const fs::path& dir, const std::string& stem) {
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (ec) throw std::runtime_error("cannot create output directory " + dir.string() + ": " + ec.message());
   h5Path_ = hdf5PathFor(dir, stem);
   xmfPath_ = xdmfPathFor(dir, stem);
-  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors are reported by exceptions, not printed
-  Handle access(H5Pcreate(H5P_FILE_ACCESS), H5Pclose, "create file access properties");
-  boundMetadataCache(access);
-  const hid_t file = H5Fcreate(h5Path_.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, access);
-  if (file < 0) {
-    const std::string reason = storageFault();
-    throw std::runtime_error("cannot create " + h5Path_.string() + (reason.empty() ? " (is the directory writable?)" : reason));
-  }
-  check(H5Fclose(file), "close " + h5Path_.string());
+  stepDir_ = stepDirectoryFor(dir, stem);
+  std::error_code ec;
+  fs::create_directories(stepDir_, ec);
+  if (ec) throw std::runtime_error("cannot create output directory " + stepDir_.string() + ": " + ec.message());
+  // A rerun replaces the run of the same name: its snapshots would otherwise outlive its index.
+  for (const auto& entry : fs::directory_iterator(stepDir_, ec))
+    if (entry.path().extension() == ".h5" && entry.path().filename().string().starts_with("step_")) fs::remove(entry.path(), ec);
+  writeIndex();
 }
 
 SnapshotWriter::~SnapshotWriter() = default;
@@ -77,16 +68,11 @@ void SnapshotWriter::write(const sph::Solver& solver) {
       if (values.size() != sf.triangles.size())
         throw std::invalid_argument("surface " + sf.name + ": field " + field + " needs one value per triangle");
   }
-  // The file is open only while a snapshot is written. A run that dies between snapshots then leaves
-  // a closed, valid file; and HDF5 keeps ~80 KB of its own per snapshot in memory while a file stays
-  // open (the metadata cache bound aside), which a long run would accumulate (the soak check).
-  Handle access(H5Pcreate(H5P_FILE_ACCESS), H5Pclose, "create file access properties");
-  boundMetadataCache(access);
-  const hid_t file = H5Fopen(h5Path_.c_str(), H5F_ACC_RDWR, access);
-  if (file < 0) throw std::runtime_error("HDF5: cannot reopen " + h5Path_.string() + storageFault());
-  try {
-    Handle step(H5Gcreate2(file, name, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose,
-                std::string("create group ") + name + " in " + h5Path_.string());
+  // Built in memory, then put on disk whole: a failing write leaves every earlier snapshot, the
+  // index and the XDMF as they were.
+  std::vector<std::byte> image;
+  {
+    MemoryFile step;
     writeAttribute(step, "time", solver.time());
     writeAttribute(step, "step", solver.stepCount());
     const auto& f = solver.fluid();
@@ -120,48 +106,70 @@ void SnapshotWriter::write(const sph::Solver& solver) {
       writeDataset(g, "surface", surface.data(), m, 1);
       record.wallCounts.push_back(static_cast<long long>(m));
     }
-    {
-      for (std::size_t k = 0; k < surfaces.size(); ++k) {
-        const auto& sf = surfaces[k];
-        const std::string gname = "surface_" + std::to_string(k);
-        Handle g(H5Gcreate2(step, gname.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose, "create group " + gname);
-        const hsize_t t = sf.triangles.size();
-        writeVectors(g, "vertices", sf.vertices);
-        writeDataset(g, "triangles", t ? sf.triangles.front().data() : nullptr, t, 3);
-        writeDataset(g, "surface", sf.surface.data(), t, 1);
-        StepRecord::Surface rec{sf.name, static_cast<long long>(sf.vertices.size()), static_cast<long long>(t), {}};
-        for (const auto& [field, values] : sf.faceFields) {
-          writeDataset(g, field, values.data(), t, 1);
-          rec.fields.push_back(field);
-        }
-        record.surfaces.push_back(std::move(rec));
+    for (std::size_t k = 0; k < surfaces.size(); ++k) {
+      const auto& sf = surfaces[k];
+      const std::string gname = "surface_" + std::to_string(k);
+      Handle g(H5Gcreate2(step, gname.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose, "create group " + gname);
+      const hsize_t t = sf.triangles.size();
+      writeVectors(g, "vertices", sf.vertices);
+      writeDataset(g, "triangles", t ? sf.triangles.front().data() : nullptr, t, 3);
+      writeDataset(g, "surface", sf.surface.data(), t, 1);
+      StepRecord::Surface rec{sf.name, static_cast<long long>(sf.vertices.size()), static_cast<long long>(t), {}};
+      for (const auto& [field, values] : sf.faceFields) {
+        writeDataset(g, field, values.data(), t, 1);
+        rec.fields.push_back(field);
       }
+      record.surfaces.push_back(std::move(rec));
     }
-  } catch (...) {
-    H5Fclose(file);
-    throw;
+    image = step.close();
   }
-  check(H5Fclose(file), "close " + h5Path_.string());
-  // HDF5 keeps the blocks it frees on free lists of its own for reuse; emptied after each snapshot.
-  check(H5garbage_collect(), "release HDF5's free lists");
-  steps_.push_back(record);
-  writeXdmf();
+  const fs::path file = stepDir_ / (record.group + ".h5");
+  try {
+    checkOpens(image, file);
+    replaceVerified(file, image);
+    steps_.push_back(record);
+    try {
+      writeIndex();
+      writeXdmf();
+    } catch (...) {
+      steps_.pop_back();  // the record must not list what the index on disk may not
+      throw;
+    }
+  } catch (const std::exception& e) {
+    std::ostringstream message;
+    message << "snapshot at t = " << solver.time() << " s not written (" << e.what() << "); the " << steps_.size()
+            << " before it are intact";
+    throw std::runtime_error(message.str());
+  }
+}
+
+void SnapshotWriter::writeIndex() const {
+  std::vector<std::byte> image;
+  {
+    MemoryFile index;
+    const std::string dir = stepDir_.filename().string();
+    for (const auto& s : steps_)
+      check(H5Lcreate_external((dir + "/" + s.group + ".h5").c_str(), "/", index, s.group.c_str(), H5P_DEFAULT, H5P_DEFAULT),
+            "link " + s.group + " into " + h5Path_.string());
+    image = index.close();
+  }
+  checkOpens(image, h5Path_);
+  replaceVerified(h5Path_, image);
 }
 
 void SnapshotWriter::writeXdmf() const {
-  const std::string h5 = h5Path_.filename().string();
-  // Streamed straight to a temporary file (renamed over the old one at the end, so a reader never
-  // sees half a document): the document lists every snapshot, and building it in memory first made
-  // a long run's resident memory grow with its snapshot count.
-  const fs::path tmp = xmfPath_.string() + ".tmp";
-  std::ofstream x(tmp);
+  // Each data item names its snapshot's own file (relative to the document, as XDMF readers resolve
+  // it), not the index, so a reader needs no HDF5 external-link support.
+  const std::string dir = stepDir_.filename().string();
+  std::ostringstream x;
   x << "<?xml version=\"1.0\" ?>\n<!DOCTYPE Xdmf SYSTEM \"Xdmf.dtd\" []>\n<Xdmf Version=\"3.0\">\n <Domain>\n";
   auto collection = [&](const std::string& gridName, auto&& countOf, const std::string& sub, bool isFluid) {
     x << "  <Grid Name=\"" << gridName << "\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
     for (const auto& s : steps_) {
       const long long n = countOf(s);
       if (n < 0) continue;
-      const std::string base = "/" + s.group + "/" + sub;
+      const std::string base = "/" + sub;
+      const std::string h5 = dir + "/" + s.group + ".h5";
       x << "   <Grid Name=\"" << s.group << "\" GridType=\"Uniform\">\n"
         << "    <Time Value=\"" << s.time << "\"/>\n"
         << "    <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << n << "\" NodesPerElement=\"1\"/>\n"
@@ -201,7 +209,8 @@ void SnapshotWriter::writeXdmf() const {
     for (const auto& s : steps_) {
       if (k >= s.surfaces.size()) continue;
       const auto& sf = s.surfaces[k];
-      const std::string base = "/" + s.group + "/" + sub;
+      const std::string base = "/" + sub;
+      const std::string h5 = dir + "/" + s.group + ".h5";
       x << "   <Grid Name=\"" << s.group << "\" GridType=\"Uniform\">\n"
         << "    <Time Value=\"" << s.time << "\"/>\n"
         << "    <Topology TopologyType=\"Triangle\" NumberOfElements=\"" << sf.triangles << "\">"
@@ -217,9 +226,8 @@ void SnapshotWriter::writeXdmf() const {
     x << "  </Grid>\n";
   }
   x << " </Domain>\n</Xdmf>\n";
-  x.close();
-  if (!x) throw std::runtime_error("cannot write " + tmp.string());
-  fs::rename(tmp, xmfPath_);
+  const std::string document = std::move(x).str();
+  replaceVerified(xmfPath_, bytesOf(document));
 }
 
 FluidSnapshot readFluidSnapshot(const fs::path& h5, int snapshotIndex) {

@@ -119,6 +119,13 @@ struct SolverCheckpoint {
   std::vector<GlobalId> id;
   //! WallCoupling::saveState() of each wall in the order of addWall (empty entries included).
   std::vector<WallState> walls;
+  //! Where each particle was when the neighbour lists in use were built (the lists' pair order
+  //! follows from them); empty when the next evaluation rebuilds them anyway.
+  std::vector<Vec3> positionsAtBuild;
+  //! False when the stored accelerations are stale (particles just left the domain): the next step
+  //! evaluates first, as the uninterrupted run does.
+  bool evaluated = true;
+  long long wallReflections = 0;  //!< Solver::wallReflections() so far
 };
 
 class Solver {
@@ -188,12 +195,13 @@ class Solver {
     stages_ = {};
     evaluations_ = 0;
   }
-  //! The state a restart needs. Taking it also makes the next evaluation rebuild the neighbour lists,
-  //! as a restarted run must: both then sum their pairs in the same order, so the run continues
-  //! bit-identically whether or not it was restarted here.
-  SolverCheckpoint checkpoint();
+  //! The state a restart needs; taking it changes nothing, so a run continues the same whether or
+  //! not it was checkpointed at a step.
+  SolverCheckpoint checkpoint() const;
   //! Replaces the fluid particles and the clock with a checkpoint's (walls must be added already and
-  //! be the scene's own). The next step uses the stored accelerations; no start-up evaluation.
+  //! be the scene's own), and rebuilds the neighbour lists from the positions they were built at:
+  //! the run then continues bit for bit as if it had never stopped. The next step uses the stored
+  //! accelerations; no start-up evaluation.
   void restore(const SolverCheckpoint& state);
   //! Sets the clock (restart, or a scene that starts at t0).
   void setTime(Real t, long long steps) {
@@ -210,7 +218,9 @@ class Solver {
   Vec3 gravityAt(Real time) const;
   void updateNeighbourhoods();
   bool fluidMovedBeyondSkin() const;
-  void rememberPositionsAtBuild();  //!< after a list build: positionsAtBuild_ and its round-off
+  void rememberPositionsAtBuild();  //!< after a list build
+  //! Whether positionsAtBuild_ describes the current lists (no particle added, removed or reordered).
+  bool listsAreCurrent() const;
   Real neighbourSkin() const { return settings_.neighbourSkinRatio * kernel_.supportRadius(); }
   //! The longest interaction range: the kernel support or the pairwise-force cutoff.
   Real interactionRadius() const { return std::max(kernel_.supportRadius(), settings_.pairwise.cutoff()); }
@@ -251,13 +261,9 @@ class Solver {
   Real time_ = 0;
   long long steps_ = 0;
   bool evaluated_ = false;
-  //! Where the owned particles were at the last list build, in single precision relative to
-  //! `buildOrigin_` (the skin test needs no more: the rounding, at most `buildRoundOff_`, is taken off
-  //! the allowed travel). 12 B per particle instead of 24: the dam break's peak memory is within
-  //! the 400 B per particle memory target by about that (docs/performance.md).
-  std::vector<Eigen::Vector3f> positionsAtBuild_;
-  Vec3 buildOrigin_ = Vec3::Zero();
-  Real buildRoundOff_ = 0;
+  //! Where the owned particles were at the last list build, exactly: the skin test measures travel
+  //! from them, and a restart rebuilds from them the very lists the run had (SolverCheckpoint).
+  std::vector<Vec3> positionsAtBuild_;
   std::size_t particlesAtBuild_ = 0;  //!< fluid_.size() at the last build (particles added or removed: rebuild)
   std::vector<Index> mirrorSource_;     //!< owned particle each halo entry is the image of
   std::vector<unsigned> mirrorPlanes_;  //!< bit p set: reflected across symmetry plane p

@@ -2,7 +2,8 @@
 //! Checkpoint files: a sph::SolverCheckpoint plus provenance in HDF5, framed by a header with a format
 //! version and a checksum (pfsph_io/checkpoint_frame.hpp) that is verified before HDF5 parses a byte.
 //! HDF5 layout: /fluid/{position, velocity, acceleration (N×3), density, density_rate, mass, phase,
-//! id}; attributes time, steps, last_reorder_step, removed and the text attribute provenance;
+//! id, position_at_list_build (N×3, or no rows when the lists were due anyway)}; attributes time,
+//! steps, last_reorder_step, removed, evaluated, wall_reflections and the text attribute provenance;
 //! /walls with attribute count and a group wall_K of 1-D datasets for each wall K that keeps a
 //! restart state (sph::WallState: a system of free bodies). Files without /walls still read.
 //!

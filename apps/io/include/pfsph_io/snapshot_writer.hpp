@@ -1,15 +1,21 @@
 #pragma once
-//! Snapshot output: one HDF5 file per run with a group per snapshot, and an XDMF index that ParaView
-//! opens as a time series (fluid and walls as separate temporal collections).
+//! Snapshot output: one HDF5 file per snapshot, an HDF5 index that links them into one file for
+//! readers, and an XDMF index that ParaView opens as a time series (fluid and walls as separate
+//! temporal collections).
 //!
-//! Layout of <dir>/<stem>.h5:
-//!   /step_NNNNNNNN/fluid/{position (N×3), velocity (N×3), density, pressure, phase, id}
-//!   /step_NNNNNNNN/wall_<k>/{position, normal, pressure, force (M×3), surface}
-//!   /step_NNNNNNNN/surface_<k>/{vertices (V×3), triangles (T×3), surface, and one value per triangle
-//!                               for each face field, e.g. pressure and normal_stress}
-//! (surface_<k>: an STL part's own faces with loads mapped onto them, when the caller gives them),
-//! with attributes time and step on each step group. <stem>.xmf is rewritten (to a temporary file,
-//! then renamed) after every snapshot, so it is always complete while the run goes on.
+//! <dir>/<stem>_snapshots/step_NNNNNNNN.h5 holds one snapshot, attributes time and step on its root:
+//!   /fluid/{position (N×3), velocity (N×3), density, pressure, phase, id}
+//!   /wall_<k>/{position, normal, pressure, force (M×3), surface}
+//!   /surface_<k>/{vertices (V×3), triangles (T×3), surface, and one value per triangle for each face
+//!                field, e.g. pressure and normal_stress}
+//! (surface_<k>: an STL part's own faces with loads mapped onto them, when the caller gives them).
+//! <dir>/<stem>.h5 holds an HDF5 external link /step_NNNNNNNN to the root of each, so h5py and
+//! h5dump read the run as one file with a group per snapshot (keep the folder beside it).
+//!
+//! Never losing a result: each file is built in memory, written, synced, read back against a
+//! checksum of the whole file and only then renamed into place; the index and the XDMF are replaced
+//! the same way after every snapshot. A failing write (a full disk) throws and leaves every earlier
+//! snapshot and both indexes intact.
 #include <array>
 #include <filesystem>
 #include <functional>
@@ -32,7 +38,8 @@ struct SurfaceSnapshot {
 
 class SnapshotWriter {
  public:
-  //! Creates <dir>/<stem>.h5 (truncating it); throws std::runtime_error naming the path on failure.
+  //! Writes an empty index <dir>/<stem>.h5 and clears the snapshots of an earlier run of that stem;
+  //! throws std::runtime_error naming the path on failure.
   SnapshotWriter(const std::filesystem::path& dir, const std::string& stem);
   ~SnapshotWriter();
   SnapshotWriter(const SnapshotWriter&) = delete;
@@ -49,6 +56,10 @@ class SnapshotWriter {
   //! <dir>/<stem>.h5 and <dir>/<stem>.xmf, the files a writer for that directory and stem writes.
   static std::filesystem::path hdf5PathFor(const std::filesystem::path& dir, const std::string& stem) { return dir / (stem + ".h5"); }
   static std::filesystem::path xdmfPathFor(const std::filesystem::path& dir, const std::string& stem) { return dir / (stem + ".xmf"); }
+  //! <dir>/<stem>_snapshots: the folder of the snapshot files.
+  static std::filesystem::path stepDirectoryFor(const std::filesystem::path& dir, const std::string& stem) {
+    return dir / (stem + "_snapshots");
+  }
   int snapshotCount() const { return static_cast<int>(steps_.size()); }
 
  private:
@@ -64,9 +75,10 @@ class SnapshotWriter {
     };
     std::vector<Surface> surfaces;
   };
+  void writeIndex() const;
   void writeXdmf() const;
 
-  std::filesystem::path h5Path_, xmfPath_;
+  std::filesystem::path h5Path_, xmfPath_, stepDir_;
   std::vector<StepRecord> steps_;
   std::function<std::vector<SurfaceSnapshot>()> surfaceSource_;
 };
