@@ -199,6 +199,11 @@ if(PFSPH_BUILD_APPS)
   pfsph_add_program_test(pfsph_restart_bit_identical unit 300 check_restart.cmake
     -DSCENE=${CMAKE_CURRENT_SOURCE_DIR}/apps/data/block_in_tank.yaml -DDIR=${CMAKE_CURRENT_BINARY_DIR}/restart -DEND=2.0e-3 -DHALF=1.0e-3
     -DCOMPARE=${PROJECT_SOURCE_DIR}/scripts/compare_snapshots.py)
+  # The memory estimate a run is checked against, within 30 % of its peak resident memory across the
+  # smoothing and cutoff ratios (label memory: release only, a sanitizer's shadow memory is no measure).
+  add_test(NAME pfsph_memory_estimate COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/apps/memory_estimate.py
+           $<TARGET_FILE:pfsph> ${PROJECT_SOURCE_DIR}/meshes/flat_plate.stl ${CMAKE_CURRENT_BINARY_DIR}/memory_estimate)
+  set_tests_properties(pfsph_memory_estimate PROPERTIES LABELS memory TIMEOUT 600)
   # Stopped by SIGINT at random steps and restarted: bit for bit as the run that went through. The
   # block in the tank (free body, contact springs) and the impact on the tube (STL wall, PF-SPH,
   # symmetry planes: mirror images in the lists).

@@ -135,7 +135,7 @@ int main(int argc, char** argv) {
   run->add_flag("-q,--quiet", options.quiet, "no progress lines");
   bool noSizeLimits = false;
   run->add_flag("--no-size-limits", noSizeLimits,
-                "run even past 1e8 steps or with more snapshot data than the output file system has room for");
+                "run even past 1e8 steps, with more snapshot data than the output file system has room for, or needing more memory than is available");
   auto* plot = app.add_subcommand("plot", "draw a run's time series (NAME_series.csv) to PNG (matplotlib)");
   std::string plotCsv, plotPng;
   plot->add_option("series", plotCsv, "the run's NAME_series.csv")->required();
@@ -249,10 +249,17 @@ int main(int argc, char** argv) {
       const auto estimate = pfsph_scene::estimateRun(solver.time(), length, choice.dt, static_cast<double>(solver.fluid().size()),
                                                      static_cast<double>(wallParticles));
       fmt::print("pfsph: scene '{}', {} fluid and {} wall particles, dx = {:.4g} m, dt ~ {:.3e} s ({} limit), to t = {} s: "
-                 "about {:.3g} steps, {:.0f} snapshots ({:.3g} MB)\n",
+                 "about {:.3g} steps, {:.0f} snapshots ({:.3g} MB), memory ~{:.0f} MB\n",
                  description.name, solver.fluid().size(), wallParticles, description.dx, choice.dt,
-                 sph::toString(choice.limitedBy), options.endTime, estimate.steps, estimate.snapshots, estimate.snapshotBytes / 1e6);
+                 sph::toString(choice.limitedBy), options.endTime, estimate.steps, estimate.snapshots, estimate.snapshotBytes / 1e6,
+                 built.memory.bytes / 1e6);
       if (!noSizeLimits) {
+        const double available = pfsph_scene::availableMemory(/*withSwap=*/false);
+        if (available > 0 && built.memory.bytes > available)
+          throw std::runtime_error(fmt::format("the run needs about {:.3g} GB of memory ({:.3g} neighbour-list entries) and this machine "
+                                               "has {:.3g} GB available: a coarser dx, or smaller smoothing or cutoff ratios; add "
+                                               "--no-size-limits to run it anyway",
+                                               built.memory.bytes / 1e9, built.memory.listEntries, available / 1e9));
         if (estimate.steps > pfsph_scene::kMaxSteps)
           throw std::runtime_error(fmt::format("about {:.3g} steps of {:.3e} s to t = {} s, more than {:.0e} (end time in the wrong "
                                                "units, or dx too fine?); add --no-size-limits to run it anyway",

@@ -1,7 +1,9 @@
 // Scene builder (scene_builder.hpp).
 #include "scene_builder.hpp"
+#include "scene_memory.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <cmath>
 #include <numbers>
 #include <map>
@@ -138,6 +140,21 @@ BuiltScene buildScene(const SceneDescription& s) {
     }
   }
 
+  // A scene that cannot fit in this machine's memory and swap even without its neighbour lists is
+  // refused before a particle is placed (placing 10⁹ of them would take minutes, then fail).
+  {
+    std::vector<const wall::WallMesh*> meshes;
+    for (const auto& m : built.meshes) meshes.push_back(m.get());
+    const int layers = static_cast<int>(std::ceil(2 * s.smoothingLengthRatio));
+    const auto least = estimateMemoryFromShapes(s, dx, layers, meshes);
+    const double available = availableMemory(/*withSwap=*/true);
+    if (available > 0 && least.bytes > available)
+      fail(s.resolutionLine, "resolution",
+           fmt::format("about {:.3g} fluid and {:.3g} wall particles need at least {:.3g} GB, and this machine has {:.3g} GB of memory "
+                       "and swap free: a coarser dx (there are 1/dx³ fluid and 1/dx² wall particles), or a smaller domain",
+                       least.fluidRows, least.wallParticles, least.bytes / 1e9, available / 1e9));
+  }
+
   // The wall whose solid holds p, or that lies within dx/2 of p; −1 if none.
   auto wallAt = [&](const Vec3& p) {
     for (std::size_t k = 0; k < s.walls.size(); ++k) {
@@ -145,6 +162,17 @@ BuiltScene buildScene(const SceneDescription& s) {
       const bool solid = mesh.isClosed() ? mesh.inside(p) != s.walls[k].fluidInside : false;
       // A lattice point dx/2 from a wall face is where the first fluid layer belongs: allow for round-off.
       if (solid || mesh.nearest(p).distance < 0.5 * dx * (1 - 1e-9)) return static_cast<int>(k);
+    }
+    return -1;
+  };
+  // The open sheet whose solid (its thickness behind the faces, against their normals) holds p; −1
+  // if none. A sheet whose normals point away from the drop puts its wall particles there.
+  auto openSheetAt = [&](const Vec3& p) {
+    for (std::size_t k = 0; k < s.walls.size(); ++k) {
+      const auto& mesh = *built.meshes[k];
+      if (mesh.isClosed()) continue;
+      const auto near = mesh.nearest(p);
+      if (near.distance < s.walls[k].thickness && (p - near.point).dot(near.normal) < -0.5 * dx) return static_cast<int>(k);
     }
     return -1;
   };
@@ -161,7 +189,7 @@ BuiltScene buildScene(const SceneDescription& s) {
   std::vector<Seed> seeds;
   std::map<std::array<long, 3>, std::size_t> takenBy;  // which body a shared lattice point went to
   for (std::size_t b = 0; b < s.bodies.size(); ++b) {
-    std::size_t count = 0, inWall = 0, lattice = 0, behindPlanes = 0;
+    std::size_t count = 0, inWall = 0, inSheet = 0, lattice = 0, behindPlanes = 0;
     std::map<std::size_t, std::size_t> sharedWith;  // earlier body -> points this one shares with it
     std::string wallName;
     FilmSupport film;
@@ -198,6 +226,9 @@ BuiltScene buildScene(const SceneDescription& s) {
       if (const int k = wallAt(p); k >= 0) {
         ++inWall;
         wallName = s.walls[k].name;
+      } else if (const int sheet = openSheetAt(p); sheet >= 0) {
+        ++inSheet;
+        wallName = s.walls[sheet].name;
       }
       seeds.push_back({p, s.bodies[b].velocity, static_cast<int>(b)});
       ++count;
@@ -206,6 +237,11 @@ BuiltScene buildScene(const SceneDescription& s) {
     if (inWall > 0)
       fail(s.bodies[b].line, key, std::to_string(inWall) + " of its " + std::to_string(count) +
                                       " particles lie inside wall '" + wallName + "' or within dx/2 of its surface; move it clear");
+    if (inSheet > 0)
+      fail(s.bodies[b].line, key, std::to_string(inSheet) + " of its " + std::to_string(count) +
+                                      " particles lie behind the open sheet '" + wallName + "', within its thickness, where its "
+                                      "wall particles go (against the faces' normals): the sheet's normals point away from this "
+                                      "body; flip the triangles' orientation in the STL, or move the body to the side they point to");
     if (count == 0 && lattice > 0 && behindPlanes == lattice)
       fail(s.bodies[b].line, key, "lies entirely behind the symmetry planes (on their mirrored side): move it to the fluid side");
     // Two liquid bodies that overlap would double the liquid there; a film under a drop may share its
@@ -562,6 +598,16 @@ BuiltScene buildScene(const SceneDescription& s) {
     built.solver->addWall(*built.bodies);
   }
   if (built.solids) built.solver->addWall(*built.solids);
+  double wallParticles = 0;
+  for (const auto& w : built.walls) wallParticles += static_cast<double>(w->size());
+  built.memory = estimateMemory(*built.solver, wallParticles);
+  // The lists index their entries with 32-bit integers.
+  if (std::max({built.memory.listEntries, built.memory.fluidWallEntries}) >= static_cast<double>(std::numeric_limits<sph::Index>::max()))
+    fail(s.resolutionLine, "resolution",
+         fmt::format("the neighbour lists would hold {:.3g} entries, more than the {:.3g} they can index: a coarser dx, or smaller "
+                     "smoothing_length_ratio or pairwise_cutoff_ratio (the entries per particle grow as their cube)",
+                     std::max(built.memory.listEntries, built.memory.fluidWallEntries),
+                     static_cast<double>(std::numeric_limits<sph::Index>::max())));
   return built;
 }
 

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "scene_description.hpp"
+#include "scene_memory.hpp"
 #include "sph/solver.hpp"
 #include "wall/mesh_wall.hpp"
 #include "wall/deformable_body_system.hpp"
@@ -41,6 +42,7 @@ struct BuiltScene {
   std::vector<std::size_t> fluidParticlesPerBody;
   std::size_t gasParticles = 0;            //!< phase 1, if the scene models the gas
   std::string soundSpeedReason;            //!< how c0 was chosen
+  MemoryEstimate memory;                   //!< the run's peak memory, estimated before its lists exist
   SceneNumbers numbers;
   std::vector<std::string> warnings;
 };

@@ -3,11 +3,15 @@
 #include "scene_file.hpp"
 
 #include <fmt/core.h>
+#include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstdlib>
 #include <initializer_list>
+#include <limits>
 #include <map>
 #include <fstream>
 #include <set>
@@ -84,7 +88,9 @@ class Reader {
   static std::string join(const std::string& where, const std::string& key) { return where.empty() ? key : where + "." + key; }
 
   Real number(const YAML::Node& n, const std::string& key) const {
+    if (n.IsNull()) fail(n, key, "has no value (a number is needed)");
     if (!n.IsScalar()) fail(n, key, "must be a number");
+    failIfOutOfRange(n, key);
     try {
       const Real v = n.as<double>();
       if (!std::isfinite(v)) fail(n, key, "must be a finite number");
@@ -92,6 +98,18 @@ class Reader {
     } catch (const YAML::BadConversion&) {
       fail(n, key, "must be a number, got '" + n.Scalar() + "'");
     }
+  }
+  //! A number written beyond what a double holds (1e400, 1e-400) is named as such: yaml-cpp either
+  //! refuses it as no number or reads it as zero.
+  void failIfOutOfRange(const YAML::Node& n, const std::string& key) const {
+    const std::string& text = n.Scalar();
+    char* end = nullptr;
+    errno = 0;
+    const double v = std::strtod(text.c_str(), &end);
+    if (end == text.c_str() || *end != '\0' || errno != ERANGE) return;
+    if (std::abs(v) > 1) fail(n, key, "lies beyond the range of a double-precision number (about 1.8e308), got " + text);
+    if (v == 0 || std::abs(v) < std::numeric_limits<double>::min())
+      fail(n, key, "is too small for a double-precision number (it underflows below 2.2e-308), got " + text);
   }
   Real positive(const YAML::Node& n, const std::string& key) const {
     const Real v = number(n, key);
@@ -527,8 +545,20 @@ SceneDescription readScene(const YAML::Node& root, const std::filesystem::path& 
 }  // namespace
 
 SceneDescription loadSceneText(const std::string& text, const std::filesystem::path& file) {
+  // yaml-cpp reads a NUL as the end of an escape; the file is then no text at all.
+  if (const auto nul = text.find('\0'); nul != std::string::npos)
+    throw SceneError(sceneMessage(file, 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(nul), '\n')),
+                                  "", "a NUL byte: this is not a text file"));
   try {
-    return readScene(YAML::Load(text), file);
+    // A second document (after '---' or '...') would be read as nothing: refused, like a repeated key.
+    const auto documents = YAML::LoadAll(text);
+    if (documents.size() > 1)
+      throw SceneError(sceneMessage(file, documents[1].Mark().is_null() ? 0 : documents[1].Mark().line + 1, "",
+                                    "a second YAML document starts here (after '---' or '...'); a scene file holds one"));
+    return readScene(documents.empty() ? YAML::Node() : documents.front(), file);
+  } catch (const YAML::DeepRecursion& e) {
+    throw SceneError(sceneMessage(file, e.mark.line + 1, "", "lists or mappings nested " + std::to_string(e.depth()) +
+                                                                 " deep, more than a scene file can hold"));
   } catch (const YAML::ParserException& e) {
     throw SceneError(sceneMessage(file, e.mark.line + 1, "", "YAML syntax error: " + e.msg));
   } catch (const YAML::Exception& e) {

@@ -55,14 +55,10 @@ std::string describeScene(const SceneDescription& s, BuiltScene& b) {
     }
   for (std::size_t k = 0; k < b.surfaceNames.size(); ++k)
     out += fmt::format("    surface {} '{}': area {:.4g} m2\n", k, b.surfaceNames[k], b.surfaceAreas[k]);
-  // Memory: per-particle fields and integrator copies (~170 B), plus the Verlet neighbour list: the
-  // lattice points within the list radius (interaction radius + skin), one index each.
-  const double radius = std::max(solver.kernel().supportRadius(), solver.settings().pairwise.cutoff()) *
-                        (1 + solver.settings().neighbourSkinRatio);
-  const double neighbours = 4.0 / 3.0 * std::numbers::pi * std::pow(radius / s.dx, 3);
-  const double bytes = solver.fluid().ownedCount() * (170 + neighbours * sizeof(sph::Index) * (b.walls.empty() ? 1 : 1.5)) +
-                       wallTotal * (140 + 0.5 * neighbours * sizeof(sph::Index));
-  out += fmt::format("  memory estimate: {:.0f} MB\n", bytes / 1e6);
+  out += fmt::format("  memory estimate: {:.0f} MB ({:.0f} fluid rows, {:.0f} of them mirror images, {:.0f} wall particles, {:.3g} "
+                     "neighbour-list entries, {:.3g} fluid-wall entries, {:.3g} of them near)\n",
+                     b.memory.bytes / 1e6, b.memory.fluidRows, b.memory.mirrorRows, b.memory.wallParticles, b.memory.listEntries,
+                     b.memory.fluidWallEntries, b.memory.fluidWallNearEntries);
   solver.evaluate();
   const auto choice = solver.chooseTimeStep();
   out += fmt::format("  time step ~ {:.3e} s, set by the {} limit; {} s of simulated time ~ {:.0f} steps\n", choice.dt,

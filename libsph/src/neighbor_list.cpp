@@ -138,6 +138,25 @@ void NeighborList::build(const CellGrid& grid, std::span<const Vec3> targets, st
   }
 }
 
+std::pair<long long, long long> NeighborList::countEntries(const CellGrid& grid, std::span<const Vec3> targets,
+                                                           std::span<const Vec3> queries, bool excludeSelf, Real nearRadius) {
+  if (targets.size() != grid.pointsInCellOrder().size())
+    throw std::invalid_argument("NeighborList::countEntries: the targets are not the points the grid was built over");
+  const bool split = nearRadius > 0 && nearRadius < grid.radius();
+  const RunScan scan(grid, split ? nearRadius : 0, ListScan::Fastest);
+  const Index n = static_cast<Index>(queries.size());
+  long long total = 0, near = 0;
+#pragma omp parallel for schedule(static) reduction(+ : total, near)
+  for (Index i = 0; i < n; ++i) {
+    Index count = 0, nearPart = 0;
+    const Index self = excludeSelf ? i : -1;
+    grid.forEachRun(queries[i], [&](Index k0, Index k1) { scan.count(queries[i], self, k0, k1, count, nearPart); });
+    total += count;
+    near += split ? nearPart : count;
+  }
+  return {total, near};
+}
+
 void NeighborList::transposeNear(const NeighborList& source, Index targetCount) {
   // A counting sort by target: serial, so the rows come out in ascending query order whatever the
   // thread count, and it streams the source once to count and once to place (O(entries), no search).

@@ -155,6 +155,30 @@ void Solver::updateNeighbourhoods() {
   account(Stage::Neighbours, start, built);
 }
 
+Solver::ListSize Solver::countListEntries() {
+  const Real radius = interactionRadius() + neighbourSkin();
+  const Real nearRadius = interactionRadius() > kernel_.supportRadius() ? kernel_.supportRadius() + neighbourSkin() : 0;
+  const int dim = settings_.dimension;
+  buildMirrorHalo(radius);
+  std::span<const Vec3> x = fluid_.position;
+  ListSize size;
+  size.fluidRows = static_cast<long long>(x.size());
+  size.mirrorRows = static_cast<long long>(x.size()) - fluid_.ownedCount();
+  CellGrid grid;
+  grid.build(x, radius, domain_, dim);
+  size.fluidEntries = NeighborList::countEntries(grid, x, x, /*excludeSelf=*/true).first;
+  for (auto& w : walls_) {
+    const auto view = w.wall->wallParticles();
+    CellGrid wallGrid;
+    wallGrid.build(view.position, radius, domain_, dim);
+    const auto [all, near] = NeighborList::countEntries(wallGrid, view.position, x, /*excludeSelf=*/false, nearRadius);
+    size.fluidWallEntries += all;
+    size.fluidWallNearEntries += near;
+  }
+  dropMirrorHalo();
+  return size;
+}
+
 std::size_t Solver::neighbourListBytes() const {
   std::size_t bytes = fluidNeighbours_.bytes();
   for (const auto& w : walls_) bytes += w.fluidToWall.bytes() + w.wallToFluid.bytes();

@@ -95,8 +95,12 @@ class AsciiParser {
       ++line_;
       Words words(text_.substr(start, end - start));
       start = end + 1;
-      const std::string_view key = words.next();
-      if (!key.empty()) statement(key, words);
+      const std::string_view word = words.next();
+      if (word.empty()) continue;
+      // Keywords in any case: exporters write "SOLID", "Facet Normal" as well as the standard's lower case.
+      std::string key(word);
+      std::transform(key.begin(), key.end(), key.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+      statement(key, word, words);
     }
     if (facetLine_) throw StlError(where(file_) + ": ends inside the facet that starts on line " + std::to_string(facetLine_));
     if (solid_ >= 0)
@@ -115,7 +119,7 @@ class AsciiParser {
     throw StlError(where(file_) + ", line " + std::to_string(line_) + ": " + what);
   }
 
-  void statement(std::string_view key, Words& words) {
+  void statement(std::string_view key, std::string_view asWritten, Words& words) {
     if (key == "solid") {
       if (solid_ >= 0) fail("'solid' inside solid '" + soup_.surfaceNames[static_cast<std::size_t>(solid_)] + "' (missing 'endsolid')");
       const std::string name(words.remainder());
@@ -149,7 +153,7 @@ class AsciiParser {
       ++facetsInSolid_;
       facetLine_ = 0;
     } else {
-      fail("unexpected '" + printable(key) + "'");
+      fail("unexpected '" + printable(asWritten) + "'");
     }
   }
 
@@ -184,15 +188,26 @@ TriangleSoup parseStl(std::string_view bytes, const std::filesystem::path& file)
   std::uint32_t count = 0;
   if (bytes.size() >= kBinaryHeader) std::memcpy(&count, bytes.data() + 80, 4);
   const std::size_t expected = kBinaryHeader + kBinaryRecord * static_cast<std::size_t>(count);
-  const std::size_t firstWord = bytes.find_first_not_of(" \t\r\n");
-  const bool asciiStart = firstWord != std::string_view::npos && bytes.substr(firstWord, 5) == "solid";
+  std::string_view text = bytes;
+  if (text.starts_with("\xEF\xBB\xBF")) text.remove_prefix(3);  // the UTF-8 byte-order mark some editors write
+  const std::size_t firstWord = text.find_first_not_of(" \t\r\n");
+  auto lowered = [](std::string_view word) {
+    std::string w(word);
+    std::transform(w.begin(), w.end(), w.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    return w;
+  };
+  const bool asciiStart = firstWord != std::string_view::npos && lowered(text.substr(firstWord, 5)) == "solid";
   TriangleSoup soup;
   if (bytes.size() >= kBinaryHeader && bytes.size() == expected) {
     soup = parseBinary(bytes, file, count);
   } else if (asciiStart && (bytes.size() < kBinaryHeader || looksLikeText(bytes))) {
-    soup = AsciiParser(bytes, file).parse();
+    soup = AsciiParser(text, file).parse();
   } else if (bytes.size() < kBinaryHeader) {
     throw StlError(where(file) + ": " + std::to_string(bytes.size()) + " bytes, shorter than a binary STL header (84) and not ASCII STL");
+  } else if (looksLikeText(bytes) && !asciiStart) {
+    // Text that is not ASCII STL would otherwise be read as a binary header with a nonsense count.
+    throw StlError(where(file) + ": text, but not ASCII STL: it must begin with 'solid NAME' (it begins with '" +
+                   printable(text.substr(firstWord == std::string_view::npos ? 0 : firstWord, 20)) + "')");
   } else if ((bytes.size() - kBinaryHeader) % kBinaryRecord == 0) {
     throw StlError(where(file) + ": binary header says " + std::to_string(count) + " triangles, but the file's " +
                    std::to_string(bytes.size()) + " bytes hold " + std::to_string((bytes.size() - kBinaryHeader) / kBinaryRecord) +

@@ -2,6 +2,11 @@
 // there is one, the key and the fault, before any work starts.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <vector>
+
 #include "corpus.hpp"
 #include "scene_builder.hpp"
 #include "scene_file.hpp"
@@ -18,6 +23,8 @@ std::string sceneError(const std::string& name) {
 }
 // "FILE:LINE: " as the messages start.
 std::string at(const std::string& name, int line) { return corpus::file(name).string() + ":" + std::to_string(line) + ": "; }
+// The corpus scene `name` is refused at `line` with `rest` (key and fault) after "FILE:LINE: ".
+void expectRefusedAt(const std::string& name, int line, const std::string& rest) { expectMentions(sceneError(name), {at(name, line) + rest}); }
 
 TEST(SceneCorpus, StlNameTooLongForTheFileSystem) {
   // The file system's "name too long" is a missing file to the reader, not an escaping exception.
@@ -85,9 +92,11 @@ TEST(SceneCorpus, SnapshotFlood) {
 }
 
 TEST(SceneCorpus, WallFarTooLargeForDx) {
-  // A 1 cm floor at dx = 0.1 um: about 1e15 lattice points to search for wall particles.
+  // A 1 cm floor at dx = 0.1 um: about 2e11 wall particles, refused before any is placed (the wall
+  // generator's own search limit behind it: MeshWall.PartFarLargerThanTheSpacingIsRefusedBeforeItsSearch).
   expectMentions(sceneError("scene_wall_too_fine.yaml"),
-                 {at("scene_wall_too_fine.yaml", 11) + "walls[0]: wall part 'floor': at dx = ", "blocks of 8^3 lattice points to search"});
+                 {at("scene_wall_too_fine.yaml", 14) + "resolution: about 524 fluid and 1.8e+11 wall particles need at least"});
+  EXPECT_LT(corpus::largestAllocation(), std::size_t(1) << 20);
 }
 
 TEST(SceneCorpus, YamlSyntaxError) {
@@ -151,4 +160,279 @@ TEST(SceneCorpus, DirectoryIsNotASceneFile) {
   expectMentions(sceneError(""), {"not a regular file"});
 }
 
+// Impossible or non-finite physical values: each names its key and what it must be.
+
+TEST(SceneCorpus, ZeroDensity) { expectRefusedAt("scene_zero_density.yaml", 5, "fluids[0].density: must be greater than zero, got 0"); }
+
+TEST(SceneCorpus, NanDensity) { expectRefusedAt("scene_nan_density.yaml", 5, "fluids[0].density: must be a finite number"); }
+
+TEST(SceneCorpus, InfiniteViscosity) { expectRefusedAt("scene_inf_viscosity.yaml", 5, "fluids[0].viscosity: must be a finite number"); }
+
+TEST(SceneCorpus, NegativeSurfaceTension) {
+  expectRefusedAt("scene_negative_surface_tension.yaml", 5, "fluids[0].surface_tension: must not be negative, got -0.07");
+}
+
+TEST(SceneCorpus, NegativeSoundSpeed) {
+  expectRefusedAt("scene_negative_sound_speed.yaml", 5, "fluids[0].sound_speed: must be greater than zero, got -10");
+}
+
+TEST(SceneCorpus, NegativeDiameter) {
+  expectRefusedAt("scene_negative_diameter.yaml", 8, "bodies[0].diameter: must be greater than zero, got -1.0e-3");
+}
+
+TEST(SceneCorpus, NanDx) { expectRefusedAt("scene_nan_dx.yaml", 17, "resolution.dx: must be a finite number"); }
+
+TEST(SceneCorpus, ZeroEndTime) { expectRefusedAt("scene_zero_end_time.yaml", 19, "end_time: must be greater than zero, got 0"); }
+
+TEST(SceneCorpus, NegativeOutputInterval) {
+  expectRefusedAt("scene_negative_interval.yaml", 22, "output.interval: must be greater than zero, got -1.0e-4");
+}
+
+TEST(SceneCorpus, NanGravityComponentIsNamedByIndex) {
+  expectRefusedAt("scene_nan_gravity.yaml", 18, "gravity[2]: must be a finite number");
+}
+
+TEST(SceneCorpus, NegativeContactAngle) {
+  expectRefusedAt("scene_contact_angle_negative.yaml", 14,
+                  "walls[0].surfaces.coated.contact_angle: a contact angle lies between 0 and 180 degrees, got -10");
+}
+
+TEST(SceneCorpus, NanContactAngle) {
+  expectRefusedAt("scene_contact_angle_nan.yaml", 14, "walls[0].surfaces.coated.contact_angle: must be a finite number");
+}
+
+TEST(SceneCorpus, ZeroScale) { expectRefusedAt("scene_zero_scale.yaml", 13, "walls[0].scale: must be greater than zero, got 0"); }
+
+TEST(SceneCorpus, NegativeScaleIsNotAMirror) {
+  expectRefusedAt("scene_negative_scale.yaml", 13, "walls[0].scale: must be greater than zero, got -1.0e-3");
+}
+
+TEST(SceneCorpus, FilmOfZeroThickness) {
+  expectRefusedAt("scene_film_zero_thickness.yaml", 10, "bodies[1].thickness: must be greater than zero, got 0");
+}
+
+TEST(SceneCorpus, GasHeavierThanTheLiquid) {
+  expectRefusedAt("scene_gas_heavier_than_liquid.yaml", 5, "gas: the gas must be lighter than the liquid (2000");
+}
+
+TEST(SceneCorpus, RestitutionAboveOne) {
+  expectRefusedAt("scene_restitution_above_one.yaml", 19, "contact.restitution: must lie in (0, 1]");
+}
+
+// Values of the wrong type, and numbers written as YAML does not read them.
+
+TEST(SceneCorpus, EndTimeAsList) { expectRefusedAt("scene_end_time_list.yaml", 19, "end_time: must be a number"); }
+
+TEST(SceneCorpus, EndTimeWithUnit) { expectRefusedAt("scene_end_time_with_unit.yaml", 19, "end_time: must be a number, got '1 ms'"); }
+
+TEST(SceneCorpus, DecimalComma) { expectRefusedAt("scene_decimal_comma.yaml", 8, "bodies[0].diameter: must be a number, got '1,0e-3'"); }
+
+TEST(SceneCorpus, DxAsBoolean) { expectRefusedAt("scene_dx_bool.yaml", 17, "resolution.dx: must be a number, got 'true'"); }
+
+TEST(SceneCorpus, NameAsList) { expectRefusedAt("scene_name_list.yaml", 1, "name: must be a text value"); }
+
+TEST(SceneCorpus, FluidsAsMappingRatherThanList) {
+  expectRefusedAt("scene_fluids_mapping.yaml", 3, "fluids: must be a non-empty list");
+}
+
+TEST(SceneCorpus, WallsAsScalar) { expectRefusedAt("scene_walls_scalar.yaml", 10, "walls: must be a list"); }
+
+TEST(SceneCorpus, OutputAsScalar) { expectRefusedAt("scene_output_scalar.yaml", 20, "output: must be a mapping of keys to values"); }
+
+TEST(SceneCorpus, GravityWithTwoComponents) {
+  expectRefusedAt("scene_gravity_two_components.yaml", 18, "gravity: must be a list of three numbers [x, y, z]");
+}
+
+TEST(SceneCorpus, SurfacesAsList) {
+  expectRefusedAt("scene_surfaces_list.yaml", 14, "walls[0].surfaces: must be a mapping of keys to values");
+}
+
+TEST(SceneCorpus, StlAsList) { expectRefusedAt("scene_stl_list.yaml", 12, "walls[0].stl: must be a text value"); }
+
+TEST(SceneCorpus, EmptyBodies) { expectRefusedAt("scene_no_bodies.yaml", 6, "bodies: must be a non-empty list of fluid bodies"); }
+
+// Unknown keys in every section, listing the keys the section takes.
+
+TEST(SceneCorpus, UnknownKeyInFluid) {
+  expectRefusedAt("scene_unknown_key_fluid.yaml", 5,
+                  "fluids[0].visocity: unknown key (expected one of: name, preset, density, viscosity, surface_tension, sound_speed, "
+                  "artificial_viscosity)");
+}
+
+TEST(SceneCorpus, UnknownKeyInWall) {
+  expectRefusedAt("scene_unknown_key_wall.yaml", 13, "walls[0].contact_angel: unknown key (expected one of: name, stl, box,");
+}
+
+TEST(SceneCorpus, UnknownKeyInSurface) {
+  expectRefusedAt("scene_unknown_key_surface.yaml", 14, "walls[0].surfaces.coated.angle: unknown key (expected one of: contact_angle)");
+}
+
+TEST(SceneCorpus, UnknownKeyInResolution) {
+  expectRefusedAt("scene_unknown_key_resolution.yaml", 18, "resolution.cfl: unknown key (expected one of: dx, particles_per_radius,");
+}
+
+TEST(SceneCorpus, UnknownKeyInOutput) {
+  expectRefusedAt("scene_unknown_key_output.yaml", 21, "output.dir: unknown key (expected one of: directory, interval, series_interval)");
+}
+
+TEST(SceneCorpus, KeyInTheWrongCase) {
+  expectRefusedAt("scene_key_wrong_case.yaml", 19, "End_Time: unknown key (expected one of: name, fluids,");
+}
+
+// Names that refer to nothing, and a name given twice.
+
+TEST(SceneCorpus, FilmOnAMissingWall) { expectRefusedAt("scene_missing_film_wall.yaml", 10, "bodies[1].wall: no wall named 'tube' in 'walls'"); }
+
+TEST(SceneCorpus, UnknownPreset) {
+  expectRefusedAt("scene_unknown_preset.yaml", 4, "fluids[0].preset: unknown preset 'mercury' (known: water_20C, water_25C,");
+}
+
+TEST(SceneCorpus, UnknownShape) {
+  expectRefusedAt("scene_unknown_shape.yaml", 6, "bodies[0].shape: unknown shape 'cylinder' (expected sphere, box or film)");
+}
+
+TEST(SceneCorpus, UnknownMotion) {
+  expectRefusedAt("scene_unknown_motion.yaml", 13, "walls[0].motion.type: unknown motion 'oscillate' (expected constant_velocity,");
+}
+
+TEST(SceneCorpus, UnknownSurfaceTensionModel) {
+  expectRefusedAt("scene_unknown_surface_tension_model.yaml", 19,
+                  "models.surface_tension: unknown surface-tension model 'pairwise_cosin' (known: pairwise_cosine,");
+}
+
+TEST(SceneCorpus, UnknownFluidSide) {
+  expectRefusedAt("scene_unknown_fluid_side.yaml", 13, "walls[0].fluid_side: must be 'outside' (an obstacle) or 'inside' (a vessel)");
+}
+
+TEST(SceneCorpus, TwoWallsOfOneName) {
+  expectRefusedAt("scene_repeated_wall_name.yaml", 16, "walls[1].name: a wall of that name exists already");
+}
+
+TEST(SceneCorpus, StlThatIsADirectory) {
+  expectRefusedAt("scene_stl_is_directory.yaml", 11,
+                  "walls[0].stl: STL file '" + (corpus::file("") / "../../../meshes").string() + "': not a regular file");
+}
+
+// YAML that is not a mapping of keys.
+
+TEST(SceneCorpus, TabIndentation) {
+  expectRefusedAt("scene_tab_indentation.yaml", 8, "YAML syntax error: illegal tab when looking for indentation");
+}
+
+TEST(SceneCorpus, ScalarAtTheTopLevel) {
+  expectMentions(sceneError("scene_scalar_top_level.yaml"),
+                 {corpus::file("scene_scalar_top_level.yaml").string() + ": a scene file is a mapping of keys"});
+}
+
+TEST(SceneCorpus, ListAtTheTopLevel) {
+  expectMentions(sceneError("scene_list_top_level.yaml"), {corpus::file("scene_list_top_level.yaml").string() + ": a scene file is a mapping of keys"});
+}
+
+TEST(SceneCorpus, MissingEndTimeIsNamedAtTheTopMapping) {
+  expectRefusedAt("scene_missing_end_time.yaml", 1, "end_time: is required");
+}
+
+// Resolution and size refusals.
+
+TEST(SceneCorpus, BothDxAndParticlesPerRadius) {
+  expectRefusedAt("scene_dx_and_particles_per_radius.yaml", 17, "resolution: give exactly one of 'dx' or 'particles_per_radius'");
+}
+
+TEST(SceneCorpus, NeitherDxNorParticlesPerRadius) {
+  expectRefusedAt("scene_neither_dx_nor_particles_per_radius.yaml", 17, "resolution: give exactly one of 'dx' or 'particles_per_radius'");
+}
+
+TEST(SceneCorpus, TimeStepFactorAboveFour) {
+  expectRefusedAt("scene_time_step_factor_5.yaml", 18, "resolution.time_step_factor: must be at most 4");
+}
+
+TEST(SceneCorpus, BodyTooSmallForTheResolution) {
+  expectRefusedAt("scene_body_too_small.yaml", 10, "bodies[1]: holds no particle at dx = 0.000100 m (too small for the resolution)");
+}
+
+TEST(SceneCorpus, BoxBodyUpperBelowLower) {
+  expectRefusedAt("scene_box_upper_below_lower.yaml", 10, "bodies[1].upper: must exceed 'lower' on every axis");
+}
+
+TEST(SceneCorpus, DomainInverted) { expectRefusedAt("scene_domain_inverted.yaml", 22, "domain.upper: must exceed 'lower' on every axis"); }
+
+TEST(SceneCorpus, SeriesFlood) {
+  expectRefusedAt("scene_series_flood.yaml", 23, "output.series_interval: end time / series interval = 1e+12 rows, more than 1e+06");
+}
+
+TEST(SceneCorpus, FractionalWallLayers) {
+  expectRefusedAt("scene_wall_layers_fraction.yaml", 13, "walls[0].layers: must be a whole number from 1 to 16, got 2.5");
+}
+
+TEST(SceneCorpus, RotationAboutTheZeroVector) {
+  expectRefusedAt("scene_rotate_zero_axis.yaml", 13, "walls[0].rotate.axis: must not be the zero vector");
+}
+
 }  // namespace
+
+// Numbers and documents that YAML reads otherwise than a user means.
+
+TEST(SceneCorpus, SecondYamlDocumentIsRefusedWhereItStarts) {
+  expectRefusedAt("scene_two_documents.yaml", 24, "a second YAML document starts here (after '---' or '...'); a scene file holds one");
+}
+
+TEST(SceneCorpus, DocumentEndMarkerInTheMiddleIsASecondDocument) {
+  expectRefusedAt("scene_document_end_marker.yaml", 17, "a second YAML document starts here");
+}
+
+TEST(SceneCorpus, NestingTooDeepIsNamedAsSuch) {
+  expectMentions(sceneError("scene_nested_too_deep.yaml"), {"nested", "deep, more than a scene file can hold"});
+}
+
+TEST(SceneCorpus, NumberBeyondTheRangeOfADouble) {
+  expectRefusedAt("scene_number_overflow.yaml", 8,
+                  "bodies[0].diameter: lies beyond the range of a double-precision number (about 1.8e308), got 1.0e+400");
+}
+
+TEST(SceneCorpus, NumberThatUnderflowsToZero) {
+  expectRefusedAt("scene_number_underflow.yaml", 17,
+                  "resolution.dx: is too small for a double-precision number (it underflows below 2.2e-308), got 1.0e-400");
+}
+
+TEST(SceneCorpus, KeyWithoutAValue) {
+  expectMentions(sceneError("scene_empty_value.yaml"), {"bodies[0].diameter: has no value (a number is needed)"});
+}
+
+TEST(SceneCorpus, NulByteIsNotText) { expectRefusedAt("scene_nul_byte.yaml", 19, "a NUL byte: this is not a text file"); }
+
+TEST(SceneCorpus, OpenSheetWhoseNormalsPointAwayFromTheDrop) {
+  expectMentions(sceneError("scene_open_sheet_facing_away.yaml"),
+                 {at("scene_open_sheet_facing_away.yaml", 6) + "bodies[0]: ",
+                  "particles lie behind the open sheet 'plate', within its thickness, where its wall particles go",
+                  "flip the triangles' orientation in the STL"});
+  // The same sheet wound the other way faces the drop and builds.
+  const auto dir = std::filesystem::temp_directory_path() / "pfsph_open_sheet_facing_up";
+  std::filesystem::create_directories(dir);
+  std::ifstream down(corpus::file("stl_open_sheet_facing_down.stl"));
+  std::stringstream sheet;
+  sheet << down.rdbuf();
+  // Each facet's second and third vertices swapped: the winding, hence the normal, reversed.
+  std::istringstream lines(sheet.str());
+  std::ostringstream flipped;
+  std::vector<std::string> vertices;
+  for (std::string line; std::getline(lines, line);) {
+    if (line.find("vertex") != std::string::npos) {
+      vertices.push_back(line);
+      if (vertices.size() == 3) flipped << vertices[0] << "\n" << vertices[2] << "\n" << vertices[1] << "\n", vertices.clear();
+    } else {
+      flipped << line << "\n";
+    }
+  }
+  std::ofstream(dir / "stl_open_sheet_facing_down.stl") << flipped.str();
+  std::ifstream scene(corpus::file("scene_open_sheet_facing_away.yaml"));
+  std::stringstream text;
+  text << scene.rdbuf();
+  EXPECT_NO_THROW(pfsph_scene::buildScene(pfsph_scene::loadSceneText(text.str(), dir / "scene.yaml")));
+}
+
+TEST(SceneCorpus, SceneBeyondAnyMachinesMemoryIsRefusedBeforeAParticleIsPlaced) {
+  expectMentions(sceneError("scene_beyond_memory.yaml"),
+                 {at("scene_beyond_memory.yaml", 17) + "resolution: about 1.91e+08 fluid and 1.47e+09 wall particles need at least 633 GB",
+                  "GB of memory and swap free: a coarser dx"});
+  EXPECT_LT(corpus::largestAllocation(), std::size_t(1) << 20);
+}

@@ -185,3 +185,23 @@ TEST(MeshWall, SurfaceIdsFollowTheNearestFace) {
 }
 
 }  // namespace
+
+namespace {
+
+// A part far larger than dx is refused before its lattice is searched (about 1e15 points here).
+TEST(MeshWall, PartFarLargerThanTheSpacingIsRefusedBeforeItsSearch) {
+  const WallMesh floor(boxSoup(Vec3(-5e-3, -5e-3, -1e-2), Vec3(5e-3, 5e-3, 0)), {}, "floor");
+  ParticleWall w("floor");
+  MeshWallOptions o;
+  o.spacing = 1e-7;
+  o.layers = 3;
+  try {
+    addMeshWall(w, floor, o);
+    FAIL() << "not refused";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("blocks of 8^3 lattice points to search"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(w.size(), 0u);
+}
+
+}  // namespace

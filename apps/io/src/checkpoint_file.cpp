@@ -181,14 +181,16 @@ void writeCheckpoint(const fs::path& file, const sph::SolverCheckpoint& c, const
     }
     // The core driver's image leaves the user block out (HDF5 1.10); one that held it would start
     // with the block's zeros instead of the HDF5 signature.
-    if (startsWithHdf5Signature(image)) image.insert(image.begin(), kCheckpointHeaderSize, std::byte{0});
-    if (image.size() < kCheckpointHeaderSize || !startsWithHdf5Signature(std::span(image).subspan(kCheckpointHeaderSize)))
-      throw std::runtime_error("HDF5 made no user block");
-    const auto payload = std::span<const std::byte>(image).subspan(kCheckpointHeaderSize);
+    const bool holdsUserBlock = !startsWithHdf5Signature(image);
+    const auto payload = std::span<const std::byte>(image).subspan(holdsUserBlock ? std::min(image.size(), kCheckpointHeaderSize) : 0);
+    if (!startsWithHdf5Signature(payload)) throw std::runtime_error("HDF5 made no user block");
     const auto header = makeCheckpointHeader(payload.size(), fnv1a64(payload));
-    std::copy(header.begin(), header.end(), image.begin());
-    // Read back from disk as a restart would read it: frame, checksum and every dataset.
-    writeVerified(temporary, image, [](const fs::path& written) { readCheckpoint(written); });
+    // On disk exactly the bytes of the image (writeVerified's checksum), which HDF5 then reads.
+    const auto rows = static_cast<unsigned long long>(c.position.size());
+    writeVerified(temporary, {std::span<const std::byte>(header), payload}, [&](const fs::path& written) {
+      if (!frameIsIntact(written)) throw std::runtime_error("its frame does not verify");
+      checkHdf5Rows(written, "fluid/position", rows);
+    });
     keepAsPrevious(file);
     renameDurably(temporary, file);  // atomic on one file system: the old checkpoint stays until here
   } catch (const std::exception& e) {

@@ -80,26 +80,36 @@ void syncDirectoryOf(const fs::path& file) {
 
 }  // namespace
 
-void writeVerified(const fs::path& file, std::span<const std::byte> bytes, const std::function<void(const fs::path&)>& verify) {
+void writeVerified(const fs::path& file, const std::vector<std::span<const std::byte>>& parts,
+                   const std::function<void(const fs::path&)>& verify) {
   try {
     Descriptor d(::open(file.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644));
     if (d.get() < 0) fault(file, "create", errno);
-    writeAll(d.get(), file, bytes);
+    std::uint64_t expectedSum = kFnvOffsetBasis, expectedSize = 0;
+    for (const auto& part : parts) {
+      writeAll(d.get(), file, part);
+      expectedSum = fnv1a64(part, expectedSum);
+      expectedSize += part.size();
+    }
     if (::fsync(d.get()) != 0) fault(file, "sync", errno);
     d.close(file);
     Descriptor r(::open(file.c_str(), O_RDONLY | O_CLOEXEC));
     if (r.get() < 0) fault(file, "reopen", errno);
     std::uint64_t size = 0;
     const std::uint64_t sum = checksumOf(r.get(), file, size);
-    if (size != bytes.size() || sum != fnv1a64(bytes))
+    if (size != expectedSize || sum != expectedSum)
       throw std::runtime_error("'" + file.string() + "' reads back " + std::to_string(size) + " bytes that differ from the " +
-                               std::to_string(bytes.size()) + " written (the device lost data?)");
+                               std::to_string(expectedSize) + " written (the device lost data?)");
     if (verify) verify(file);
   } catch (...) {
     std::error_code ignored;
     fs::remove(file, ignored);
     throw;
   }
+}
+
+void writeVerified(const fs::path& file, std::span<const std::byte> bytes, const std::function<void(const fs::path&)>& verify) {
+  writeVerified(file, std::vector<std::span<const std::byte>>{bytes}, verify);
 }
 
 void renameDurably(const fs::path& from, const fs::path& to) {

@@ -8,6 +8,7 @@
 #include <functional>
 #include <span>
 #include <string>
+#include <vector>
 
 namespace pfsph_io::detail {
 
@@ -16,6 +17,10 @@ namespace pfsph_io::detail {
 // that lost data shows there), then calls `verify(file)` for a check of the format (which throws
 // to refuse). On any failure the file is removed and std::runtime_error names it and the reason.
 void writeVerified(const std::filesystem::path& file, std::span<const std::byte> bytes,
+                   const std::function<void(const std::filesystem::path&)>& verify = {});
+// The same for a file made of `parts` one after the other (a header and a payload need no copy
+// into one buffer).
+void writeVerified(const std::filesystem::path& file, const std::vector<std::span<const std::byte>>& parts,
                    const std::function<void(const std::filesystem::path&)>& verify = {});
 
 // Renames `from` over `to` (atomic on one file system) and syncs the directory, so the new name

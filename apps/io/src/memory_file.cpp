@@ -50,4 +50,13 @@ hid_t openImage(std::span<const std::byte> image) {
   return H5Fopen(name.c_str(), H5F_ACC_RDONLY, access);
 }
 
+void checkHdf5Rows(const std::filesystem::path& file, const std::string& dataset, unsigned long long rows) {
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  Handle h5(H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose, "reopen " + file.string());
+  const hsize_t found = datasetRows(h5, dataset);
+  if (found != rows)
+    throw std::runtime_error("HDF5 reads " + std::to_string(found) + " rows of " + dataset + " back from " + file.string() +
+                             ", not the " + std::to_string(rows) + " written");
+}
+
 }  // namespace pfsph_io::detail

@@ -5,6 +5,8 @@
 #include <hdf5.h>
 
 #include <cstddef>
+#include <filesystem>
+#include <string>
 #include <span>
 #include <vector>
 
@@ -27,5 +29,10 @@ class MemoryFile {
 
 //! A read-only HDF5 file on a copy of `image` (throws when HDF5 cannot open it).
 hid_t openImage(std::span<const std::byte> image);
+
+//! Opens `file` on disk with HDF5 and checks that dataset `dataset` has `rows` rows: HDF5 reads the
+//! metadata only, so this costs no copy of the data. For a file whose bytes were just verified
+//! against the image they were written from (durable_file.hpp). Throws naming the file.
+void checkHdf5Rows(const std::filesystem::path& file, const std::string& dataset, unsigned long long rows);
 
 }  // namespace pfsph_io::detail

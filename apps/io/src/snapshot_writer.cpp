@@ -30,14 +30,6 @@ std::string dataItem(const std::string& file, const std::string& path, long long
 
 std::span<const std::byte> bytesOf(const std::string& text) { return std::as_bytes(std::span(text.data(), text.size())); }
 
-// The snapshot's bytes must open in HDF5 before they go to disk (writeVerified then shows the disk
-// holds exactly these bytes).
-void checkOpens(std::span<const std::byte> image, const fs::path& file) {
-  const hid_t opened = openImage(image);
-  if (opened < 0) throw std::runtime_error("HDF5 cannot read back the snapshot made for " + file.string());
-  H5Fclose(opened);
-}
-
 }  // namespace
 
 SnapshotWriter::SnapshotWriter(const fs::path& dir, const std::string& stem) {
@@ -125,8 +117,8 @@ void SnapshotWriter::write(const sph::Solver& solver) {
   }
   const fs::path file = stepDir_ / (record.group + ".h5");
   try {
-    checkOpens(image, file);
-    replaceVerified(file, image);
+    const auto rows = static_cast<unsigned long long>(record.fluidCount);
+    replaceVerified(file, image, [&](const fs::path& written) { checkHdf5Rows(written, "fluid/position", rows); });
     steps_.push_back(record);
     try {
       writeIndex();
@@ -153,8 +145,9 @@ void SnapshotWriter::writeIndex() const {
             "link " + s.group + " into " + h5Path_.string());
     image = index.close();
   }
-  checkOpens(image, h5Path_);
-  replaceVerified(h5Path_, image);
+  replaceVerified(h5Path_, image, [](const fs::path& written) {
+    Handle opened(H5Fopen(written.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose, "reopen " + written.string());
+  });
 }
 
 void SnapshotWriter::writeXdmf() const {

@@ -68,6 +68,11 @@ struct NeighborList {
   void build(const CellGrid& grid, std::span<const Vec3> targets, std::span<const Vec3> queries, bool excludeSelf,
              Real nearRadius = 0, ListScan scan = ListScan::Fastest);
 
+  //! The entries `build` would make, and of those within `nearRadius` (0: none counted): its count
+  //! pass alone, which allocates nothing (a memory estimate before the lists exist).
+  static std::pair<long long, long long> countEntries(const CellGrid& grid, std::span<const Vec3> targets,
+                                                      std::span<const Vec3> queries, bool excludeSelf, Real nearRadius = 0);
+
   //! The transpose of `source`'s near parts: row t lists, in ascending order, each query i of `source`
   //! whose near part holds t (`targetCount` rows, one per target point). The result has no split of
   //! its own (near(t) is the whole row). A wall's fluid neighbours come so from the fluid's wall rows,

@@ -155,6 +155,15 @@ class Solver {
   const NeighborList& fluidNeighbours() const { return fluidNeighbours_; }
   //! Memory held by all neighbour lists, fluid–fluid and fluid–wall both ways [bytes].
   std::size_t neighbourListBytes() const;
+  //! What the first list build will hold, counted without building it: rows (owned particles and
+  //! mirror images), entries of the fluid list, of the fluid-to-wall rows (each also carries a pair
+  //! acceleration and a place in the by-wall grouping of the force pass) and of their near parts
+  //! (transposed into the wall-to-fluid rows).
+  struct ListSize {
+    long long fluidRows = 0, mirrorRows = 0, fluidEntries = 0, fluidWallEntries = 0, fluidWallNearEntries = 0;
+  };
+  //! Counts ListSize for the particles and walls as they are now (call once the scene is set up).
+  ListSize countListEntries();
 
   //! Evaluates density, pressure and accelerations at the current state without advancing. The
   //! first step calls it if it was not called: it provides the predictor's first acceleration.

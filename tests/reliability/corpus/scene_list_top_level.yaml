@@ -1,0 +1,2 @@
+- name: drop
+- end_time: 1.0e-3

@@ -1,0 +1,21 @@
+name: drop
+fluids:
+  - name: water
+    preset: water_20C
+bodies:
+  - shape: sphere
+    fluid: water
+    diameter: 1.0e-3
+    centre: [0.0, 0.0, 0.6e-3]
+walls:
+  - name: plate
+    stl: stl_open_sheet_facing_down.stl
+    thickness: 3.0e-4
+    contact_angle: 90
+resolution:
+  particles_per_radius: 5
+gravity: [0.0, 0.0, 0.0]
+end_time: 1.0e-3
+output:
+  directory: out/drop
+  interval: 1.0e-4
