@@ -11,13 +11,15 @@ import os
 import pathlib
 import re
 import shutil
-import struct
 import subprocess
 import sys
 import xml.etree.ElementTree as ElementTree
 
 import h5py
 import numpy as np
+
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[1] / "support"))
+from checkpoint_bytes import frame_fault  # noqa: E402
 
 pfsph, shim, scene, name, work = sys.argv[1:6]
 work = pathlib.Path(work)
@@ -38,23 +40,11 @@ def run(out, fail_at=None, count_file=None):
     return subprocess.run([pfsph] + RUN + ["-o", str(out)], env=env, capture_output=True, text=True, timeout=120)
 
 
-def fnv1a64(data):
-    h = 14695981039346656037
-    for b in data:
-        h = ((h ^ b) * 1099511628211) & 0xFFFFFFFFFFFFFFFF
-    return h
-
-
 def checkpoint_fault(path):
-    """Why the checkpoint at `path` would be refused (see checkpoint_frame.hpp), else None."""
-    data = path.read_bytes()
-    if len(data) < 512 or data[:8] != b"PFSPHCKP":
-        return "no checkpoint header"
-    length, checksum = struct.unpack_from("<QQ", data, 16)
-    if length != len(data) - 512:
-        return f"payload of {len(data) - 512} bytes, header says {length}"
-    if fnv1a64(data[512:]) != checksum:
-        return "payload checksum mismatch"
+    """Why the checkpoint at `path` would be refused, else None."""
+    why = frame_fault(path.read_bytes())
+    if why:
+        return why
     with h5py.File(path, "r") as f:
         f["fluid/position"][()]
     return None

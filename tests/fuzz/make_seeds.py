@@ -3,10 +3,10 @@
 mutates. The checkpoint seeds are frames around short payloads: that harness checks the frame, which
 does not look inside the payload."""
 import pathlib
-import struct
 import sys
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[1] / "support"))
+from checkpoint_bytes import frame  # noqa: E402
 from stl_bytes import TETRA, ascii_solid, binary as stl_binary  # noqa: E402
 
 SEEDS = pathlib.Path(__file__).resolve().parent / "seeds"
@@ -20,21 +20,6 @@ def box(lo, hi):
     c = lambda i: tuple(hi[k] if i >> k & 1 else lo[k] for k in range(3))
     quads = [(4, 5, 7, 6), (0, 2, 3, 1), (0, 1, 5, 4), (2, 6, 7, 3), (0, 4, 6, 2), (1, 3, 7, 5)]
     return [t for q in quads for t in ((c(q[0]), c(q[1]), c(q[2])), (c(q[0]), c(q[2]), c(q[3])))]
-
-
-def fnv1a64(data):
-    h = 14695981039346656037
-    for b in data:
-        h = ((h ^ b) * 1099511628211) & 0xFFFFFFFFFFFFFFFF
-    return h
-
-
-def frame(payload):
-    header = bytearray(512)
-    header[0:8] = b"PFSPHCKP"
-    header[8:40] = struct.pack("<IIQQQ", 1, 512, len(payload), fnv1a64(payload), 0)
-    header[32:40] = struct.pack("<Q", fnv1a64(header))
-    return bytes(header) + payload
 
 
 def write(harness, name, data):
