@@ -4,7 +4,7 @@ add_library(pfsph_sph
   src/material.cpp
   src/particles.cpp
   src/cell_grid.cpp
-  src/neighbor_list.cpp
+  src/neighbour_list.cpp
   src/neighbour_scan_avx2.cpp
   src/lattice.cpp
   src/density_summation.cpp
@@ -16,6 +16,7 @@ add_library(pfsph_sph
   src/fluid_rows_avx2.cpp
   src/time_step.cpp
   src/solver.cpp
+  src/model_setup.cpp
   src/diagnostics.cpp
   src/pair_force_law.cpp
   src/pairwise_force.cpp

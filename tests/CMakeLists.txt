@@ -33,7 +33,7 @@ endfunction()
 
 pfsph_add_test(NAME sph_unit_tests LABEL unit SOURCES
   sph/kernel_test.cpp
-  sph/neighbor_search_test.cpp
+  sph/neighbour_search_test.cpp
   sph/equations_test.cpp
   sph/integrator_test.cpp
   sph/time_step_test.cpp
@@ -53,6 +53,7 @@ pfsph_add_test(NAME sph_unit_tests LABEL unit SOURCES
   sph/multiphase_density_test.cpp
   sph/continuity_density_test.cpp
   sph/checkpoint_test.cpp
+  sph/model_setup_test.cpp
   KNOWN_MISSES
     ContinuumSurfaceForce.CurvatureOfADiscIsOneOverItsRadius
     ContinuumSurfaceForce.RaisedSurfaceParticleIsPulledBack

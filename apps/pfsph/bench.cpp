@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "sph/lattice.hpp"
+#include "sph/model_setup.hpp"
 #include "sph/pairwise_calibration.hpp"
 #include "sph/solver.hpp"
 #include "sph/surface_tension.hpp"
@@ -95,52 +96,23 @@ BenchScene damBreak(Real dx, sph::DensityUpdate density) {
 // only): the drop is a hemisphere of radius R at rest on the plate, so that a large share of it lies
 // within H_pf of the wall, as in a sessile drop, a spreading drop or a film (the wall passes' share).
 BenchScene droplet(int radiusOverDx, bool withAir, bool resting = false) {
-  const Real R = 1e-3, dx = R / radiusOverDx, H = 4 * dx, sigma = 0.072, U = resting ? 0 : 1;
-  sph::SolverSettings settings;
-  settings.dimension = 3;
-  settings.particleSpacing = dx;
-  settings.smoothingLengthRatio = 1.4;
-  settings.gravity = Vec3(0, 0, -9.81);
-  settings.densityUpdate = sph::DensityUpdate::Summation;
-  sph::Material water;
-  water.name = "water";
-  water.referenceDensity = 1000;
-  water.dynamicViscosity = 1e-3;
-  // c0 as the scene builder chooses it: 10 x the fastest of the impact speed, the capillary speed and
-  // the speed of the cohesion's bulk pressure (7.06 sigma/H for the cosine).
-  sph::SurfaceTensionInputs cohesionInputs;
-  cohesionInputs.spacing = dx;
-  cohesionInputs.cutoffOverSpacing = H / dx;
-  cohesionInputs.surfaceTension = sigma;
-  const Real cohesion = sph::builtInSurfaceTensionModels().model(sph::kDefaultSurfaceTensionModel).bulkPressure(cohesionInputs);
-  water.soundSpeed = 10 * std::max({U, std::sqrt(2 * sigma / (water.referenceDensity * R)),
-                                    std::sqrt(cohesion / water.referenceDensity)});
-  water.bordersVacuum = !withAir;
-  std::vector<sph::Material> phases{water};
-  if (withAir) {
-    sph::Material air;
-    air.name = "air";
-    air.referenceDensity = 1.2;
-    air.dynamicViscosity = 1.8e-5;
-    air.taitExponent = 1.4;
-    air.soundSpeed = sph::equalStiffnessSoundSpeed(water, air.referenceDensity, air.taitExponent);
-    air.bordersVacuum = false;
-    phases.push_back(air);
-  }
-  sph::WettingInputs in;
-  in.dimension = 3;
-  in.cutoff = H;
-  in.phases = static_cast<int>(phases.size());
-  in.liquidPhase = 0;
-  in.surfaceTension = sigma;
-  in.liquidNumberDensity = 1 / (dx * dx * dx);
-  in.contactAngles = {60 * std::numbers::pi / 180};
-  in.wallNumberDensity = {1 / (dx * dx * dx)};
-  in.lambda = sph::lambdaCalibration(3, settings.kernel, settings.smoothingLengthRatio, H / dx, settings.densityUpdate,
-                                     withAir ? sph::LiquidSurroundings::Gas : sph::LiquidSurroundings::Vacuum)
-                  .factor *
-              sph::pairwiseForceLambda(3, H);
-  settings.pairwise = sph::wettingTable(in);
+  const Real R = 1e-3, dx = R / radiusOverDx, U = resting ? 0 : 1;
+  // The model as a scene file would set it up (sph/model_setup.hpp): c0 from the impact speed, the
+  // capillary speed and the cohesion's, the wall strength for 60 degrees.
+  sph::ModelInputs model;
+  model.spacing = dx;
+  model.smoothingLengthRatio = 1.4;
+  model.pairwiseCutoffRatio = 4;
+  model.liquid = {"water", 1000, 1e-3, 0.072, 0, std::nullopt};
+  if (withAir) model.gas = sph::GasInputs{"air", 1.2, 1.8e-5};
+  model.contactAngles = {60 * std::numbers::pi / 180};
+  model.speeds = {{U, "the impact speed"}};
+  model.dropletRadius = R;
+  model.gravity = Vec3(0, 0, -9.81);
+  model.density = sph::DensityUpdate::Summation;
+  const sph::ModelSetup setup = sph::setUpModel(model);
+  const sph::SolverSettings& settings = setup.settings;
+  const std::vector<sph::Material>& phases = setup.materials;
 
   BenchScene scene;
   scene.solver = std::make_unique<sph::Solver>(settings, sph::MaterialTable(phases), sph::Domain{});
@@ -194,7 +166,7 @@ double residentBytes(const std::string& key) {
 
 // Ordered pairs of the current lists that lie within `range`: fluid-fluid and fluid->wall of the
 // owned particles, and wall->fluid. The lists hold every pair within the interaction radius + skin.
-// With `nearOnly`, only the near parts of the rows, which the kernel passes read (NeighborList::near).
+// With `nearOnly`, only the near parts of the rows, which the kernel passes read (NeighbourList::near).
 struct PairCount {
   long long listed = 0, inRange = 0;
   double fraction() const { return listed > 0 ? double(inRange) / double(listed) : 0; }
@@ -204,7 +176,7 @@ PairCount countPairs(const sph::Solver& solver, Real range, bool nearOnly) {
   const Index n = f.ownedCount();
   const Real range2 = range * range;
   PairCount c;
-  auto visit = [&](const sph::NeighborList& list, Index queries, auto&& queryPosition, auto&& targetPosition) {
+  auto visit = [&](const sph::NeighbourList& list, Index queries, auto&& queryPosition, auto&& targetPosition) {
     for (Index i = 0; i < std::min(queries, list.queryCount()); ++i)
       for (const Index j : nearOnly ? list.near(i) : list.of(i)) {
         ++c.listed;

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "sph/lattice.hpp"
+#include "sph/model_setup.hpp"
 #include "wall/primitives.hpp"
 
 namespace pfsph_app {
@@ -12,23 +13,18 @@ Scene makeDamBreak(const DamBreakParameters& p) {
   if (!(p.dx > 0) || p.dx > 0.25 * std::min(p.columnLength, p.columnHeight))
     throw std::invalid_argument("dam break: --dx must be positive and at most a quarter of the column size");
   const double g = 9.81;
-  sph::SolverSettings settings;
-  settings.dimension = 3;
-  settings.particleSpacing = p.dx;
-  settings.gravity = sph::Vec3(0, 0, -g);
-  // A free surface without air or surface tension: continuity density (docs/ARCHITECTURE.md, "Density").
-  settings.densityUpdate = sph::DensityUpdate::Continuity;
-  sph::Material water;
-  water.name = "water";
-  water.referenceDensity = 1000;
-  water.dynamicViscosity = 1.0e-3;
-  // c0 = 10 × the largest speed, the free-fall speed from the column top (density error ~1 %).
-  water.soundSpeed = 10 * std::sqrt(2 * g * p.columnHeight);
-  water.artificialViscosity = p.artificialViscosity;
-  water.bordersVacuum = true;
+  // The model as a scene file would set it up (sph/model_setup.hpp): no surface tension, so
+  // continuity density; c0 = 10 × the free-fall speed from the column top (density error ~1 %).
+  sph::ModelInputs model;
+  model.spacing = p.dx;
+  model.liquid = {"water", 1000, 1.0e-3, 0, p.artificialViscosity, std::nullopt};
+  model.speeds = {{std::sqrt(2 * g * p.columnHeight), "the free-fall speed from the column top"}};
+  model.gravity = sph::Vec3(0, 0, -g);
+  const sph::ModelSetup setup = sph::setUpModel(model);
+  const sph::Material& water = setup.materials.front();
 
   Scene scene;
-  scene.solver = std::make_unique<sph::Solver>(settings, sph::MaterialTable({water}), sph::Domain{});
+  scene.solver = std::make_unique<sph::Solver>(setup.settings, sph::MaterialTable(setup.materials), sph::Domain{});
   const sph::Vec3 tankLower = sph::Vec3::Zero();
   const sph::Vec3 tankUpper(p.tankLength, p.tankWidth, p.tankHeight);
   const double mass = sph::latticeParticleMass(water.referenceDensity, p.dx, 3);

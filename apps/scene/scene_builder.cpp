@@ -14,6 +14,7 @@
 
 #include "scene_file.hpp"
 #include "sph/lattice.hpp"
+#include "sph/model_setup.hpp"
 #include "sph/pairwise_calibration.hpp"
 #include "sph/pairwise_force.hpp"
 #include "wall/mass_properties.hpp"
@@ -351,84 +352,14 @@ BuiltScene buildScene(const SceneDescription& s) {
     built.gasParticles = gasSeeds.size();
   }
 
-  // Numerical sound speed: ten times the fastest speed the scene can produce.
-  sph::Material water;
-  water.name = liquid.name;
-  water.referenceDensity = liquid.density;
-  water.dynamicViscosity = liquid.viscosity;
-  water.artificialViscosity = liquid.artificialViscosity;
-  water.bordersVacuum = !s.gas;
-  Real fastest = 0;
-  std::string reason;
-  auto consider = [&](Real speed, const std::string& what) {
-    if (speed > fastest) fastest = speed, reason = what;
-  };
-  for (const auto& b : s.bodies) consider(b.velocity.norm(), "the bodies' initial speed");
+  // The speeds the scene can produce, from which the model set-up chooses the sound speed.
+  sph::ModelInputs model;
+  for (const auto& b : s.bodies) model.speeds.push_back({b.velocity.norm(), "the bodies' initial speed"});
   for (const auto& w : s.walls)
-    if (w.motion.kind == MotionSpec::Kind::Free) consider(w.motion.vector.norm(), "the free walls' initial speed");
-  consider(std::sqrt(2 * s.gravity.norm() * (domain.upper - domain.lower).dot(s.gravity.normalized().cwiseAbs())),
-           "the free-fall speed over the domain's height");
-  if (liquid.surfaceTension > 0 && num.haveDroplet)
-    consider(std::sqrt(2 * liquid.surfaceTension / (liquid.density * 0.5 * num.diameter)), "the capillary speed sqrt(2 sigma/(rho R))");
-  // The model's cohesion holds the bulk at a pressure (7.06 sigma/H_pf for the cosine) above any
-  // Laplace jump at any resolution; c0 must keep the compression it causes near 1 %.
-  const sph::SurfaceTensionRegistry models = sph::builtInSurfaceTensionModels();
-  sph::SurfaceTensionInputs cohesionInputs;
-  cohesionInputs.spacing = dx;
-  cohesionInputs.cutoffOverSpacing = s.pairwiseCutoffRatio;
-  cohesionInputs.surfaceTension = liquid.surfaceTension;
-  const Real cohesion = liquid.surfaceTension > 0 ? models.model(s.surfaceTensionModel).bulkPressure(cohesionInputs) : 0;
-  if (cohesion > 0)
-    consider(std::sqrt(cohesion / liquid.density), "the speed of the cohesion's bulk pressure sqrt(p_cohesion/rho)");
-  if (liquid.soundSpeed) {
-    water.soundSpeed = *liquid.soundSpeed;
-    built.soundSpeedReason = "given in the scene";
-    // The strength_cutoff stability map (docs/validation.md): a drop holds while the cohesion's bulk
-    // pressure stays below about 0.15 of the Tait stiffness rho c0^2/7; at 0.4 it clusters.
-    const Real stiffness = liquid.density * water.soundSpeed * water.soundSpeed / water.taitExponent;
-    if (cohesion > 0.15 * stiffness)
-      built.warnings.push_back(fmt::format(
-          "fluids[0].sound_speed = {} m/s is low for this surface tension: the PF-SPH cohesion's bulk pressure is {:.2f} of "
-          "the liquid's stiffness, and drops cluster from about 0.4 (raise it to {:.3g} m/s or more)",
-          water.soundSpeed, cohesion / stiffness, std::sqrt(cohesion / 0.15 * water.taitExponent / liquid.density)));
-  } else {
-    water.soundSpeed = 10 * std::max(fastest, Real(0.1));
-    built.soundSpeedReason = "10 x " + reason;
-  }
-
-  // The gas gets the liquid's Tait stiffness (c_g = c_l sqrt(rho_l gamma_g / (rho_g gamma_l)), γ = 1.4):
-  // stable at density ratio 1000, at the cost of a time step c_g/c_l times smaller.
-  sph::Material gas;
-  if (s.gas) {
-    gas.name = s.gas->name;
-    gas.referenceDensity = s.gas->density;
-    gas.dynamicViscosity = s.gas->viscosity;
-    gas.taitExponent = 1.4;
-    gas.soundSpeed = sph::equalStiffnessSoundSpeed(water, gas.referenceDensity, gas.taitExponent);
-    gas.bordersVacuum = false;
-  }
-
-  sph::SolverSettings settings;
-  settings.dimension = 3;
-  settings.particleSpacing = dx;
-  settings.smoothingLengthRatio = s.smoothingLengthRatio;
-  settings.timeStep.acoustic *= s.timeStepFactor;
-  settings.timeStep.viscous *= s.timeStepFactor;
-  settings.timeStep.force *= s.timeStepFactor;
-  settings.timeStep.capillary *= s.timeStepFactor;
-  settings.gravity = s.gravity;
-  settings.wallNoSlip = s.wallNoSlip;
-  // Without cohesion the free surface is best served by continuity density. PF-SPH runs keep the
-  // seed's summation (eq. 4): with continuity the Laplace jump is right once λ_eff is applied, but the
-  // contact angles move far towards non-wetting (90° → 106°, 120° → 156°, measured), while summation
-  // keeps them within a few degrees at 60°–90° (docs/ARCHITECTURE.md, "Surface tension").
-  // With a gas, summation with per-phase reference densities (seed eq. 4), which keeps the densities
-  // right on both sides of a 1000:1 interface. A surface-tension model may ask for its own free-surface
-  // density (the continuum surface force needs continuity).
-  settings.densityUpdate = s.gas ? sph::DensityUpdate::Summation
-                           : liquid.surfaceTension > 0 ? models.model(s.surfaceTensionModel).freeSurfaceDensity()
-                                                       : sph::DensityUpdate::Continuity;
-
+    if (w.motion.kind == MotionSpec::Kind::Free) model.speeds.push_back({w.motion.vector.norm(), "the free walls' initial speed"});
+  model.speeds.push_back({std::sqrt(2 * s.gravity.norm() * (domain.upper - domain.lower).dot(s.gravity.normalized().cwiseAbs())),
+                          "the free-fall speed over the domain's height"});
+  if (num.haveDroplet) model.dropletRadius = 0.5 * num.diameter;
   // Surfaces: one global id per (wall, STL surface), each with its contact angle.
   std::vector<Real> angles;
   for (std::size_t k = 0; k < s.walls.size(); ++k) {
@@ -446,36 +377,28 @@ BuiltScene buildScene(const SceneDescription& s) {
       angles.push_back((angle ? *angle : 90.0) * std::numbers::pi / 180);
     }
   }
+  model.dimension = 3;
+  model.spacing = dx;
+  model.smoothingLengthRatio = s.smoothingLengthRatio;
+  model.pairwiseCutoffRatio = s.pairwiseCutoffRatio;
+  model.surfaceTensionModel = s.surfaceTensionModel;
+  model.liquid = {liquid.name, liquid.density, liquid.viscosity, liquid.surfaceTension, liquid.artificialViscosity, liquid.soundSpeed};
+  if (s.gas) model.gas = sph::GasInputs{s.gas->name, s.gas->density, s.gas->viscosity};
+  model.contactAngles = angles;
+  model.gravity = s.gravity;
+  model.timeStepFactor = s.timeStepFactor;
+  model.wallNoSlip = s.wallNoSlip;
+  sph::ModelSetup setup;
+  try {
+    setup = sph::setUpModel(model);
+  } catch (const std::invalid_argument& e) {
+    fail(s.surfaceTensionModelLine, "models.surface_tension", e.what());
+  }
+  const sph::SolverSettings& settings = setup.settings;
+  built.soundSpeedReason = setup.soundSpeedReason;
+  const Real fastest = setup.fastestSpeed;
+  for (const auto& w : setup.warnings) built.warnings.push_back(w.about == "sound_speed" ? "fluids[0]." + w.message : w.message);
   if (liquid.surfaceTension > 0) {
-    sph::SurfaceTensionInputs in;
-    in.dimension = 3;
-    in.kernel = settings.kernel;
-    in.smoothingOverSpacing = settings.smoothingLengthRatio;
-    in.spacing = dx;
-    in.cutoffOverSpacing = s.pairwiseCutoffRatio;
-    in.density = settings.densityUpdate;
-    in.surroundings = s.gas ? sph::LiquidSurroundings::Gas : sph::LiquidSurroundings::Vacuum;
-    in.phases = s.gas ? 2 : 1;  // the gas, phase 1, carries no pairwise force
-    in.surfaceTension = liquid.surfaceTension;
-    in.contactAngles = angles;
-    sph::SurfaceTensionSetup tension;
-    try {
-      tension = models.model(s.surfaceTensionModel).build(in);
-    } catch (const std::invalid_argument& e) {
-      fail(s.surfaceTensionModelLine, "models.surface_tension", e.what());
-    }
-    if (!tension.calibration.measured)
-      built.warnings.push_back(fmt::format(
-          "the surface tension is not calibrated for this set-up ({}, {} density, {}, h/dx = {}, "
-          "H_pf/dx = {}): {} (docs/ARCHITECTURE.md, 'Surface tension')",
-          s.surfaceTensionModel, settings.densityUpdate == sph::DensityUpdate::Summation ? "summation" : "continuity",
-          s.gas ? "in gas" : "free surface", settings.smoothingLengthRatio, s.pairwiseCutoffRatio,
-          s.gas || s.surfaceTensionModel != sph::kDefaultSurfaceTensionModel
-              ? "sigma is not checked for it"
-              : "measured, the effective sigma is 0.95-1.06 x sigma on a flat slab and 1.05-1.07 x on the "
-                "validation's static droplets (R/dx = 10-16, mean of five packings; docs/validation.md, section 4)"));
-    settings.pairwise = std::move(tension.pairwise);
-    settings.surfaceForce = tension.surfaceForce;
     // A resting drop's shape is held by the particle packing's yield, whose hold grows with R/H_pf
     // (at H_pf = R/2 the 30° cap at R/dx = 16 reaches 30.7°).
     if (num.haveDroplet && !angles.empty() && num.particlesPerRadius > kYieldFreeRadiusOverCutoff * s.pairwiseCutoffRatio)
@@ -488,12 +411,12 @@ BuiltScene buildScene(const SceneDescription& s) {
           0.5 * num.particlesPerRadius, std::pow(0.5 * num.particlesPerRadius / s.pairwiseCutoffRatio, 3)));
   }
 
-  built.solver = std::make_unique<sph::Solver>(settings, s.gas ? sph::MaterialTable({water, gas}) : sph::MaterialTable({water}), domain);
+  built.solver = std::make_unique<sph::Solver>(settings, sph::MaterialTable(setup.materials), domain);
   const Real mass = sph::latticeParticleMass(liquid.density, dx, 3);
   sph::GlobalId id = 0;
   for (const auto& seed : seeds) built.solver->fluid().add(seed.x, seed.u, mass, 0, id++);
   if (s.gas) {
-    const Real gasMass = sph::latticeParticleMass(gas.referenceDensity, dx, 3);
+    const Real gasMass = sph::latticeParticleMass(setup.materials[1].referenceDensity, dx, 3);
     for (const auto& x : gasSeeds) built.solver->fluid().add(x, Vec3::Zero(), gasMass, 1, id++);
   }
 

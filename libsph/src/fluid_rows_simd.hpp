@@ -59,7 +59,7 @@ bool fluidRowsAvailable();
 template <bool Pairwise, bool Periodic, bool Artificial>
 FluidRowSums sumFluidRow(const FluidRowArrays& arrays, const FluidRowQuery& query, const std::int32_t* j, std::int32_t count);
 
-//! The pairwise force alone over neighbours `j[0 .. count)`: the far part of a row (NeighborList::near),
+//! The pairwise force alone over neighbours `j[0 .. count)`: the far part of a row (NeighbourList::near),
 //! beyond the kernel's support, where the pressure and viscous terms are exact zeros.
 template <bool Periodic>
 PairwiseRowSum sumPairwiseRow(const FluidRowArrays& arrays, const FluidRowQuery& query, const std::int32_t* j, std::int32_t count);

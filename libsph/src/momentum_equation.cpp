@@ -143,7 +143,7 @@ void accelerateFluidRows(FluidState& s, const FluidPairTables& t) {
     const Real* viscosityRow = t.harmonicViscosity + static_cast<std::size_t>(phi) * t.phases;
     const Real* alphaRow = t.alphaSoundH + static_cast<std::size_t>(phi) * t.phases;
     Vec3 pressureSum = Vec3::Zero(), viscousSum = Vec3::Zero(), artificialSum = Vec3::Zero(), pairForce = Vec3::Zero();
-    // The row's near part holds every pair within the kernel's support (NeighborList::near); beyond it,
+    // The row's near part holds every pair within the kernel's support (NeighbourList::near); beyond it,
     // where the list reaches only for the longer pairwise cutoff (about two thirds of a PF-SPH row),
     // the pressure and viscous terms are exact zeros and only the pairwise force is summed.
     // A phase with no pairwise strength (a gas under the default table) adds only exact zeros there:
@@ -311,7 +311,7 @@ long long computeAccelerations(FluidState& s) {
   // The entries evaluated (the bench's pair rates): every entry of the owned fluid rows, less the far
   // parts that rows of a phase without pairwise strength skipped (counted only then), and the
   // fluid–wall pairs the rows evaluated (the wall's reaction re-sums them and evaluates none).
-  const auto ownedEntries = [n](const NeighborList& list) { return static_cast<long long>(list.offsets[std::min(n, list.queryCount())]); };
+  const auto ownedEntries = [n](const NeighbourList& list) { return static_cast<long long>(list.offsets[std::min(n, list.queryCount())]); };
   long long evaluated = ownedEntries(s.fluidNeighbours);
   for (const auto& w : s.walls) evaluated += static_cast<long long>(w.pairsByWall.size());
   if (pairwise && std::find(pairwiseRow.begin(), pairwiseRow.end(), 0) != pairwiseRow.end())

@@ -1,4 +1,4 @@
-#include "sph/neighbor_list.hpp"
+#include "sph/neighbour_list.hpp"
 
 #include <algorithm>
 #include <stdexcept>
@@ -105,7 +105,7 @@ class RunScan {
 
 }  // namespace
 
-void NeighborList::build(const CellGrid& grid, std::span<const Vec3> targets, std::span<const Vec3> queries,
+void NeighbourList::build(const CellGrid& grid, std::span<const Vec3> targets, std::span<const Vec3> queries,
                          bool excludeSelf, Real nearRadius, ListScan scanKind) {
   const Index n = static_cast<Index>(queries.size());
   const bool split = nearRadius > 0 && nearRadius < grid.radius();
@@ -113,7 +113,7 @@ void NeighborList::build(const CellGrid& grid, std::span<const Vec3> targets, st
   if (split) nearCount.assign(static_cast<std::size_t>(n), 0);
   else nearCount.clear();
   if (targets.size() != grid.pointsInCellOrder().size())
-    throw std::invalid_argument("NeighborList::build: the targets are not the points the grid was built over");
+    throw std::invalid_argument("NeighbourList::build: the targets are not the points the grid was built over");
   const RunScan scan(grid, split ? nearRadius : 0, scanKind);
   // Two passes, count then fill, each query on its own: the list is written once, in place, so a
   // rebuild needs no second copy of it (a per-thread buffer concatenated afterwards held every list
@@ -138,10 +138,10 @@ void NeighborList::build(const CellGrid& grid, std::span<const Vec3> targets, st
   }
 }
 
-std::pair<long long, long long> NeighborList::countEntries(const CellGrid& grid, std::span<const Vec3> targets,
+std::pair<long long, long long> NeighbourList::countEntries(const CellGrid& grid, std::span<const Vec3> targets,
                                                            std::span<const Vec3> queries, bool excludeSelf, Real nearRadius) {
   if (targets.size() != grid.pointsInCellOrder().size())
-    throw std::invalid_argument("NeighborList::countEntries: the targets are not the points the grid was built over");
+    throw std::invalid_argument("NeighbourList::countEntries: the targets are not the points the grid was built over");
   const bool split = nearRadius > 0 && nearRadius < grid.radius();
   const RunScan scan(grid, split ? nearRadius : 0, ListScan::Fastest);
   const Index n = static_cast<Index>(queries.size());
@@ -157,7 +157,7 @@ std::pair<long long, long long> NeighborList::countEntries(const CellGrid& grid,
   return {total, near};
 }
 
-void NeighborList::transposeNear(const NeighborList& source, Index targetCount) {
+void NeighbourList::transposeNear(const NeighbourList& source, Index targetCount) {
   // A counting sort by target: serial, so the rows come out in ascending query order whatever the
   // thread count, and it streams the source once to count and once to place (O(entries), no search).
   offsets.assign(static_cast<std::size_t>(targetCount) + 1, 0);

@@ -1,7 +1,7 @@
 // Neighbour-list distance tests four candidates at a time (neighbour_scan_simd.hpp). The squared
 // distance is (dx² + dy²) + dz², multiplied and added separately (this file is built with -mavx2 and
 // not -mfma, so no fused multiply-add can change a rounding): the same value, and so the same pairs in
-// the same order, as the scalar scan of neighbor_list.cpp.
+// the same order, as the scalar scan of neighbour_list.cpp.
 #include "neighbour_scan_simd.hpp"
 
 #if defined(__x86_64__) && defined(__AVX2__)
@@ -129,7 +129,7 @@ std::int32_t fillRun(const RunScanArrays& a, const double* q, std::int32_t self,
 
 }  // namespace sph::simd
 
-#else  // not built for AVX2: neighbor_list.cpp's scalar scan runs everywhere
+#else  // not built for AVX2: neighbour_list.cpp's scalar scan runs everywhere
 
 namespace sph::simd {
 bool neighbourScanAvailable() { return false; }

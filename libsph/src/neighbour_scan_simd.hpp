@@ -1,5 +1,5 @@
 #pragma once
-// The distance tests of a neighbour-list build (neighbor_list.cpp), four candidates at a time on
+// The distance tests of a neighbour-list build (neighbour_list.cpp), four candidates at a time on
 // processors with AVX2 (neighbour_scan_avx2.cpp, compiled with -mavx2 and without -mfma, so that the
 // squared distance is rounded exactly as the scalar loop rounds it and the lists do not change).
 // Plain C++ interface, as fluid_rows_simd.hpp and for the same reason: no Eigen or libsph inline

@@ -36,7 +36,7 @@ void Solver::account(Stage stage, double start, long long pairs) {
 
 namespace {
 // Entries of the first `queries` rows of a list, or of their near parts only.
-long long entries(const NeighborList& list, Index queries, bool nearOnly) {
+long long entries(const NeighbourList& list, Index queries, bool nearOnly) {
   queries = std::min(queries, list.queryCount());
   if (!nearOnly || list.nearCount.empty()) return list.offsets[static_cast<std::size_t>(queries)];
   long long sum = 0;
@@ -142,7 +142,7 @@ void Solver::updateNeighbourhoods() {
   std::span<const Vec3> x = fluid_.position;
   fluidGrid_.build(x, radius, domain_, dim);
   // With a pairwise-force cutoff beyond the kernel support, each row keeps the pairs within support +
-  // skin first, so that the kernel passes read only those (NeighborList::near).
+  // skin first, so that the kernel passes read only those (NeighbourList::near).
   fluidNeighbours_.build(fluidGrid_, x, x, /*excludeSelf=*/true, nearRadius);
   for (auto& w : walls_) {
     w.fluidToWall.build(w.grid, w.view.position, x, /*excludeSelf=*/false, nearRadius);
@@ -166,12 +166,12 @@ Solver::ListSize Solver::countListEntries() {
   size.mirrorRows = static_cast<long long>(x.size()) - fluid_.ownedCount();
   CellGrid grid;
   grid.build(x, radius, domain_, dim);
-  size.fluidEntries = NeighborList::countEntries(grid, x, x, /*excludeSelf=*/true).first;
+  size.fluidEntries = NeighbourList::countEntries(grid, x, x, /*excludeSelf=*/true).first;
   for (auto& w : walls_) {
     const auto view = w.wall->wallParticles();
     CellGrid wallGrid;
     wallGrid.build(view.position, radius, domain_, dim);
-    const auto [all, near] = NeighborList::countEntries(wallGrid, view.position, x, /*excludeSelf=*/false, nearRadius);
+    const auto [all, near] = NeighbourList::countEntries(wallGrid, view.position, x, /*excludeSelf=*/false, nearRadius);
     size.fluidWallEntries += all;
     size.fluidWallNearEntries += near;
   }

@@ -7,7 +7,7 @@
 #include <string>
 
 #include "sph/cell_grid.hpp"
-#include "sph/neighbor_list.hpp"
+#include "sph/neighbour_list.hpp"
 
 namespace wall {
 
@@ -120,7 +120,7 @@ MeshWallCount addMeshWall(ParticleWall& wall, const WallMesh& mesh, const MeshWa
     std::vector<Vec3> places(all.size());
     for (std::size_t c = 0; c < all.size(); ++c) places[c] = all[c].position;
     sph::CellGrid grid;
-    sph::NeighborList close;
+    sph::NeighbourList close;
     grid.build(places, 0.5 * dx, sph::Domain{}, 3);
     close.build(grid, places, places, /*excludeSelf=*/true);
     for (std::size_t c = 0; c < all.size(); ++c) {

@@ -36,7 +36,7 @@ struct Block {
   FluidParticles fluid;
   wall::ParticleWall slab{"slab"};
   CellGrid grid;
-  NeighborList neighbours;
+  NeighbourList neighbours;
   std::vector<WallNeighbourhood> walls;
   Real radius = 0;
   LatticeOperatorScales scales;
@@ -82,7 +82,7 @@ struct Block {
   }
 
   // As the solver builds them: with a pairwise cutoff beyond the support, rows keep the pairs within
-  // support + skin first (NeighborList::near), which the kernel passes read.
+  // support + skin first (NeighbourList::near), which the kernel passes read.
   void buildLists() {
     const Real skin = 0.15 * kernel.supportRadius();
     const Real nearRadius = pairwise.enabled() ? kernel.supportRadius() + skin : 0;
@@ -103,7 +103,7 @@ struct Block {
                       1, 1, pairwise, DensitySummation::PerPhaseReference, DensityUpdate::Summation, 0.1};
   }
 
-  static long long entries(const NeighborList& list, bool nearOnly) {
+  static long long entries(const NeighbourList& list, bool nearOnly) {
     long long sum = 0;
     for (Index i = 0; i < list.queryCount(); ++i) sum += static_cast<long long>(nearOnly ? list.near(i).size() : list.of(i).size());
     return sum;

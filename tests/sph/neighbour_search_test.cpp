@@ -6,7 +6,7 @@
 #include <set>
 
 #include "sph/lattice.hpp"
-#include "sph/neighbor_list.hpp"
+#include "sph/neighbour_list.hpp"
 
 using namespace sph;
 
@@ -23,7 +23,7 @@ std::vector<std::vector<Index>> bruteForce(std::span<const Vec3> targets, std::s
   return out;
 }
 
-void expectSameSets(const NeighborList& list, const std::vector<std::vector<Index>>& reference) {
+void expectSameSets(const NeighbourList& list, const std::vector<std::vector<Index>>& reference) {
   ASSERT_EQ(list.queryCount(), static_cast<Index>(reference.size()));
   std::size_t pairs = 0;
   for (Index i = 0; i < list.queryCount(); ++i) {
@@ -75,7 +75,7 @@ TEST_P(NeighbourSearchTest, MatchesBruteForce) {
   }
   CellGrid grid;
   grid.build(points, radius, domain, c.dim);
-  NeighborList self;
+  NeighbourList self;
   self.build(grid, points, points, true);
   expectSameSets(self, bruteForce(points, points, radius, domain, true));
 
@@ -83,7 +83,7 @@ TEST_P(NeighbourSearchTest, MatchesBruteForce) {
   Vec3 qlo = domain.lower - Vec3::Constant(0.2), qhi = domain.upper + Vec3::Constant(0.2);
   auto queries = randomPoints(500, qlo, qhi, 5, c.dim);
   for (auto& q : queries) q = domain.wrap(q);
-  NeighborList cross;
+  NeighbourList cross;
   cross.build(grid, points, queries, false);
   expectSameSets(cross, bruteForce(points, queries, radius, domain, false));
 }
@@ -104,11 +104,11 @@ INSTANTIATE_TEST_SUITE_P(
     searchCaseName);
 
 // The rows exactly as the grid's per-neighbour visit makes them: near part first, each part in
-// visiting order. NeighborList::build scans runs of cell-ordered coordinates instead; its rows must
+// visiting order. NeighbourList::build scans runs of cell-ordered coordinates instead; its rows must
 // hold the same entries in the same order, or sums over them would change in the last bits.
-NeighborList visitOrderReference(const CellGrid& grid, std::span<const Vec3> targets, std::span<const Vec3> queries,
+NeighbourList visitOrderReference(const CellGrid& grid, std::span<const Vec3> targets, std::span<const Vec3> queries,
                                  bool excludeSelf, Real nearRadius) {
-  NeighborList ref;
+  NeighbourList ref;
   ref.offsets.assign(queries.size() + 1, 0);
   std::vector<Index> entries;
   for (std::size_t i = 0; i < queries.size(); ++i) {
@@ -126,7 +126,7 @@ NeighborList visitOrderReference(const CellGrid& grid, std::span<const Vec3> tar
   return ref;
 }
 
-TEST(NeighborList, RunScanKeepsTheVisitOrderAndTheNearSplit) {
+TEST(NeighbourList, RunScanKeepsTheVisitOrderAndTheNearSplit) {
   // A jittered lattice at the PF-SPH list radius (H_pf + skin = 4.42 dx) with the near part at the
   // kernel support + skin (3.22 dx), and queries partly outside the grid (as wall particles are); open
   // (half cells, pruned columns) and with periodic axes (the wrapped 27-cell stencil, minimum image).
@@ -151,7 +151,7 @@ TEST(NeighborList, RunScanKeepsTheVisitOrderAndTheNearSplit) {
       const std::span<const Vec3> q = excludeSelf ? std::span<const Vec3>(points) : std::span<const Vec3>(queries);
       for (const Real split : {nearRadius, Real(0)})
         for (const ListScan kind : {ListScan::Fastest, ListScan::Scalar}) {
-          NeighborList list;
+          NeighbourList list;
           list.build(grid, points, q, excludeSelf, split, kind);
           const auto ref = visitOrderReference(grid, points, q, excludeSelf, split > 0 ? split : radius);
           ASSERT_EQ(list.offsets, ref.offsets) << "periodic x " << periodic[0] << ", self " << excludeSelf << ", split "
@@ -165,7 +165,7 @@ TEST(NeighborList, RunScanKeepsTheVisitOrderAndTheNearSplit) {
   }
 }
 
-TEST(NeighborList, TransposeOfTheNearPartsListsEachTargetsQueriesInOrder) {
+TEST(NeighbourList, TransposeOfTheNearPartsListsEachTargetsQueriesInOrder) {
   // Wall-like targets (a slab) and fluid-like queries above it, rows split at a near radius: row t
   // of the transpose must be exactly the queries whose near part holds t, ascending.
   Domain domain;
@@ -175,7 +175,7 @@ TEST(NeighborList, TransposeOfTheNearPartsListsEachTargetsQueriesInOrder) {
   CellGrid grid;
   grid.build(wall, radius, domain, 3);
   for (const Real split : {nearRadius, Real(0)}) {
-    NeighborList fluidToWall, wallToFluid;
+    NeighbourList fluidToWall, wallToFluid;
     fluidToWall.build(grid, wall, fluid, false, split);
     wallToFluid.transposeNear(fluidToWall, static_cast<Index>(wall.size()));
     std::vector<std::vector<Index>> expected(wall.size());
@@ -196,13 +196,13 @@ TEST(NeighborList, TransposeOfTheNearPartsListsEachTargetsQueriesInOrder) {
   }
 }
 
-TEST(NeighborList, RejectsTargetsThatAreNotTheGridsPoints) {
+TEST(NeighbourList, RejectsTargetsThatAreNotTheGridsPoints) {
   Domain domain;
   auto points = latticePoints(Vec3::Zero(), Vec3(0.1, 0.1, 0.1), 0.01, 3);
   CellGrid grid;
   grid.build(points, 0.03, domain, 3);
   const std::vector<Vec3> fewer(points.begin(), points.begin() + 10);
-  NeighborList list;
+  NeighbourList list;
   EXPECT_THROW(list.build(grid, fewer, fewer, true), std::invalid_argument);
 }
 
@@ -223,7 +223,7 @@ TEST(CellGrid, SparseCloudStaysCorrectWithWidenedCells) {
   points.insert(points.end(), far.begin(), far.end());
   CellGrid grid;
   grid.build(points, 0.05, domain, 3);
-  NeighborList list;
+  NeighbourList list;
   list.build(grid, points, points, true);
   expectSameSets(list, bruteForce(points, points, 0.05, domain, true));
 }

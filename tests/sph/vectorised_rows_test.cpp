@@ -24,7 +24,7 @@ struct Case {
 };
 
 // The accelerations of the case's lattice, by the vectorised or the scalar rows, from a list whose rows
-// are split at the kernel support (near part first, NeighborList::near) or whole. `farEntries` gets the
+// are split at the kernel support (near part first, NeighbourList::near) or whole. `farEntries` gets the
 // number of entries beyond the near parts.
 // With `inertGas` the second phase has no pairwise strength with either phase but `gasSelfStrength`
 // with itself (0: a gas of the default table, whose rows the force pass skips for the pairwise force).

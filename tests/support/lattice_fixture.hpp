@@ -59,7 +59,7 @@ struct LatticeFluid {
   std::vector<Real> restDensity;
   FluidParticles fluid;
   CellGrid grid;
-  NeighborList neighbours;
+  NeighbourList neighbours;
   std::vector<WallNeighbourhood> walls;
   PairwiseForceTable pairwise;
 };

@@ -9,7 +9,7 @@
 #include <numbers>
 
 #include "sph/cell_grid.hpp"
-#include "sph/neighbor_list.hpp"
+#include "sph/neighbour_list.hpp"
 #include "wall/mesh_wall.hpp"
 
 using namespace wall;
@@ -132,7 +132,7 @@ TEST(MeshWall, PipeWallVolumeMatchesTheMesh) {
   }
   // Merging keeps the layers from crowding: no two wall particles closer than dx/2.
   sph::CellGrid grid;
-  sph::NeighborList close;
+  sph::NeighbourList close;
   grid.build(w.positions(), 0.5 * o.spacing, sph::Domain{}, 3);
   close.build(grid, w.positions(), w.positions(), /*excludeSelf=*/true);
   for (std::size_t k = 0; k < w.size(); ++k) ASSERT_TRUE(close.of(static_cast<sph::Index>(k)).empty()) << k;

@@ -38,7 +38,6 @@ class CellGrid {
   std::span<const Real> sortedCoordinates(int axis) const { return sortedCoordinates_[static_cast<std::size_t>(axis)]; }
   Real radius() const { return radius_; }
   const Domain& domain() const { return domain_; }
-  std::array<int, 3> cellCounts() const { return n_; }
 
  private:
   int cellCoordinate(Real x, int axis) const;

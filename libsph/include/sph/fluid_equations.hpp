@@ -7,7 +7,7 @@
 #include "sph/domain.hpp"
 #include "sph/kernels.hpp"
 #include "sph/material.hpp"
-#include "sph/neighbor_list.hpp"
+#include "sph/neighbour_list.hpp"
 #include "sph/pairwise_force.hpp"
 #include "sph/parallel_rows.hpp"
 #include "sph/particles.hpp"
@@ -41,7 +41,7 @@ struct FluidState {
   const MaterialTable& materials;
   const std::vector<Real>& restDensity;  //!< per phase: ρ0 × lattice kernel sum
   FluidParticles& fluid;
-  const NeighborList& fluidNeighbours;   //!< fluid–fluid, without self
+  const NeighbourList& fluidNeighbours;   //!< fluid–fluid, without self
   std::span<WallNeighbourhood> walls;
   Vec3 gravity;
   Real eta2;                              //!< η² of the viscous term, (0.1 h)²

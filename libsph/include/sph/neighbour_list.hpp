@@ -36,12 +36,12 @@ struct UninitialisedOnResize : std::allocator<T> {
   }
 };
 
-//! How `NeighborList::build` tests the candidates of a grid that visits runs: four at a time with
+//! How `NeighbourList::build` tests the candidates of a grid that visits runs: four at a time with
 //! AVX2 where the processor has it (the default), or the scalar loop (the reference, for tests).
 //! Both give the same lists.
 enum class ListScan { Fastest, Scalar };
 
-struct NeighborList {
+struct NeighbourList {
   std::vector<Index> offsets{0};
   std::vector<Index, UninitialisedOnResize<Index>> indices;
   //! Entries of each row in its near part; empty when the list was built without a near radius.
@@ -77,7 +77,7 @@ struct NeighborList {
   //! whose near part holds t (`targetCount` rows, one per target point). The result has no split of
   //! its own (near(t) is the whole row). A wall's fluid neighbours come so from the fluid's wall rows,
   //! without a second search; the wall passes read only the near part.
-  void transposeNear(const NeighborList& source, Index targetCount);
+  void transposeNear(const NeighbourList& source, Index targetCount);
 };
 
 }  // namespace sph

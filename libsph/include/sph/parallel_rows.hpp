@@ -9,7 +9,7 @@
 //! order, so results do not depend on the thread count.
 #include <omp.h>
 
-#include "sph/neighbor_list.hpp"
+#include "sph/neighbour_list.hpp"
 
 namespace sph {
 
@@ -38,7 +38,7 @@ RowBlock balancedRowBlock(CostBefore&& costBefore, Index rows, int thread, int t
 }
 
 //! A row of `list` costs its entries plus `rowCost` (the per-row work outside the pair loop, in pairs).
-inline RowBlock balancedRowBlock(const NeighborList& list, Index rows, int thread, int threads, Index rowCost = 4) {
+inline RowBlock balancedRowBlock(const NeighbourList& list, Index rows, int thread, int threads, Index rowCost = 4) {
   auto costBefore = [&](Index i) {
     return static_cast<long long>(list.offsets[static_cast<std::size_t>(i)]) + static_cast<long long>(rowCost) * i;
   };
@@ -58,7 +58,7 @@ void forEachRowBalancedBy(CostBefore&& costBefore, Index rows, Body&& body) {
 //! Calls body(i) for rows i = 0..rows−1 of `list` (rows ≤ list.queryCount()), in parallel blocks of
 //! equal cost.
 template <class Body>
-void forEachRowBalanced(const NeighborList& list, Index rows, Body&& body) {
+void forEachRowBalanced(const NeighbourList& list, Index rows, Body&& body) {
 #pragma omp parallel
   {
     const RowBlock block = balancedRowBlock(list, rows, omp_get_thread_num(), omp_get_num_threads());

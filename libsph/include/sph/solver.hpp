@@ -16,7 +16,7 @@
 #include "sph/integrator.hpp"
 #include "sph/kernels.hpp"
 #include "sph/material.hpp"
-#include "sph/neighbor_list.hpp"
+#include "sph/neighbour_list.hpp"
 #include "sph/pairwise_force.hpp"
 #include "sph/continuum_surface_force.hpp"
 #include "sph/particle_shifting.hpp"
@@ -140,10 +140,6 @@ class Solver {
   const Kernel& kernel() const { return kernel_; }
   //! Summation density at rest on the lattice for each phase: ρ0 × latticeKernelSum.
   const std::vector<Real>& restDensity() const { return restDensity_; }
-  const LatticeOperatorScales& operatorScales() const { return operatorScales_; }
-  //! Shepard sum of each fluid particle at the latest evaluation (free-surface layer < 0.95); exact
-  //! below 0.95, a lower bound above it for particles proven interior (computeKernelCompleteness).
-  const std::vector<Real>& kernelCompleteness() const { return completeness_; }
   //! Interface curvature κ of each particle at the latest evaluation with the continuum surface force
   //! (SolverSettings::surfaceForce; 0 where the normal is unresolved, empty without it).
   const std::vector<Real>& surfaceCurvature() const { return curvature_; }
@@ -152,7 +148,7 @@ class Solver {
   void addWall(WallCoupling& wall);
   const std::vector<WallNeighbourhood>& walls() const { return walls_; }
   //! Fluid–fluid Verlet list of the latest build (pairs within the interaction radius + skin).
-  const NeighborList& fluidNeighbours() const { return fluidNeighbours_; }
+  const NeighbourList& fluidNeighbours() const { return fluidNeighbours_; }
   //! Memory held by all neighbour lists, fluid–fluid and fluid–wall both ways [bytes].
   std::size_t neighbourListBytes() const;
   //! What the first list build will hold, counted without building it: rows (owned particles and
@@ -212,11 +208,6 @@ class Solver {
   //! the run then continues bit for bit as if it had never stopped. The next step uses the stored
   //! accelerations; no start-up evaluation.
   void restore(const SolverCheckpoint& state);
-  //! Sets the clock (restart, or a scene that starts at t0).
-  void setTime(Real t, long long steps) {
-    time_ = t;
-    steps_ = steps;
-  }
 
  private:
   void evaluateAt(Real time);
@@ -260,7 +251,7 @@ class Solver {
   std::vector<Real> restDensity_;
   FluidParticles fluid_;
   CellGrid fluidGrid_;
-  NeighborList fluidNeighbours_;
+  NeighbourList fluidNeighbours_;
   std::vector<WallNeighbourhood> walls_;
   PredictorCorrector integrator_;
   std::vector<Real> completeness_, scratch_;
@@ -295,7 +286,7 @@ class Solver {
   //! Adds the seconds since `start` and `pairs` to a stage.
   void account(Stage stage, double start, long long pairs);
   //! List entries of the owned fluid particles, fluid–fluid and fluid→wall (a fluid-side pass), or of
-  //! their near parts (a kernel pass; NeighborList::near).
+  //! their near parts (a kernel pass; NeighbourList::near).
   long long fluidSidePairs(bool nearOnly) const;
   long long wallSidePairs(bool nearOnly) const;  //!< wall→fluid entries (a wall-side pass)
 };

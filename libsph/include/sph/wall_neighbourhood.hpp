@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "sph/cell_grid.hpp"
-#include "sph/neighbor_list.hpp"
+#include "sph/neighbour_list.hpp"
 #include "sph/wall_coupling.hpp"
 
 namespace sph {
@@ -15,10 +15,10 @@ struct WallNeighbourhood {
   WallParticlesView view;
   CellGrid grid;                 //!< bins the wall particles (rebuilt only when they move)
   bool gridBuilt = false;        //!< a wall without particles reports no move, yet needs its (empty) grid once
-  NeighborList fluidToWall;      //!< for each fluid particle, its wall neighbours
+  NeighbourList fluidToWall;      //!< for each fluid particle, its wall neighbours
   //! For each wall particle, its fluid neighbours within support + skin, in ascending order: the
-  //! transpose of fluidToWall's near parts (NeighborList::transposeNear), read by the wall values.
-  NeighborList wallToFluid;
+  //! transpose of fluidToWall's near parts (NeighbourList::transposeNear), read by the wall values.
+  NeighbourList wallToFluid;
   //! The boundary values as fluid phase `ph` sees wall particle k, each at [k * phases + ph], each
   //! extrapolated from that phase's particles only. One value from all phases would push a gas
   //! particle beside a wet wall with the liquid's pressure, which over the gas's density is an

@@ -51,7 +51,6 @@ class SnapshotWriter {
   //! Called at every snapshot for the surfaces to write with it (STL faces with their loads).
   void setSurfaceSource(std::function<std::vector<SurfaceSnapshot>()> source) { surfaceSource_ = std::move(source); }
 
-  const std::filesystem::path& hdf5Path() const { return h5Path_; }
   const std::filesystem::path& xdmfPath() const { return xmfPath_; }
   //! <dir>/<stem>.h5 and <dir>/<stem>.xmf, the files a writer for that directory and stem writes.
   static std::filesystem::path hdf5PathFor(const std::filesystem::path& dir, const std::string& stem) { return dir / (stem + ".h5"); }
