@@ -7,9 +7,11 @@
 //! /walls with attribute count and a group wall_K of 1-D datasets for each wall K that keeps a
 //! restart state (sph::WallState: a system of free bodies). Files without /walls still read.
 //!
-//! Never losing work: a checkpoint is written to `F.writing`, sealed, synced and renamed over `F`, so
-//! a crash or a full disk mid-write leaves the previous one intact. Before the rename, an intact old
-//! `F` becomes `F.prev`, the fallback when `F` turns out corrupted (readNewestGoodCheckpoint).
+//! Never losing work: a checkpoint is built in memory with its frame, written to `F.writing`, synced,
+//! read back against the checksum of the whole file, opened by HDF5, and only then renamed over `F`
+//! (durable_file.hpp), so a crash or a full disk mid-write leaves the previous one intact. Before the
+//! rename, an intact old `F` becomes `F.prev`, the fallback when `F` turns out corrupted
+//! (readNewestGoodCheckpoint).
 #include <filesystem>
 #include <string>
 
