@@ -8,10 +8,11 @@ TEST(HydrostaticTank3D, Column3DSettlesToHydrostaticPressure) {
   RecordProperty("worst_pressure_error", std::to_string(r.worstPressureError));
   RecordProperty("max_drift_dx", std::to_string(r.maxDrift));
   EXPECT_GT(r.checked, 300);
-  EXPECT_LE(r.worstPressureError, 0.02);
-  EXPECT_LE(r.maxDrift, 0.1);
-  EXPECT_LE(r.maxSurfaceDisplacement, 0.1);
+  // About 3 x what it reads (0.0033, 0.010 dx, 0.042 dx, 1 - 1e-6).
+  EXPECT_LE(r.worstPressureError, 0.01);
+  EXPECT_LE(r.maxDrift, 0.03);
+  EXPECT_LE(r.maxSurfaceDisplacement, 0.12);
   // The tank carries the water's weight through the wall coupling (equal and opposite pair forces).
-  EXPECT_NEAR(r.floorLoadOverWeight, 1.0, 0.01);
+  EXPECT_NEAR(r.floorLoadOverWeight, 1.0, 1e-5);
 }
 

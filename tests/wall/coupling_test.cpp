@@ -189,9 +189,10 @@ TEST(MovingWallCoupling, CouetteFlowSettlesToTheLinearProfileAndShearForce) {
   const Real bottomShear = bottom.totalFluidForce().x() / (fluid.dynamicViscosity * U / L * Lx);
   std::cout << "Couette: L2 profile error " << profileError << ", shear on the moving wall / (mu U/L A) = " << shear
             << ", on the fixed wall " << bottomShear << "\n";
-  EXPECT_LT(profileError, 0.02);
-  EXPECT_NEAR(shear, 1.0, 0.03);
-  EXPECT_NEAR(bottomShear, 1.0, 0.03);
+  // About 3 x what it reads (6.8e-4; 0.9979 and 0.9963).
+  EXPECT_LT(profileError, 0.002);
+  EXPECT_NEAR(shear, 1.0, 0.01);
+  EXPECT_NEAR(bottomShear, 1.0, 0.01);
 }
 
 TEST(FreeBodyCoupling, FluidAndFreeBodyKeepTheirMomentumWithoutGravity) {
