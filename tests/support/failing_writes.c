@@ -37,25 +37,26 @@ static long long allowance(int fd, size_t size) {
   return -1;
 }
 
+/* allowance(), with errno set to ENOSPC where the call is to fail. */
+static long long allowed_bytes(int fd, size_t size) {
+  const long long allowed = allowance(fd, size);
+  if (allowed < 0) errno = ENOSPC;
+  return allowed;
+}
+
 ssize_t write(int fd, const void* data, size_t size) {
   static write_fn real = 0;
   if (!real) real = (write_fn)dlsym(RTLD_NEXT, "write");
-  const long long allowed = allowance(fd, size);
-  if (allowed < 0) {
-    errno = ENOSPC;
-    return -1;
-  }
+  const long long allowed = allowed_bytes(fd, size);
+  if (allowed < 0) return -1;
   return real(fd, data, (size_t)allowed);
 }
 
 ssize_t pwrite(int fd, const void* data, size_t size, off_t offset) {
   static pwrite_fn real = 0;
   if (!real) real = (pwrite_fn)dlsym(RTLD_NEXT, "pwrite");
-  const long long allowed = allowance(fd, size);
-  if (allowed < 0) {
-    errno = ENOSPC;
-    return -1;
-  }
+  const long long allowed = allowed_bytes(fd, size);
+  if (allowed < 0) return -1;
   return real(fd, data, (size_t)allowed, offset);
 }
 
@@ -66,11 +67,8 @@ ssize_t writev(int fd, const struct iovec* parts, int count) {
   if (!real) real = (writev_fn)dlsym(RTLD_NEXT, "writev");
   size_t size = 0;
   for (int i = 0; i < count; ++i) size += parts[i].iov_len;
-  const long long allowed = allowance(fd, size);
-  if (allowed < 0) {
-    errno = ENOSPC;
-    return -1;
-  }
+  const long long allowed = allowed_bytes(fd, size);
+  if (allowed < 0) return -1;
   if ((size_t)allowed == size) return real(fd, parts, count);
   /* The short call: the first `allowed` bytes only. */
   size_t left = (size_t)allowed;
