@@ -24,7 +24,8 @@ set_target_properties(pfsph_wall PROPERTIES EXPORT_NAME wall OUTPUT_NAME pfsph_w
 target_include_directories(pfsph_wall PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(pfsph_wall PUBLIC pfsph::sph PRIVATE CGAL::CGAL)
+# The fluid's geometry and the coupling interface (header-only), not the fluid model.
+target_link_libraries(pfsph_wall PUBLIC pfsph::geometry PRIVATE CGAL::CGAL)
 pfsph_project_options(pfsph_wall)
 
 install(TARGETS pfsph_wall EXPORT pfsphTargets
