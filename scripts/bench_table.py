@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Table of scripts/bench_vs_peers.sh: medians over rounds and the ratios of issue #6's targets.
+"""Table of scripts/bench_vs_peers.sh: medians over rounds and the ratios of the targets.
 
 Input: the raw log (lines `bench ...`, `pass ...` from pfsph bench; `pysph ...`, `lammps ...` from
 run-peers.sh; `yardstick threads=T ...` from pair-yardstick, and `yardstick-beside scene=S threads=T ...`,

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Checks a long run's time series (NAME_series.csv) for the issue #10 soak criteria and prints them:
+"""Checks a long run's time series (NAME_series.csv) for the soak criteria and prints them:
 no particle lost (fluid + removed constant, wall count constant), no growth in time per step (median
 of the last third within 1.5 x the median of the middle third: the first rows include start-up) and no
 growth in resident memory beyond what the neighbour lists explain: the last row may exceed the median of

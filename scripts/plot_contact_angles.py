@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Figure of the contact-angle validation (issue #3, validation 2; paper Fig. 3): measured against
+"""Figure of the contact-angle validation (validation 2; paper Fig. 3): measured against
 target angle, base radius against the equilibrium cap, and the drops themselves.
 
 Usage: scripts/plot_contact_angles.py [TABLE.csv ...] [out.png]

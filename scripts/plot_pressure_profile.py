@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Radial pressure profile of a static droplet (issue #3, like the seed paper's Fig. 2b).
+"""Radial pressure profile of a static droplet (like the seed paper's Fig. 2b).
 
 Usage: scripts/plot_pressure_profile.py PROFILE.csv [out.png]
 The CSV is written by the validation test StaticDroplet.* in its working directory. The mechanical

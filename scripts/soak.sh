@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Long-run soak (issue #10): the droplet-on-tube scene for 10 x its end time (40 ms simulated, about
+# Long-run soak: the droplet-on-tube scene for 10 x its end time (40 ms simulated, about
 # 10 x the demo's run time), then scripts/check_soak.py on its time series. Needs a Release build.
 set -euo pipefail
 cd "$(dirname "$0")/.."

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# A small scene under valgrind's memcheck (issue #10): STL walls through CGAL, PF-SPH, snapshots and a
+# A small scene under valgrind's memcheck: STL walls through CGAL, PF-SPH, snapshots and a
 # checkpoint, two snapshots' worth of steps. Fails on any memcheck error or definite leak. Needs a
 # Release build and the valgrind package; takes a few minutes.
 set -euo pipefail

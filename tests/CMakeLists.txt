@@ -217,14 +217,14 @@ if(PFSPH_BUILD_APPS)
            ${scenes}/impact_on_tube.yaml ${PROJECT_SOURCE_DIR}/scripts/compare_snapshots.py
            ${CMAKE_CURRENT_BINARY_DIR}/restart_after_interrupt_impact 1.0e-3 2.0e-4 3)
   set_tests_properties(pfsph_restart_after_interrupt_impact PROPERTIES LABELS physics TIMEOUT 300)
-  # Issue #7's spreading case (scripts/validation/spreading.py) reduced to R/dx = 8 and two walls:
+  # The spreading case (scripts/validation/spreading.py) reduced to R/dx = 8 and two walls:
   # alpha falls from 30 to 150 deg and is 0.5 +- 0.15 at 30 deg (full case: R/dx >= 20, five walls, 0.1).
   add_test(NAME validation_spreading_reduced
            COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/validation/spreading.py --resolutions 8 --angles 30 150
                    --check 0.15 --no-plots --out ${CMAKE_CURRENT_BINARY_DIR}/validation_spreading)
   set_tests_properties(validation_spreading_reduced PROPERTIES LABELS physics TIMEOUT 300
                        ENVIRONMENT "PFSPH=$<TARGET_FILE:pfsph>;OMP_NUM_THREADS=1" PROCESSORS 2)
-  # Issue #7's low-We impact (scripts/validation/impact.py) reduced to one We (20) at R/dx = 8: beta_max
+  # The low-We impact (scripts/validation/impact.py) reduced to one We (20) at R/dx = 8: beta_max
   # in the Pasandideh-Fard-Laan band widened by 25 % (full case: R/dx 8 and 10, three We, 15 %), the drop
   # rebounds from the 160 deg wall and stays on the 120 deg one. (At R/dx = 6 the 160 deg drop has not
   # left the wall by 3.5 tau.)
@@ -233,7 +233,7 @@ if(PFSPH_BUILD_APPS)
                    --angles 120 160 --check 0.25 --no-plots --out ${CMAKE_CURRENT_BINARY_DIR}/validation_impact)
   set_tests_properties(validation_impact_reduced PROPERTIES LABELS physics TIMEOUT 300
                        ENVIRONMENT "PFSPH=$<TARGET_FILE:pfsph>;OMP_NUM_THREADS=1" PROCESSORS 2)
-  # Issue #7's crown on a wet wall (scripts/validation/crown.py) reduced to R/dx = 8, both films: a crown
+  # The crown on a wet wall (scripts/validation/crown.py) reduced to R/dx = 8, both films: a crown
   # stands on each and C(0.2)/C(0.4) is within 15 % of 2^(1/4) (full case: R/dx = 20, 10 %). The
   # exponent n misses 0.5 at every resolution (docs/validation.md, section 3): it is asserted by the
   # validation-labelled test below (n within 0.5 +- 0.1), on the same runs, which fails on the thin film

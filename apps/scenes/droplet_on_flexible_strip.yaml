@@ -1,6 +1,6 @@
 # A water droplet (4 mm, 1.5 m/s) hits the free end of a thin flexible strip (meshes/flexible_strip.stl,
 # 30 x 10 x 2 mm, a soft plastic of E = 20 MPa) clamped at its root: the strip dips under the impact
-# and swings back while the drop spreads on it (issue #9).
+# and swings back while the drop spreads on it.
 name: droplet_on_flexible_strip
 fluids:
   - name: water

@@ -1,5 +1,5 @@
 # A 2 mm water droplet at 1.5 m/s onto a light plate (density 500 kg/m3, 8 x 8 x 1.2 mm) floating on
-# a pool 4 mm deep in a 16 x 16 mm cup: the plate takes the impact, dips and rocks (issue #8).
+# a pool 4 mm deep in a 16 x 16 mm cup: the plate takes the impact, dips and rocks.
 name: droplet_on_floating_plate
 fluids:
   - name: water

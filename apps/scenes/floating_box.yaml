@@ -1,5 +1,5 @@
 # A wooden box (density 500 kg/m3, 80 x 80 x 60 mm) set down on the water of a tank (240 x 240 mm,
-# water 120 mm deep): it sinks, bobs and settles at its Archimedes draft, 30 mm (issue #8; the 2D
+# water 120 mm deep): it sinks, bobs and settles at its Archimedes draft, 30 mm (the 2D
 # version is tests/validation/floating_box_test.cpp). No surface tension at this scale.
 name: floating_box
 fluids:

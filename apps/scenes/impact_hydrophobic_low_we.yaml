@@ -1,6 +1,6 @@
 # Low-We impact on a hydrophobic dry wall (seed §4.3, after Kim et al. 2012): a 2 mm water droplet
-# at 0.8 m/s (We = rho v^2 D / sigma = 17.6) onto a 120° plate, no air (issue #7 says which cases
-# need it). Spreading factor beta = D/D0 in the time series; issue #7 compares beta_max with the
+# at 0.8 m/s (We = rho v^2 D / sigma = 17.6) onto a 120° plate, no air (the validation says which cases
+# need it). Spreading factor beta = D/D0 in the time series; the validation compares beta_max with the
 # Pasandideh-Fard and Laan correlations. A quarter by symmetry.
 name: impact_hydrophobic_low_we
 fluids:

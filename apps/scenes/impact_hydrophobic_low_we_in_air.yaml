@@ -1,4 +1,4 @@
-# The low-We impact of impact_hydrophobic_low_we.yaml with the air modelled (issue #7 asks whether the
+# The low-We impact of impact_hydrophobic_low_we.yaml with the air modelled (the validation asks whether the
 # air changes the result): a 2 mm water droplet at 0.8 m/s (We = 17.6) onto a 120° plate, in air at
 # 20 °C that fills the domain; the domain's faces hold the air in. A quarter by symmetry. The air gets
 # water's Tait stiffness, so its sound speed sets a time step about 13 x shorter than without air.

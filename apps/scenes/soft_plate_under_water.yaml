@@ -3,7 +3,7 @@
 # running this scene, t = 0.3 s, 18 min on one core). Kirchhoff's thin-plate w = 0.00126 q a^4 / D
 # gives 0.99 mm here, but this plate is thick (a/t = 10) and its shear deformation, which thin-plate
 # theory leaves out, adds to that; the thin-plate check is tests/validation/soft_plate_test.cpp
-# (a/t = 20: 0.934 of Kirchhoff; issue #9). The damping (about 2 x the dry plate's first angular
+# (a/t = 20: 0.934 of Kirchhoff). The damping (about 2 x the dry plate's first angular
 # frequency) lets it settle.
 name: soft_plate_under_water
 fluids:

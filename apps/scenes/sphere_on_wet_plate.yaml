@@ -1,6 +1,6 @@
 # A loose steel ball (meshes/sphere_4mm.stl, 4 mm, 7800 kg/m3) falling at 0.5 m/s onto a plate
 # under a 0.5 mm water film: it splashes the film aside and bounces on the plate by DEM contact
-# (restitution 0.6, friction 0.3; issue #8).
+# (restitution 0.6, friction 0.3).
 name: sphere_on_wet_plate
 fluids:
   - name: water

@@ -2,7 +2,7 @@
 # droplet of radius 0.82 mm placed on a hydrophilic plate (30°) with no impact velocity, gravity on.
 # The contact radius r(t) against t/τ, τ = sqrt(rho R^3 / sigma) = 0.087 ms, is in the run's
 # time series (plate/box: contact radius, spreading ratio). A quarter by symmetry.
-# Issue #7's fit of r ~ t^alpha needs R/dx >= 20; this example runs at 10.
+# The fit of r ~ t^alpha needs R/dx >= 20; this example runs at 10.
 name: spreading_bird
 fluids:
   - name: water

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Regenerates docs/validation.md: every case and map of issue #7 at the campaign's resolutions, then
+# Regenerates docs/validation.md: every case and map at the campaign's resolutions, then
 # the report. Runs are reused when the scene and the pfsph binary are unchanged (common.py), so a
 # stopped campaign resumes. Set PFSPH to a frozen copy of the program to keep a rebuild from
 # invalidating the stored runs (and STATIC_DROPLET_SCAN to a frozen copy of the scan program). Cost on

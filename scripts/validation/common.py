@@ -1,4 +1,4 @@
-"""Shared plumbing of the validation campaign (issue #7, docs/validation.md): write a scene variant,
+"""Shared plumbing of the validation campaign (docs/validation.md): write a scene variant,
 run pfsph on it, read its time series, run many variants side by side on the machine's cores."""
 import concurrent.futures
 import csv
@@ -43,7 +43,7 @@ def in_air(scene, span, dx, overhang):
 
 # The models an air comparison runs: name -> (with air, change to the scene, directory suffix, line
 # style, label). Air is said to change a result where the run in air differs from the sigma-matched
-# free surface by more than 5 % (the finer of issue #7's error levels).
+# free surface by more than 5 % (the finer of the error levels).
 AIR_MODELS = {
     "free": (False, lambda s: s, "", "--", "free surface"),
     "matched": (False, sigma_matched, "_sigma_matched", ":", f"free surface, σ / {FREE_SURFACE_SIGMA_RATIO:g}"),
@@ -201,7 +201,7 @@ def power_law_fit(t, r, lo, hi):
 
 def speed_accuracy_chart(points, path_png, title, error_label, criterion=None,
                          time_label="wall time of the run(s) [s] (one core each)"):
-    """The chart issue #7 asks for: error (log) against wall time (log), each point labelled. `points`:
+    """The chart the validation asks for: error (log) against wall time (log), each point labelled. `points`:
     dicts with label, wall_seconds, error and an optional series (points of one series are joined).
     `criterion`: an error level drawn as a dashed line (the case's tolerance)."""
     import matplotlib.pyplot as plt

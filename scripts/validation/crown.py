@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Issue #7, case 3: high-We impact of a water drop on a liquid film (seed §4.3b, after Weiss & Yarin
+"""Validation case 3: high-We impact of a water drop on a liquid film (seed §4.3b, after Weiss & Yarin
 1999; Yarin & Weiss 1995).
 
 A D = 2 mm water drop falls at U onto a water film of thickness H on a flat 60 deg plate, no air,
@@ -10,7 +10,7 @@ over the quarter, counting the liquid below H + 0.3 D only (the crown's foot, no
 rim); the undisturbed film reads h = H, the crown wall far more. r_c is the outermost radius from
 which two consecutive bins inward both hold h >= 1.5 H.
 Fit: r_c/D = C (tU/D - t0)^n over tU/D in [1, 4] (t from the first contact with the film), t0 free
-(a grid over t0, least squares in log-log for C and n at each). Criteria (issue #7): n = 0.5 +- 0.05;
+(a grid over t0, least squares in log-log for C and n at each). Criteria: n = 0.5 +- 0.05;
 C(H1)/C(H2) = (H1/H2)^(-1/4) within 10 %; C against Yarin-Weiss (2/(3 H/D))^(1/4) reported.
 
 Status: run at R/dx = 8-20 (R/dx = 20: 34 and 43 min on 2 threads; n = 0.335 and 0.395, a miss that

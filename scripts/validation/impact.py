@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Issue #7, case 2: low-We impact of a water drop on a hydrophobic dry wall (seed §4.3, after Kim et
+"""Validation case 2: low-We impact of a water drop on a hydrophobic dry wall (seed §4.3, after Kim et
 al., Langmuir 28 (2012) 11250; the Pasandideh-Fard et al. 1996 and Laan et al. 2014 correlations).
 
 A D0 = 2 mm water drop falls at U onto a flat plate of contact angle theta0 (120 and 160 deg), as a
@@ -9,7 +9,7 @@ Measured (from the run's time series):
   the series' spreading_ratio), and beta_lat(t) from the drop's maximum lateral diameter
   (droplet:lateral_diameter_m);
 - beta_max of each, and the band of the Pasandideh-Fard et al. (1996) and Laan et al. (2014)
-  correlations with theta_a = theta0, widened by 15 % (issue #7's criterion); at 160 deg also
+  correlations with theta_a = theta0, widened by 15 % (the criterion); at 160 deg also
   Clanet et al.'s (2004) 0.9 We^(1/4);
 - rebound: the first time after the maximum spread at which the wetted area is back to at most 4 dx^2,
   a few stray particles (one particle off the mirror planes counts four times in the quarter).
@@ -52,7 +52,7 @@ def correlations(weber, theta_deg, liquid=WATER):
 
 def scene(weber, theta, per_radius, end_time, air, full=False):
     """The quarter drop (symmetry planes x = 0 and y = 0), or with `full` the whole drop on the whole
-    plate (what the quarter saves: issue #7, "model no more than a scene needs")."""
+    plate (what the quarter saves: "model no more than a scene needs")."""
     R = 0.5 * DIAMETER
     dx = R / per_radius
     U = impact_speed(weber)
@@ -108,7 +108,7 @@ def analyse(record, weber, theta, per_radius, air):
     return fit, history
 
 
-VARIANTS = {  # name: what it changes in the scene (issue #7's speed-for-accuracy trades)
+VARIANTS = {  # name: what it changes in the scene (the speed-for-accuracy trades)
     "quarter (base)": lambda s: s,
     "full domain": None,  # built by scene(full=True)
     "Δt factor 0.5": lambda s: s["resolution"].update(time_step_factor=0.5) or s,
@@ -164,7 +164,7 @@ def air_comparison(args, end_time):
     wall time and particle count, as impact_air_comparison.csv; beta(t) of both in impact_air_beta_t.png.
     A third run per case is the free surface at sigma / 1.18, the free-surface set-up's own effective
     sigma (common.sigma_matched). Air is said to change the result where beta_max with air differs
-    by more than 5 % (the finer of issue #7's error levels) from that run, or the rebound differs."""
+    by more than 5 % (the finer of the error levels) from that run, or the rebound differs."""
     jobs, keys = [], []
     for n in args.resolutions:
         for theta in args.angles:
@@ -255,7 +255,7 @@ def main():
     parser.add_argument("--out", help="default: out/validation/impact (impact_air with --air-comparison)")
     parser.add_argument("--check", type=float, metavar="TOL",
                         help="exit 1 unless every run's beta_max lies in the Pasandideh-Fard-Laan band widened by TOL "
-                             "(issue #7: 0.15; the reduced test: 0.25), the drop rebounds on walls of 150 deg or more "
+                             "(full case: 0.15; the reduced test: 0.25), the drop rebounds on walls of 150 deg or more "
                              "at We <= 20 and stays on the others")
     parser.add_argument("--no-plots", action="store_true")
     args = parser.parse_args()
@@ -353,7 +353,7 @@ def main():
 
 
 def check(fits, tolerance):
-    """Issue #7's criteria for each run: beta_max (wetted) inside the band of the two correlations widened
+    """the criteria for each run: beta_max (wetted) inside the band of the two correlations widened
     by `tolerance`; on a wall of 150 deg or more at We <= 20 the drop rebounds (Richard et al.: bouncing
     drops leave after about 2.6 tau), on the others it stays. Returns what failed (empty: passed)."""
     failures = []

@@ -67,7 +67,7 @@ def crown_rows(out):
 
 
 def crown_speed_accuracy(out):
-    """Issue #7's speed-against-accuracy chart for the crown, over every resolution's fits (run apart,
+    """the speed-against-accuracy chart for the crown, over every resolution's fits (run apart,
     so drawn here): |n - 0.5| / 0.5 per film against that run's wall time, and the film scaling's
     error |C(0.2) / C(0.4) / 2^(1/4) - 1| against the two runs' summed wall time. Writes
     OUT/crown_speed_accuracy.csv and .png; returns whether there was anything to draw."""

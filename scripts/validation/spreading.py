@@ -1,12 +1,12 @@
 #!/usr/bin/python3
-"""Issue #7, case 1: spreading of a water drop placed on partially wetting walls (seed §4.2, after
+"""Validation case 1: spreading of a water drop placed on partially wetting walls (seed §4.2, after
 Bird, Mandre & Stone, PRL 100 (2008) 234501).
 
 A drop of radius R = 0.82 mm (Bird's) is placed on a flat plate with no impact velocity, gravity on,
 as a quarter by symmetry. Its contact radius r(t) (the footprint of the fluid particles within dx of
 the wall, the series' contact_radius_m) is fitted with r/R = C ((t - t0)/tau)^alpha over
 (t - t0)/tau in [0.1, 1], tau = sqrt(rho R^3 / sigma) = 2.75 ms, t0 the first time the footprint is
-non-empty. The criterion (issue #7): alpha falls with the contact angle, and is 0.5 +- 0.1 for the
+non-empty. The criterion: alpha falls with the contact angle, and is 0.5 +- 0.1 for the
 most wetting wall.
 
 Usage: scripts/validation/spreading.py [--resolutions 20] [--angles 30 60 90 120 150] [--out DIR]
@@ -81,7 +81,7 @@ def main():
     parser.add_argument("--out", default=os.path.join(ROOT, "out", "validation", "spreading"))
     parser.add_argument("--check", type=float, metavar="TOL",
                         help="exit 1 unless, at every resolution, alpha falls with the angle and the most wetting "
-                             "wall's alpha is 0.5 +- TOL (issue #7: 0.1; the reduced test: 0.15)")
+                             "wall's alpha is 0.5 +- TOL (full case: 0.1; the reduced test: 0.15)")
     parser.add_argument("--no-plots", action="store_true")
     parser.add_argument("--air-comparison", action="store_true",
                         help="instead: each case free surface, free surface at sigma / 1.18 and in air, side by side "
@@ -305,7 +305,7 @@ def shapes(out, per_radius, wetting, repelling):
 
 
 def check(fits, tolerance):
-    """Issue #7's criterion at each resolution: alpha falls with the contact angle, and the most
+    """the criterion at each resolution: alpha falls with the contact angle, and the most
     wetting wall's alpha is 0.5 +- tolerance; and no particle ever through the first wall layer (a leak).
     Returns what failed (empty: passed)."""
     failures = []

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Issue #7, where the methods fail: stability maps, each a grid of short runs classified automatically.
+"""Validation: where the methods fail: stability maps, each a grid of short runs classified automatically.
 
 Map `dt_resolution`: the time-step factor (scene key resolution.time_step_factor, which scales all four
 safety coefficients) against the resolution R/dx, on the low-We impact of case 2 (We = 20 onto a
@@ -13,8 +13,8 @@ summation, seed eq. 4 (per-phase reference density) or eq. 3 (mass-weighted), on
 gas (a quarter, R/dx = 8, 24 ms; the harness of tests/validation/static_droplet.hpp through the
 static_droplet_scan program). Map `strength_cutoff`: the pairwise strength s (as a multiple of water's,
 so sigma scales with it, c0 = 15 m/s fixed) against the pairwise cutoff H_pf/dx, on the free-surface 3D
-octant drop at R/dx = 8 for 8 ms (the reduced static case of issue #3). Both are classified by the
-droplet's pressure jump against Laplace (within 10 %, issue #3's tolerance at R/dx = 8):
+octant drop at R/dx = 8 for 8 ms (the reduced static case). Both are classified by the
+droplet's pressure jump against Laplace (within 10 %, the tolerance at R/dx = 8):
 - blew up: the solver's stability check stopped the run (its message is in the CSV), or a number in
   the result is not finite;
 - clustered (strength_cutoff): two liquid particles came closer than 0.5 dx at some sample (the
@@ -29,7 +29,7 @@ The impact maps' runs are classified by the first rule that holds (docs/validati
   a non-finite value, a speed beyond the sound speed, a density far from the reference), or the
   series holds a non-finite number;
 - leaked: some fluid particle went through the first wall layer at some sample (the series' particles_in_wall);
-- inaccurate: beta_max (wetted) lies outside the Pasandideh-Fard-Laan band widened by 15 % (issue #7's
+- inaccurate: beta_max (wetted) lies outside the Pasandideh-Fard-Laan band widened by 15 % (the validation's
   criterion), or differs by more than 5 % from the run with the smallest factor at that resolution;
 - held by the guard (speed_layers only): no leak, but the no-penetration guard had to bounce particles
   back (the wall's pressure alone did not hold them; the count is in the CSV);

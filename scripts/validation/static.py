@@ -1,7 +1,7 @@
 #!/usr/bin/python3
-"""Issue #7, case 4: the static cases of issue #3 in the validation report, each at several
+"""Validation case 4: the static cases in the validation report, each at several
 resolutions with its wall time, so that they get the speed-against-accuracy chart the dynamic cases
-have. The harnesses and measurements are issue #3's (tests/validation/static_droplet.hpp and
+have. The harnesses and measurements are the (tests/validation/static_droplet.hpp and
 sessile_drop.hpp), run one per call by the static_droplet_scan and contact_angle_scan programs.
 
 Case `laplace` (paper Fig. 2): a water drop of R = 1 mm at rest, gravity off, a 3D octant, 24 ms

@@ -1,4 +1,4 @@
-# Determinism (issue #10): a scene run twice, with 1 and with 2 OpenMP threads, gives bit-identical
+# Determinism: a scene run twice, with 1 and with 2 OpenMP threads, gives bit-identical
 # snapshots. -DPFSPH=program -DSCENE=scene.yaml -DNAME=scene name -DDIR=scratch -DCOMPARE=scripts/compare_snapshots.py
 file(REMOVE_RECURSE ${DIR})
 foreach(threads 1 2)

@@ -1,4 +1,4 @@
-# `pfsph plot` on a series CSV gives a PNG that is not a blank frame (issue #5).
+# `pfsph plot` on a series CSV gives a PNG that is not a blank frame.
 # -DPFSPH=program -DCSV=input -DPNG=output -DCHECK=scripts/check_png.py
 file(REMOVE ${PNG})
 execute_process(COMMAND ${PFSPH} plot ${CSV} ${PNG} RESULT_VARIABLE plotted)

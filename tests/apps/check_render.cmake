@@ -1,5 +1,5 @@
 # `pfsph run` on a small scene, then `pfsph render` on its snapshots, gives pictures that are not
-# blank frames (issue #5). -DPFSPH=program -DSCENE=scene.yaml -DNAME=scene name -DDIR=output
+# blank frames. -DPFSPH=program -DSCENE=scene.yaml -DNAME=scene name -DDIR=output
 # directory -DCHECK=scripts/check_png.py
 file(REMOVE_RECURSE ${DIR})
 execute_process(COMMAND ${PFSPH} run ${SCENE} --end-time 2e-5 --snapshot-interval 1e-5 -o ${DIR} -q RESULT_VARIABLE ran)

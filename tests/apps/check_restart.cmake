@@ -1,4 +1,4 @@
-# Restart (issues #5 and #8): a run to T that checkpoints at T/2, restarted from that checkpoint,
+# Restart: a run to T that checkpoints at T/2, restarted from that checkpoint,
 # ends at T in the same state, bit for bit, as the run that went through: the fluid and the free
 # bodies with their contact springs (both checkpoints at T compared, their provenance aside).
 # -DPFSPH=program -DSCENE=scene.yaml -DDIR=scratch -DCOMPARE=scripts/compare_snapshots.py -DEND=T

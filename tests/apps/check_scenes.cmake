@@ -1,5 +1,5 @@
 # Every example scene in apps/scenes/ reads, builds and describes itself (`pfsph info`) without an
-# error (issue #5: the examples must stay runnable). -DPFSPH=program -DSCENES=directory
+# error (the examples must stay runnable). -DPFSPH=program -DSCENES=directory
 file(GLOB scenes ${SCENES}/*.yaml)
 list(LENGTH scenes count)
 if(count LESS 10)

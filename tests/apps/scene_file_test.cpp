@@ -1,4 +1,4 @@
-// Scene files (issue #5): every error class names the file, the line and the key before any work
+// Scene files: every error class names the file, the line and the key before any work
 // starts, and a valid scene builds the solver and walls it describes.
 #include <gtest/gtest.h>
 
@@ -175,7 +175,7 @@ TEST(SceneFile, SeriesIntervalIsOptionalPositiveAndBounded) {
   EXPECT_NE(tiny.find("rows"), std::string::npos) << tiny;
 }
 
-// The knobs of issue #7's maps and variants: the time-step factor scales all four coefficients, a wall's
+// The knobs of the maps and variants: the time-step factor scales all four coefficients, a wall's
 // layer count replaces the default, wall_slip picks the walls' condition; bad values name their line and key.
 TEST(SceneFile, TimeStepFactorWallLayersAndSlipAreOptionalAndChecked) {
   const auto plain = buildScene(loadScene(writeScene("knobs_plain.yaml", validScene())));
@@ -477,7 +477,7 @@ TEST(RunSeries, ParticlesInsideAWallAreCountedAsLeaked) {
   EXPECT_EQ(values.at("plate/flat_plate:particles_in_wall"), 4 * 2);
 }
 
-// The droplet's extent (issue #7's lateral diameter): a 1 mm drop at rest reads D across and D high
+// The droplet's extent (the lateral diameter): a 1 mm drop at rest reads D across and D high
 // (2 max r⊥ + dx and the axial span + dx, both within a lattice step of D), the same whole or as a
 // quarter, and a film beside it does not count.
 TEST(RunSeries, DropletLateralDiameterAndHeightAreTheWholeDropsAndLeaveFilmsOut) {
@@ -504,7 +504,7 @@ TEST(RunSeries, DropletLateralDiameterAndHeightAreTheWholeDropsAndLeaveFilmsOut)
   EXPECT_EQ(whole.at("droplet:height_m"), quarter.at("droplet:height_m"));
 }
 
-// Free walls (issue #8): `motion: {type: free, density}` makes the wall a rigid body with the mass of
+// Free walls: `motion: {type: free, density}` makes the wall a rigid body with the mass of
 // its closed part, moved by a RigidBodySystem coupled after every wall; its faults are named.
 namespace {
 std::string sceneWithFreeBox(const std::string& motion) {

@@ -1,4 +1,4 @@
-// Checkpoint files and signal checkpointing (issue #5, "never lose work"): the file restores the
+// Checkpoint files and signal checkpointing ("never lose work"): the file restores the
 // solver state exactly, a SIGINT makes the run loop write a checkpoint and stop, and a failed write
 // leaves the previous checkpoint intact.
 #include <gtest/gtest.h>

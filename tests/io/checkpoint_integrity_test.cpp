@@ -1,4 +1,4 @@
-// Checkpoint integrity (issue #10): the frame (format version, checksums) is checked before HDF5 reads
+// Checkpoint integrity: the frame (format version, checksums) is checked before HDF5 reads
 // the file, each fault is refused with a message naming the file and the fault, and a restart can fall
 // back to the previous good checkpoint.
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// Bad checkpoints (issue #10), made by the test from a good one since their bytes depend on HDF5:
+// Bad checkpoints, made by the test from a good one since their bytes depend on HDF5:
 // each is refused with a CheckpointError naming the file and the fault, before HDF5 reads a byte.
 #include <gtest/gtest.h>
 

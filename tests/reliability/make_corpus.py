@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Writes the crafted bad inputs of tests/reliability/corpus/ (issue #10). Each file breaks one thing;
+"""Writes the crafted bad inputs of tests/reliability/corpus/. Each file breaks one thing;
 reliability_tests asserts the error it must give. Run from anywhere; the files are committed, so this
 only needs running again to change them."""
 import pathlib

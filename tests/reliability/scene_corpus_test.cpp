@@ -1,4 +1,4 @@
-// Bad scene files (issue #10): each is refused with a SceneError naming the file, the line where
+// Bad scene files: each is refused with a SceneError naming the file, the line where
 // there is one, the key and the fault, before any work starts.
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// Bad STL files (issue #10): each is refused with an StlError (parsing) or a MeshError (repair) that
+// Bad STL files: each is refused with an StlError (parsing) or a MeshError (repair) that
 // names the file and the fault, without a crash and without allocating by an unbacked count.
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
-// Restart (issue #5 "never lose work", on the state of docs/ARCHITECTURE.md): 2N steps in one go and
-// N steps + checkpoint + restore into a fresh solver + N steps give bit-identical particles, with
+// Restart (on the state of docs/ARCHITECTURE.md, "never lose work"): a run never checkpointed and runs
+// stopped, checkpointed and restored into a fresh solver give bit-identical particles, with
 // walls, pairwise forces, a mirror plane, reordering, and either density method.
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
 // Total linear momentum in a periodic box without walls or gravity stays at its initial value to
-// round-off (issue #2; with the pairwise forces of PF-SPH, issue #3): every pair force is
+// round-off (with the pairwise forces of PF-SPH): every pair force is
 // antisymmetric to the last bit.
 #include <gtest/gtest.h>
 

@@ -185,7 +185,7 @@ TEST(PressureForce, LinearAndSinePressureFields) {
   EXPECT_NEAR(sine, smoothing, 0.005);
 }
 
-// Issue #2: the viscous term of u_x = y² gives ν∇²u = 2ν within 2 % in the interior.
+// The viscous term of u_x = y² gives ν∇²u = 2ν within 2 % in the interior.
 TEST(ViscousForce, QuadraticAndSineVelocityProfiles) {
   const Real h = SolverSettings{}.smoothingLengthRatio;
   for (const int dim : {2, 3}) {

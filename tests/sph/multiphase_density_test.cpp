@@ -1,4 +1,4 @@
-// Water/air at density ratio 1000 (issue #3, multiphase): per-phase reference density (seed eq. 4)
+// Water/air at density ratio 1000 (multiphase): per-phase reference density (seed eq. 4)
 // keeps the interface densities right, and mass-weighted summation (eq. 3) fails there, which is the
 // reason for eq. 4. A periodic 2D box, water in the middle third, air around, gravity off, no
 // surface tension, every particle at rest on the lattice.

@@ -1,4 +1,4 @@
-// PF-SPH constants (groundwork for issue #3): λ against quadrature, and the strength table.
+// PF-SPH constants: λ against quadrature, and the strength table.
 #include <gtest/gtest.h>
 
 #include <algorithm>

@@ -1,4 +1,4 @@
-// Solver features of issue #3 that are not physics validation (momentum conservation with pairwise
+// Solver features that are not physics validation (momentum conservation with pairwise
 // forces is in conservation_test.cpp): the pair virial of a uniform pressure is that pressure, mirror-symmetry planes reproduce a full run,
 // the stability guard names the step and particle, and particles that leave the domain are removed.
 #include <gtest/gtest.h>

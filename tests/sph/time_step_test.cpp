@@ -45,7 +45,7 @@ TEST(TimeStep, CapillaryLimitUsesTheMeanDensity) {
   EXPECT_NE(chooseTimeStep(in, c).limitedBy, TimeStepLimit::Capillary);
 }
 
-// Issue #3: the force limit counts the PF-SPH pair accelerations a_i = F_i / m_i (seed eq. 7), not
+// The force limit counts the PF-SPH pair accelerations a_i = F_i / m_i (seed eq. 7), not
 // only the SPH forces. Two particles at rest, 0.2 H_pf apart, with continuity density (no pressure at
 // the start) and no gravity: their only acceleration is the pair force, and it sets Δt.
 TEST(TimeStep, ForceLimitCountsThePairwiseAcceleration) {

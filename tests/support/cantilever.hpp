@@ -1,5 +1,5 @@
 #pragma once
-// The cantilever of the deformable-wall tests (issue #9) and its Euler–Bernoulli answers.
+// The cantilever of the deformable-wall tests and its Euler–Bernoulli answers.
 #include <cmath>
 #include <numbers>
 

@@ -1,8 +1,8 @@
 #pragma once
 // A drop run as a quarter (3D, two mirror planes through its vertical axis) or a half (2D, one),
 // seen whole again for the shape measurement: its interface particles mirrored into the other
-// quadrants, and its volume counted over them. Used by the sessile-drop validation (issue #3) and
-// the drops on a part with two wettabilities (issue #4).
+// quadrants, and its volume counted over them. Used by the sessile-drop validation and
+// the drops on a part with two wettabilities.
 #include <algorithm>
 #include <cmath>
 #include <functional>

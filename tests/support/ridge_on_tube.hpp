@@ -1,5 +1,5 @@
 #pragma once
-// A liquid ridge on the outside of a horizontal tube, gravity off (issue #4): its cross-section is a
+// A liquid ridge on the outside of a horizontal tube, gravity off: its cross-section is a
 // circular arc (constant curvature: Laplace with no body force) that meets the tube's circle at the
 // contact angle θ, and it holds the liquid's cross-section area A. The construction, in the section
 // plane with the tube's centre at the origin and the ridge on top, symmetric about x = 0:

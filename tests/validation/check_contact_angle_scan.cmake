@@ -1,4 +1,4 @@
-# contact_angle_scan, the program behind the contact-angle table of docs/validation.md (issue #7),
+# contact_angle_scan, the program behind the contact-angle table of docs/validation.md,
 # writes one CSV row a script can read: a short coarse run completes with every column filled, also
 # with no profile ("-") and a wider pairwise cutoff, and a bad argument is rejected with the usage.
 # -DSCAN=program

@@ -1,4 +1,4 @@
-# static_droplet_scan, the program behind two stability maps (issue #7), reports a run that goes
+# static_droplet_scan, the program behind two stability maps, reports a run that goes
 # unstable as such instead of writing numbers: seed eq. 3 at density ratio 1000 blows up within a few
 # steps (docs/validation.md, "Density ratio against density formulation"), and eq. 4 runs.
 # -DSCAN=program

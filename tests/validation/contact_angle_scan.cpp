@@ -1,5 +1,5 @@
-// The static contact angles of issue #7's report (scripts/validation/static.py): one sessile drop per
-// call, the harness and measurement of issue #3 (sessile_drop.hpp), as one CSV row on stdout:
+// The static contact angles of the report (scripts/validation/static.py): one sessile drop per
+// call, the harness and measurement (sessile_drop.hpp), as one CSV row on stdout:
 //   contact_angle_scan THETA0_DEG R0/dx END_TIME [PROFILE.csv|- [H_PF/dx]]
 // H_PF/dx is the pairwise cutoff (default 4; the full-resolution tests run R0/dx = 16 at 8). The row
 // holds an outcome and the columns of the validation test's contact_angles_R<n>.csv

@@ -1,4 +1,4 @@
-// The wall model's contact angle, taken apart (issue #3; wall_film.hpp, docs/ARCHITECTURE.md, "The
+// The wall model's contact angle, taken apart (wall_film.hpp, docs/ARCHITECTURE.md, "The
 // wall's Young balance"). A static drop's lateral balance across a cut through its axis reads
 //   cos θ = cos θ_flat + f_line / σ,
 // cos θ_flat = −τ_wall / σ_top from a flat film on the same wall (its fluid–fluid tension below and
@@ -62,10 +62,10 @@ void checkBalance(double targetDeg) {
   // then 1e-4 of the capillary one), nothing put back by the guard.
   EXPECT_LT(d.maxSpeedLate, 0.05);
   EXPECT_EQ(d.guardBounces, 0);
-  // The balance to 0.03 in cos θ (1.7° at 90°, a third of issue #3's 5°: the scale at which a wall
+  // The balance to 0.03 in cos θ (1.7° at 90°, a third of the 5°: the scale at which a wall
   // model's error must be assigned to one of the two terms). The identity holds for a drop at rest whose two
   // line regions (each about H_pf wide) are apart: at 60° and 90° the base radius is 3.9 and 2.8 H_pf.
-  // At 120° (1.9 H_pf) it reads 0.033 off, at 150° (1.0 H_pf) 0.086 (session 30).
+  // At 120° (1.9 H_pf) it reads 0.033 off, at 150° (1.0 H_pf) 0.086.
   EXPECT_NEAR(measured, balance, 0.03);
 }
 

@@ -1,4 +1,4 @@
-// A free 2D drop started as an ellipse (issue #3: does a PF-SPH drop relax to its Laplace
+// A free 2D drop started as an ellipse (does a PF-SPH drop relax to its Laplace
 // equilibrium, a circle?). Quarter by two mirror planes, no wall, summation density, σ = 0.0728 N/m,
 // R0 = 1 mm, H_pf = 4 dx, Wendland C2 at h = 1.4 dx, the continuum λ, lattice start inside the
 // ellipse of semi-axes R0 (1 + e) and R0 / (1 + e), jittered by 0.1 dx. The aspect ratio is

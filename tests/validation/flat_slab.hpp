@@ -1,4 +1,4 @@
-// Flat liquid slab (issue #3, validation 3): the run behind tests/validation/flat_slab_test.cpp and
+// Flat liquid slab (validation 3): the run behind tests/validation/flat_slab_test.cpp and
 // the λ_eff measurements of sph/pairwise_calibration.hpp. See flat_slab_test.cpp for the set-up.
 #pragma once
 #include <algorithm>

@@ -1,5 +1,5 @@
 // The flat-slab tests' check (flat_slab_test.cpp, flat_slab_reduced_test.cpp): print the run with its
-// uncalibrated figure (σ_eff/σ times the factor used), and assert issue #3's 3 % on the calibrated σ.
+// uncalibrated figure (σ_eff/σ times the factor used), and assert the 3 % on the calibrated σ.
 #pragma once
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// Flat liquid slab (issue #3, validation 3): σ from the pressure tensor. Label `validation`.
+// Flat liquid slab (validation 3): σ from the pressure tensor. Label `validation`.
 //
 // A water slab 16 dx thick, periodic over 16 × 16 dx, PF-SPH with H_pf = 4 dx, Wendland C2 at
 // h = 1.4 dx, c0 = 20 m/s, μ = 1e-3 Pa s, lattice start jittered by 0.1 dx (a disordered liquid, not a
@@ -11,7 +11,7 @@
 //     water's density and EOS and no pairwise force (the project convention); summation density.
 // The strengths use the measured λ_eff (sph/pairwise_calibration.hpp). Those factors came from runs
 // with jitter seed 3; this test uses seed 5, so it checks that the calibration carries over to another
-// disordered start. Tolerance: within 3 % of the input σ (issue #3). The uncalibrated figure, σ_eff/σ
+// disordered start. Tolerance: within 3 % of the input σ. The uncalibrated figure, σ_eff/σ
 // with the continuum λ, is the measured ratio times the factor (σ_eff is linear in s at this small
 // compression) and is printed.
 #include <gtest/gtest.h>
@@ -39,7 +39,7 @@ TEST(FlatSlab, InGasPressureTensorGivesTheInputSurfaceTension) {
 
 // The seed's density-ratio-1 table: the slab between layers of a second fluid with the liquid's
 // density, EOS and cohesion (s_gg = s_ll, s_lg = s_ll/2 from seed eq. 10), summation density. Its
-// factor 1.164 came from seed 3 (session 32); the static droplet of this table is its check
+// factor 1.164 came from seed 3; the static droplet of this table is its check
 // (static_droplet_test.cpp, `InAirAtDensityRatio1FollowsLaplace`).
 TEST(FlatSlab, InCohesiveGasPressureTensorGivesTheInputSurfaceTension) {
   const auto r = runSlab(LiquidSurroundings::CohesiveGas, 5);
@@ -55,7 +55,7 @@ TEST(FlatSlab, FreeSurfaceSummationAtAWideCutoffGivesTheInputSurfaceTension) {
   checkSlab("free surfaces, summation density, H_pf = 8 dx", r);
 }
 
-// 2D (issue #3: "the default suite runs 2D or octant-symmetric 3D versions"): the 64 dx wide slab. The
+// 2D ("the default suite runs 2D or octant-symmetric 3D versions"): the 64 dx wide slab. The
 // free-surface one runs in the default suite (flat_slab_reduced_test.cpp); in gas at ratio 1000 the
 // gas's sound speed makes it about a minute.
 TEST(FlatSlab, TwoDimensionalInGasAtDensityRatio1000GivesTheInputSurfaceTension) {
@@ -65,7 +65,7 @@ TEST(FlatSlab, TwoDimensionalInGasAtDensityRatio1000GivesTheInputSurfaceTension)
 
 // 3D at density ratio 1000 (air at 1 kg/m³, γ = 1.4, μ = 1.8e-5 Pa s): the stored 3D factor for a
 // liquid in gas came from density ratio 1, so this checks whether it carries over to water/air.
-// Measured (session 11, 8192 particles, 64854 steps, about 40 min on one core): 1.021 (uncalibrated
+// Measured (8192 particles, 64854 steps, about 40 min on one core): 1.021 (uncalibrated
 // 1.181).
 TEST(FlatSlab, InGasAtDensityRatio1000GivesTheInputSurfaceTension) {
   const auto r = runSlab(LiquidSurroundings::Gas, 5, 3, true, 1.0);

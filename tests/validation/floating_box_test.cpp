@@ -1,4 +1,4 @@
-// A box of half the water's density floats at its Archimedes draft (issue #8; label `validation`:
+// A box of half the water's density floats at its Archimedes draft (label `validation`:
 // 2 s of a 2D tank, minutes on one core). Tolerance: the issue's 5 % on the draft.
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// Hydrostatic tank (issue #2): a water column settles to p = ρ g (H − z) and stays put.
+// Hydrostatic tank: a water column settles to p = ρ g (H − z) and stays put.
 //
 // Set-up: a column 8 particles wide and 24 high (dx = 1 cm, H = 0.24 m; 8 × 8 × 24 in 3D) in a tank of
 // fixed wall particles (Adami et al. 2012 boundary), c0 = 10 √(2 g H), Monaghan artificial viscosity

@@ -1,4 +1,4 @@
-// Hydrostatic tank, 2D (issue #2); the set-up and checks are in hydrostatic_column.hpp.
+// Hydrostatic tank, 2D; the set-up and checks are in hydrostatic_column.hpp.
 #include "hydrostatic_column.hpp"
 
 using hydrostatic::runColumn;

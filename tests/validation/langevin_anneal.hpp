@@ -1,11 +1,11 @@
-// A settling anneal for the static PF-SPH drops (issue #3; docs/ARCHITECTURE.md, "Hysteresis and the
+// A settling anneal for the static PF-SPH drops (docs/ARCHITECTURE.md, "Hysteresis and the
 // yield of the particle packing"). Without thermal motion a PF-SPH liquid is a particle packing with a
 // yield stress, so a drop stops wherever that yield balances the capillary stress: its angle depends
 // on where it started. A Langevin thermostat (friction time τ_L, random kicks of thermal speed v_T)
 // shakes the packing loose, like the vibration that experimenters use to reach a reproducible
 // equilibrium angle on a hysteretic surface (Della Volpe et al., Colloids Surf. A 206, 2002), and is
 // cooled linearly to zero by the end of the anneal; the drop then settles without it before anything
-// is measured. Measured (session 20): it narrows the window between advancing and receding starts
+// is measured. Measured: it narrows the window between advancing and receding starts
 // but leaves the drop where the packing freezes, not at equilibrium, so the validation does not use
 // it; a research switch of sessile_scan and the elliptic probe.
 #pragma once

@@ -1,4 +1,4 @@
-// Static contact angle (issue #3, validation 2; paper Fig. 3): a water drop of radius R0 = 1 mm starts
+// Static contact angle (validation 2; paper Fig. 3): a water drop of radius R0 = 1 mm starts
 // as a sphere (circle in 2D) touching a flat wall, gravity off, free surface, and settles to a
 // spherical cap. 3D runs as a quarter with two mirror planes (x = 0, y = 0), 2D as a half (x = 0);
 // the wall extends past the planes by H_pf so the fluid next to a plane sees a full wall.
@@ -94,7 +94,7 @@ struct SessileOptions {
   //! H_pf / dx and h / dx. Wider supports free a drop from the packing's yield at fine resolution;
   //! a wider kernel fails at walls, a wider cutoff (H_pf = R0/2) does not (docs/ARCHITECTURE.md,
   //! "Wider supports free the packing", "A wide cutoff with the default kernel"). The sphere fit
-  //! leaves out the interface within H_pf of the wall (issue #3's protocol), so a wider cutoff fits
+  //! leaves out the interface within H_pf of the wall (the protocol), so a wider cutoff fits
   //! less of a flat cap.
   Real cutoffOverDx = 4;
   Real smoothingOverDx = 1.4;

@@ -1,10 +1,10 @@
-// Static contact angles on a flat wall (issue #3, validation 2): label `validation`.
+// Static contact angles on a flat wall (validation 2): label `validation`.
 // Quarter drops started as a sphere touching the wall; the sphere fit for θ0 ≥ 60°, volume and base
 // radius for 30° (a spherical cap of the drop's volume). Tolerances are the issue's:
 // - full resolution, R0/dx = 16: |θ − θ0| ≤ 5° at 60°, 90°, 120°, ≤ 8° at 150°, ≤ 4.5° at 30°; base
 //   radius within 5 % of the equilibrium cap. These run with the pairwise cutoff at half the drop's
 //   radius, H_pf = 8 dx (h stays 1.4 dx), one test per angle; see below.
-// - reduced, R0/dx = 8: |θ − θ0| ≤ 10°, base radius within 10 % (misses, session 22: the 90° drop
+// - reduced, R0/dx = 8: |θ − θ0| ≤ 10°, base radius within 10 % (misses, an earlier round: the 90° drop
 //   reads 79.9°, 10.1° off, and the equimolar bases +8.6 % (90°), +13 % (120°) and +32 % (150°)).
 // The default suite's reduced runs (≤ 10°) are at R0/dx = 10 (sessile_drop_reduced_test.cpp).
 // Base radius: where the equimolar cap (concentric with the fit, holding the drop's volume) meets the
@@ -96,12 +96,12 @@ TEST(SessileDrop, HundredTwentyDegreeDropAtFullResolution) { runContactAngles(kF
 TEST(SessileDrop, HundredFiftyDegreeDropAtFullResolution) { runContactAngles(kFullResolution, kFullTolerances, 150, 0, kFullResolutionCutoff); }
 
 // Near 180° the base is a small difference of nearly equal lengths (a ≈ √(2R(R − z_c))): at 150° one
-// dx of radius moves it by about 12 % at R0/dx = 16. Its equimolar base converges (session 22: +32,
+// dx of radius moves it by about 12 % at R0/dx = 16. Its equimolar base converges (an earlier round: +32,
 // +13.6, +5.9, +3.9 % at R0/dx = 8, 16, 24, 28; fit 148.4, 151.6, 152.5, 152.7°), so the 150° drop
 // is checked at the resolution where the base resolves, R0/dx = 28 (23,024 particles, 60 ms as the
 // series was run, about 1 h on one core), with the default H_pf = 4 dx. Writes contact_angles_R28_150.csv.
-// Run as this test in session 32 (5,078 s on a shared core): fit 152.7°, equimolar 148.8°, equimolar
-// base +3.8 %, as the session-22 scan.
+// Run as this test (5,078 s on a shared core): fit 152.7°, equimolar 148.8°, equimolar
+// base +3.8 %, as the earlier scan.
 TEST(SessileDrop, HundredFiftyDegreeDropAtTwentyEightParticlesPerRadius) {
   runContactAngles(28, {{4.5, 5, 5, 5, 8}, 0.05}, 150, 0.06);
 }

@@ -1,4 +1,4 @@
-// Deformable walls (issue #9): a soft square plate, clamped along its edges, is the floor of a water
+// Deformable walls: a soft square plate, clamped along its edges, is the floor of a water
 // column. Settled, its centre deflects as Kirchhoff plate theory says under the column's weight and
 // its own, w = 0.00126 q a⁴ / D (clamped square plate, ν = 0.3; Timoshenko & Woinowsky-Krieger 1959,
 // table 35), within the issue's 15 %. And the solid sub-cycled inside the fluid step moves as it does

@@ -1,4 +1,4 @@
-// Static droplet with PF-SPH surface tension (issue #3, paper Fig. 2): a water drop at rest, gravity
+// Static droplet with PF-SPH surface tension (paper Fig. 2): a water drop at rest, gravity
 // off, run as an octant with three mirror-symmetry planes.
 //
 // Set-up: σ = 0.0728 N/m, R = 1 mm, H_pf = 4 dx, Wendland C2 at h = 1.4 dx, c0 = 15 m/s (10 × the

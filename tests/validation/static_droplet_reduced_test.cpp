@@ -1,4 +1,4 @@
-// Static droplets, reduced runs for the default suite (issue #3: "reduced runs, octant-symmetric 3D at
+// Static droplets, reduced runs for the default suite ("reduced runs, octant-symmetric 3D at
 // about R/dx = 8, each under 60 s, 10 %"): the free-surface octant of static_droplet.hpp at R/dx = 8
 // for 8 ms (damped to 1.3 ms; the interior pressure is steady from about 2 ms), label `physics`.
 // Tolerance: σ_eff within 10 % of σ; the interior pressure's per-particle spread and the spurious
@@ -19,7 +19,7 @@ TEST(StaticDropletReduced, FreeSurfaceOctantAtEightParticlesPerRadiusFollowsLapl
   EXPECT_NEAR(r.laplaceRatio, 1.0, 0.10);
 }
 
-// Water/air at density ratio 1000 (issue #3, the seed's Fig. 2 case), reduced: a 2D quarter at R/dx = 8
+// Water/air at density ratio 1000 (the seed's Fig. 2 case), reduced: a 2D quarter at R/dx = 8
 // for 24 ms (about 40 s), air without pairwise force, summation density (seed eq. 4), the 2D λ_eff of a
 // liquid in gas. Tolerance 10 %. Measured: 1.004, spurious speed 0.50 √(σ/(ρR)).
 TEST(StaticDropletReduced, TwoDimensionalInAirAtDensityRatio1000FollowsLaplace) {

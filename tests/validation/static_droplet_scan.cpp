@@ -1,4 +1,4 @@
-// The static droplets of issue #7: two stability maps (scripts/validation/stability.py) and the
+// The static droplets: two stability maps (scripts/validation/stability.py) and the
 // Laplace case of its report (scripts/validation/static.py), one run per call, as one CSV row on stdout:
 //   static_droplet_scan DIM R/dx END_TIME GAS_RATIO SUMMATION STRENGTH H_PF/DX [continuity|summation [PROFILE.csv|- [SEED [RADIUS]]]]
 // GAS_RATIO 0: a free surface (no gas), whose density model the last argument picks (default

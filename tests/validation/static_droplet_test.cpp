@@ -1,4 +1,4 @@
-// Static droplet, 3D octant, free surface (issue #3, validation 1): label `validation`.
+// Static droplet, 3D octant, free surface (validation 1): label `validation`.
 // Tolerance: σ_eff within 10 % of σ at R/dx = 8 (the issue's reduced figure), 5 % at R/dx = 12, for
 // the single seed-3 drop; and the same for the mean over five start packings at R/dx = 8, 10, 12, 16.
 // In air at density ratio 1 (s_gg = s_ll): R/dx = 10, 5 %. In air at density ratio 1000 (no pairwise
@@ -40,10 +40,10 @@ CurvatureFit fitCurvature(const std::vector<double>& x, const std::vector<double
 }  // namespace
 
 // σ_eff of one run depends on its packing: five jitter seeds of the start lattice at R/dx = 12 read
-// 0.937–1.005 (session 26), a spread of ±0.03 about a mean of 0.963. Two checks, both at the issue's
+// 0.937–1.005, a spread of ±0.03 about a mean of 0.963. Two checks, both at the issue's
 // tolerance: the single seed-3 drop (the one the other tests and the report run) at R/dx = 8 and 12,
 // as this test always checked it, and the mean over five packings (seeds 1–5) at 8, 10, 12 and 16.
-// Measured (session 26), mean and range: R/dx = 8: 1.004 (0.956–1.067); 10: 0.962 (0.927–0.979);
+// Measured, mean and range: R/dx = 8: 1.004 (0.956–1.067); 10: 0.962 (0.927–0.979);
 // 12: 0.963 (0.937–1.005); 16: 0.984 (0.946–1.022). The seed-3 drop at R/dx = 12 misses (0.937, 6.3 %
 // against 5 %); the means pass. About 15 min on one core for the twenty runs.
 TEST(StaticDroplet, FreeSurfaceOctantFollowsLaplace) {
@@ -73,7 +73,7 @@ TEST(StaticDroplet, FreeSurfaceOctantFollowsLaplace) {
 // (s_gg = s_ll, s_lg = s_ll/2 from seed eq. 10), summation density, the λ_eff of the same table's
 // slab (1.164, FlatSlab.InCohesiveGasPressureTensorGivesTheInputSurfaceTension). Measured (session
 // 32, 5832 particles, about 3 min on a shared core): 0.996, per-particle spread 0.18, max |u| 0.42
-// √(σ/ρR); with the continuum λ it read 1.215 (1.241 in session 3), a miss the slab's factor explains.
+// √(σ/ρR); with the continuum λ it read 1.215 (1.241 earlier), a miss the slab's factor explains.
 TEST(StaticDroplet, InAirAtDensityRatio1FollowsLaplace) {
   const double resolution = 10;
   const auto r = droplet::runStaticDroplet(3, resolution, 0.024, droplet::Surroundings::AirAtDensityRatio1);
@@ -85,7 +85,7 @@ TEST(StaticDroplet, InAirAtDensityRatio1FollowsLaplace) {
 // Water/air at density ratio 1000 in 3D (the seed's Fig. 2 case): octants at R/dx = 8 (10 %) and 10
 // (5 %), air without pairwise force, summation density, the 3D λ_eff of a liquid in gas (measured at
 // density ratio 1; the ratio-1000 slab reads 1.021 with it). Measured: R/dx = 8, 0.976 (about 45 min
-// on one core when first run); R/dx = 10, 0.957 (112 min then; 13 min in session 26, after the
+// on one core when first run); R/dx = 10, 0.957 (112 min then; 13 min, after the
 // neighbour-list and row speed-ups, the same 0.957 in 145,628 steps).
 namespace {
 void checkDropletInAirAtDensityRatio1000(double resolution, double tolerance) {
@@ -104,16 +104,16 @@ TEST(StaticDroplet, InAirAtDensityRatio1000FollowsLaplaceAtTenParticlesPerRadius
   checkDropletInAirAtDensityRatio1000(10.0, 0.05);
 }
 
-// The cross-check of issue #3: interior pressure against 1/R over three radii at one dx (0.125 mm),
+// The cross-check: interior pressure against 1/R over three radii at one dx (0.125 mm),
 // free-surface octants with the calibrated λ, 12 ms each. A least-squares fit p_in = p0 + 2 σ_s / R
 // separates the curvature term from a curvature-independent offset p0. Two sets of radii, each
 // asserted at 5 %:
-// - R/dx = 8, 10, 12, as the test always ran. Measured (session 6, rerun in sessions 31 and 32 with
+// - R/dx = 8, 10, 12, as the test always ran. Measured (rerun in sessions 31 and 32 with
 //   the same pressures, 153.5, 112.9 and 91.9 Pa): σ_s/σ = 1.279 (1.004 with the continuum λ) and
 //   p0 = −33.6 Pa, a miss. The R/dx = 8 drop, whose interior r < R − H_pf is one cutoff wide,
 //   reads 5 % high (it is the issue's reduced resolution, 10 %) where the finer drops read 3–5 %
 //   low, and that one point makes both the slope and the offset.
-// - R/dx = 10, 12, 16, the range where the issue asks 5 % of σ_eff. Measured (session 32, seed 3):
+// - R/dx = 10, 12, 16, the range where the issue asks 5 % of σ_eff. Measured (seed 3):
 //   p_in 112.9, 91.9 and 70.0 Pa; σ_s/σ = 0.978 (0.768 with the continuum λ, against the slab's
 //   0.785), p0 = −1.75 Pa, 0.2 % of the 7.06 σ/H bulk pressure.
 namespace {
@@ -143,7 +143,7 @@ TEST(StaticDroplet, InteriorPressureAgainstCurvatureFromTenParticlesPerRadius) {
 // H_pf = 8 dx, free-surface summation density (what scene files use) with the slab's factor at 8 dx
 // (1.008, `FlatSlab.FreeSurfaceSummationAtAWideCutoffGivesTheInputSurfaceTension`), R/dx = 12, 16, 20,
 // 24 and 32 at one dx (62.5 µm), 24 ms each. Every drop's σ_eff within the issue's 5 %, and σ_s of the
-// fit p_in = p0 + 2 σ_s / R within 5 % as well. Measured (session 31, seed 3, one core): σ_eff/σ =
+// fit p_in = p0 + 2 σ_s / R within 5 % as well. Measured (seed 3, one core): σ_eff/σ =
 // 1.026, 1.007, 1.013, 1.001 and 1.008 (95, 252, 525, 962 and 2,436 s); σ_s/σ = 1.037 and p0 = −2.9 Pa,
 // 0.3 % of the bulk pressure (without R/dx = 12, whose interior r < R − H_pf is 4 dx: 1.010 and −0.25 Pa).
 // At 4 dx with continuity over R/dx = 8–12 p0 was ten times larger, from the R/dx = 8 drop (the test above). Five packings (seeds 1–5) read
@@ -186,7 +186,7 @@ TEST(EllipticDrop, RelaxesToACircleAtSixteenParticlesPerRadius) {
 
 // The same drop with wider supports, H_pf and h widened together about as √(R0/dx) (docs/ARCHITECTURE.md,
 // "Wider supports free the packing"): the yield that holds it at the defaults is gone. Same tolerance.
-// Measured (session 25): 1.000 at R0/dx = 16 (H_pf = 6 dx, h = 2.1 dx), 1.004 at 24 and 0.998 at 32
+// Measured: 1.000 at R0/dx = 16 (H_pf = 6 dx, h = 2.1 dx), 1.004 at 24 and 0.998 at 32
 // (8 dx, 2.8 dx); with 6 dx and 2.1 dx at 24 it stays at 1.017.
 TEST(EllipticDrop, RelaxesToACircleAtFineResolutionWithWiderSupports) {
   struct Case {

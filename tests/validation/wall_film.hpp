@@ -1,4 +1,4 @@
-// A flat liquid film on a wall (issue #3): the contact angle's flat-interface limit, by the pressure
+// A flat liquid film on a wall: the contact angle's flat-interface limit, by the pressure
 // tensor. The film is periodic along the wall, with the free surface above it and no gas, so that
 // no contact line and no curvature enter: what it measures is the wall model's Young balance.
 //

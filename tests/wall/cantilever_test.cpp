@@ -1,4 +1,4 @@
-// Deformable walls (issue #9): a clamped cantilever of quadratic tetrahedra against Euler–Bernoulli,
+// Deformable walls: a clamped cantilever of quadratic tetrahedra against Euler–Bernoulli,
 // its tip deflection under its own weight (converging under refinement) and its first bending
 // frequency. Label physics: the three sags take ~25 s.
 #include <gtest/gtest.h>

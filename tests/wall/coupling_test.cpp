@@ -1,6 +1,6 @@
-// Fluid–wall coupling through libwall's walls (issue #4): a vessel made from a mesh carries the
+// Fluid–wall coupling through libwall's walls: a vessel made from a mesh carries the
 // water's weight, fluid and wall momentum balance, and a moving wall drives Couette flow with the
-// viscous shear force μU/L. A free body (issue #8) takes the fluid's momentum to round-off.
+// viscous shear force μU/L. A free body takes the fluid's momentum to round-off.
 #include <gtest/gtest.h>
 
 #include <cmath>

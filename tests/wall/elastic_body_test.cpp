@@ -1,4 +1,4 @@
-// Deformable walls (issue #9): the finite-element solid without fluid. Meshes of a box, the patch
+// Deformable walls: the finite-element solid without fluid. Meshes of a box, the patch
 // checks (a rotation strains nothing, a stretch stores ½ ε:C:ε), free fall and the energy over 10 000
 // undamped steps. The cantilever against Euler–Bernoulli is tests/wall/cantilever_test.cpp.
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// Wall loads on an STL part's own faces (issue #5): first-layer particles give each face its mean
+// Wall loads on an STL part's own faces: first-layer particles give each face its mean
 // pressure, all particles give its normal stress, and the stresses times the face areas add up to the
 // normal force on the part.
 #include <gtest/gtest.h>

@@ -1,5 +1,5 @@
 #pragma once
-// Leak test (issue #4): a water droplet (R = 1 mm, R/dx = 8) shot at the bore of meshes/pipe_straight.stl
+// Leak test: a water droplet (R = 1 mm, R/dx = 8) shot at the bore of meshes/pipe_straight.stl
 // (inner radius 5 mm) at speed U, gravity off, no surface tension, continuity density, c0 (10 U unless given),
 // artificial viscosity α = 0.1 (an impact needs some). Only the part of the pipe wall within
 // the droplet's reach is made: its initial extent grown by its travel, 3R, and the kernel support

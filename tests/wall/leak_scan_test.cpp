@@ -1,4 +1,4 @@
-// Issue #4: where the wall boundary fails. Impact speeds at which particles start to cross the pipe
+// Where the wall boundary fails. Impact speeds at which particles start to cross the pipe
 // wall with one wall layer and with the full three (label validation; the figures go in the note).
 // The sound speed is held at 100 m/s: with c0 = 10 U the impact would be the same at every speed
 // (no gravity or surface tension, viscosity negligible), so only a rising Mach number U/c0 (up to 0.48)

@@ -1,4 +1,4 @@
-// Issue #4 leak test at the named speed, with the full layer count (default suite).
+// Leak test at the named speed, with the full layer count (default suite).
 #include <gtest/gtest.h>
 
 #include <iostream>

@@ -1,4 +1,4 @@
-// Wall particles of STL parts (issue #4): counts and volumes against the geometry, normals into the
+// Wall particles of STL parts: counts and volumes against the geometry, normals into the
 // fluid, no wall particle on the fluid side, and the region of interest.
 #include <gtest/gtest.h>
 

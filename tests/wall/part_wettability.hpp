@@ -1,9 +1,9 @@
-// Wettability on a part (issue #4): drops on meshes/plate_two_surfaces.stl take each surface's angle
+// Wettability on a part: drops on meshes/plate_two_surfaces.stl take each surface's angle
 // on its own side, and a liquid ridge on the outside of a horizontal tube settles to the circular arc
 // that meets the tube at the surface's angle. The runs and their checks; the tests are
 // wettability_test.cpp (label `validation`) and wettability_reduced_test.cpp (default suite).
 //
-// Both run with the sessile set-up of issue #3 (tests/validation/sessile_drop.hpp): water, σ = 0.0728
+// Both run with the sessile set-up (tests/validation/sessile_drop.hpp): water, σ = 0.0728
 // N/m, gravity off, free surface, H_pf = 4 dx by default (8 dx for the R0/dx = 16 tests), Wendland C2 at h = 1.4 dx, c0 = 15 m/s, μ = 0.03 Pa s
 // (Oh ≈ 0.1, so the shapes settle in tens of milliseconds; the equilibrium does not depend on μ),
 // s from σ and the surface's angle by wettingTable, and the mesh wall particles of libwall.

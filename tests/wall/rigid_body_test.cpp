@@ -1,4 +1,4 @@
-// Free rigid bodies and DEM contact without fluid (issue #8): mass properties from a closed mesh,
+// Free rigid bodies and DEM contact without fluid: mass properties from a closed mesh,
 // torque-free motion, the pendulum on a hinge and on a fixed point, a sphere's rebound, a body at
 // rest on a plate, and the angle at which a block starts to slide.
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// STL files and their repair into a WallMesh (issue #4): round trips, surface ids, repair, placement
+// STL files and their repair into a WallMesh: round trips, surface ids, repair, placement
 // and a clear error for each kind of malformed file.
 #include <gtest/gtest.h>
 

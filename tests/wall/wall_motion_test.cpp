@@ -1,4 +1,4 @@
-// Prescribed wall motion (issue #4): the velocity and acceleration a moving wall reports are the time
+// Prescribed wall motion: the velocity and acceleration a moving wall reports are the time
 // derivatives of its particles' places, normals turn with the wall, and the wall is placed at the half
 // and the full step of the coupling order.
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// Wettability on a part (issue #4), default suite: a liquid ridge on a horizontal tube (R0/dx = 8)
+// Wettability on a part, default suite: a liquid ridge on a horizontal tube (R0/dx = 8)
 // meets it at the surface's angle within the issue's 5°, for a 60° and a 120° surface. Measured:
 // 59.9° and 121.8°.
 #include "part_wettability.hpp"

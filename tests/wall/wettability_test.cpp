@@ -1,4 +1,4 @@
-// Wettability on parts (issue #4), label `validation`: the two-surface plate at R0/dx = 8 (issue #3's
+// Wettability on parts, label `validation`: the two-surface plate at R0/dx = 8 (the target's
 // reduced tolerances, 10° and 10 %) and 16 (its full ones, 5° and 5 %), and the ridges at R0/dx = 16
 // (the issue's 5°). The ridges at R0/dx = 8 run in the default suite (wettability_reduced_test.cpp).
 #include "part_wettability.hpp"
