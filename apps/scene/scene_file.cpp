@@ -4,6 +4,7 @@
 
 #include <fmt/core.h>
 #include <yaml-cpp/depthguard.h>
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -17,6 +18,7 @@
 #include <set>
 #include <sstream>
 #include <stdexcept>
+#include <vector>
 
 #include "scene_limits.hpp"
 
@@ -542,6 +544,47 @@ SceneDescription readScene(const YAML::Node& root, const std::filesystem::path& 
   return s;
 }
 
+// Counts the documents of a YAML text without building them. YAML::LoadAll is not used: on some
+// malformed texts (",&", ",*") yaml-cpp 0.7 returns the same document forever without consuming
+// input, so a document that starts where the previous one did ends the count.
+class DocumentStarts final : public YAML::EventHandler {
+ public:
+  std::vector<YAML::Mark> starts;  // where each document starts; its first node where it has one
+  void OnDocumentStart(const YAML::Mark& mark) override {
+    starts.push_back(mark);
+    awaitingNode_ = true;
+  }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& mark, YAML::anchor_t) override { node(mark); }
+  void OnAlias(const YAML::Mark& mark, YAML::anchor_t) override { node(mark); }
+  void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t, const std::string&) override { node(mark); }
+  void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override { node(mark); }
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override { node(mark); }
+  void OnMapEnd() override {}
+
+ private:
+  void node(const YAML::Mark& mark) {
+    if (awaitingNode_ && !mark.is_null()) starts.back() = mark;
+    awaitingNode_ = false;
+  }
+  bool awaitingNode_ = false;
+};
+
+// The 1-based line where a second document starts, or 0 when the text holds at most one.
+int secondDocumentLine(const std::string& text) {
+  std::istringstream in(text);
+  YAML::Parser parser(in);
+  DocumentStarts documents;
+  while (documents.starts.size() < 2) {
+    const std::size_t before = documents.starts.size();
+    if (!parser.HandleNextDocument(documents)) return 0;
+    if (documents.starts.size() == before) return 0;
+    if (documents.starts.size() == 2 && documents.starts[1].pos <= documents.starts[0].pos) return 0;
+  }
+  return documents.starts[1].line + 1;
+}
+
 }  // namespace
 
 SceneDescription loadSceneText(const std::string& text, const std::filesystem::path& file) {
@@ -551,11 +594,10 @@ SceneDescription loadSceneText(const std::string& text, const std::filesystem::p
                                   "", "a NUL byte: this is not a text file"));
   try {
     // A second document (after '---' or '...') would be read as nothing: refused, like a repeated key.
-    const auto documents = YAML::LoadAll(text);
-    if (documents.size() > 1)
-      throw SceneError(sceneMessage(file, documents[1].Mark().is_null() ? 0 : documents[1].Mark().line + 1, "",
-                                    "a second YAML document starts here (after '---' or '...'); a scene file holds one"));
-    return readScene(documents.empty() ? YAML::Node() : documents.front(), file);
+    const YAML::Node root = YAML::Load(text);
+    if (const int line = secondDocumentLine(text); line > 0)
+      throw SceneError(sceneMessage(file, line, "", "a second YAML document starts here (after '---' or '...'); a scene file holds one"));
+    return readScene(root, file);
   } catch (const YAML::DeepRecursion& e) {
     throw SceneError(sceneMessage(file, e.mark.line + 1, "", "lists or mappings nested " + std::to_string(e.depth()) +
                                                                  " deep, more than a scene file can hold"));

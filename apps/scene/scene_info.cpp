@@ -30,14 +30,12 @@ std::string describeScene(const SceneDescription& s, BuiltScene& b) {
   if (solver.settings().pairwise.enabled())
     out += fmt::format("  surface tension: {}, {}\n", s.surfaceTensionModel,
                        sph::builtInSurfaceTensionModels().model(s.surfaceTensionModel).summary());
-  std::size_t wallTotal = 0;
   out += fmt::format("  fluid particles: {}", solver.fluid().ownedCount());
   for (std::size_t k = 0; k < b.fluidParticlesPerBody.size(); ++k) out += fmt::format("{}body {} {}", k ? ", " : " (", k, b.fluidParticlesPerBody[k]);
   out += b.fluidParticlesPerBody.empty() ? "" : ")";
   out += b.gasParticles > 0 ? fmt::format(", of which gas {}\n", b.gasParticles) : "\n";
   for (const auto& w : b.walls) {
     out += fmt::format("  wall '{}': {} particles\n", w->name(), w->size());
-    wallTotal += w->size();
   }
   if (b.bodies)
     for (std::size_t k = 0; k < b.bodies->bodyCount(); ++k) {

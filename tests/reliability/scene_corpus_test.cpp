@@ -436,3 +436,8 @@ TEST(SceneCorpus, SceneBeyondAnyMachinesMemoryIsRefusedBeforeAParticleIsPlaced) 
                   "GB of memory and swap free: a coarser dx"});
   EXPECT_LT(corpus::largestAllocation(), std::size_t(1) << 20);
 }
+
+TEST(SceneCorpus, AnchorWithoutANameAfterAComma) {
+  // A text on which yaml-cpp's document loop never advances: read once and refused, never a hang.
+  expectMentions(sceneError("fuzz_scene_parse_stuck_anchor.yaml"), {corpus::file("fuzz_scene_parse_stuck_anchor.yaml").string() + ":"});
+}
