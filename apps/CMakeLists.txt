@@ -10,7 +10,7 @@ target_link_libraries(pfsph_io PUBLIC pfsph::sph PRIVATE hdf5::hdf5)
 pfsph_project_options(pfsph_io)
 
 # Scene files (YAML): reading, checking, building the solver and its walls, the info report.
-add_library(pfsph_scene scene/scene_file.cpp scene/scene_limits.cpp scene/scene_memory.cpp scene/scene_builder.cpp scene/scene_info.cpp scene/run_series.cpp scene/particle_clusters.cpp)
+add_library(pfsph_scene scene/scene_file.cpp scene/scene_limits.cpp scene/scene_memory.cpp scene/scene_builder.cpp scene/scene_walls.cpp scene/scene_seeding.cpp scene/scene_model.cpp scene/scene_bodies.cpp scene/motion_kinds.cpp scene/scene_info.cpp scene/run_series.cpp scene/particle_clusters.cpp)
 target_include_directories(pfsph_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/scene)
 target_link_libraries(pfsph_scene PUBLIC pfsph::sph pfsph::wall fmt::fmt PRIVATE yaml-cpp)
 pfsph_project_options(pfsph_scene)

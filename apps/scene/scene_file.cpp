@@ -21,6 +21,8 @@
 #include <vector>
 
 #include "scene_limits.hpp"
+#include "scene_reader.hpp"
+#include "motion_kinds.hpp"
 
 namespace pfsph_scene {
 
@@ -54,98 +56,6 @@ constexpr Preset kGasPresets[] = {
     {"air_25C", 1.184, 1.85e-5, 0, "air at 25 C, 1 atm"},
     {"saturated_steam_7MPa", 36.5, 1.9e-5, 0, "saturated steam at 7 MPa, 285.8 C, BWR (steam tables, IAPWS-IF97)"},
     {"saturated_steam_15.5MPa", 102.0, 2.3e-5, 0, "saturated steam at 15.5 MPa, 344.8 C, PWR (steam tables, IAPWS-IF97)"},
-};
-
-class Reader {
- public:
-  explicit Reader(std::filesystem::path file) : file_(std::move(file)) {}
-
-  [[noreturn]] void fail(const YAML::Node& at, const std::string& key, const std::string& message) const {
-    const int line = at.IsDefined() ? at.Mark().line + 1 : 0;
-    throw SceneError(sceneMessage(file_, line, key, message));
-  }
-
-  void requireMap(const YAML::Node& n, const std::string& key) const {
-    if (!n.IsMap()) fail(n, key, "must be a mapping of keys to values");
-  }
-
-  void allowOnly(const YAML::Node& map, const std::string& where, std::initializer_list<const char*> keys) const {
-    requireMap(map, where);
-    for (const auto& kv : map) {
-      const std::string k = key(kv.first, where);
-      if (std::none_of(keys.begin(), keys.end(), [&](const char* a) { return k == a; })) {
-        std::string list;
-        for (const char* a : keys) list += std::string(list.empty() ? "" : ", ") + a;
-        fail(kv.first, join(where, k), "unknown key (expected one of: " + list + ")");
-      }
-    }
-  }
-
-  //! A mapping key as text; YAML allows a list or a mapping as a key, a scene file does not.
-  std::string key(const YAML::Node& k, const std::string& where) const {
-    if (!k.IsScalar()) fail(k, where, "a key must be a plain name, not a list or a mapping");
-    return k.Scalar();
-  }
-
-  static std::string join(const std::string& where, const std::string& key) { return where.empty() ? key : where + "." + key; }
-
-  Real number(const YAML::Node& n, const std::string& key) const {
-    if (n.IsNull()) fail(n, key, "has no value (a number is needed)");
-    if (!n.IsScalar()) fail(n, key, "must be a number");
-    failIfOutOfRange(n, key);
-    try {
-      const Real v = n.as<double>();
-      if (!std::isfinite(v)) fail(n, key, "must be a finite number");
-      return v;
-    } catch (const YAML::BadConversion&) {
-      fail(n, key, "must be a number, got '" + n.Scalar() + "'");
-    }
-  }
-  //! A number written beyond what a double holds (1e400, 1e-400) is named as such: yaml-cpp either
-  //! refuses it as no number or reads it as zero.
-  void failIfOutOfRange(const YAML::Node& n, const std::string& key) const {
-    const std::string& text = n.Scalar();
-    char* end = nullptr;
-    errno = 0;
-    const double v = std::strtod(text.c_str(), &end);
-    if (end == text.c_str() || *end != '\0' || errno != ERANGE) return;
-    if (std::abs(v) > 1) fail(n, key, "lies beyond the range of a double-precision number (about 1.8e308), got " + text);
-    if (v == 0 || std::abs(v) < std::numeric_limits<double>::min())
-      fail(n, key, "is too small for a double-precision number (it underflows below 2.2e-308), got " + text);
-  }
-  Real positive(const YAML::Node& n, const std::string& key) const {
-    const Real v = number(n, key);
-    if (!(v > 0)) fail(n, key, "must be greater than zero, got " + n.Scalar());
-    return v;
-  }
-  Real nonNegative(const YAML::Node& n, const std::string& key) const {
-    const Real v = number(n, key);
-    if (v < 0) fail(n, key, "must not be negative, got " + n.Scalar());
-    return v;
-  }
-  Real angle(const YAML::Node& n, const std::string& key) const {
-    const Real v = number(n, key);
-    if (v < 0 || v > 180) fail(n, key, "a contact angle lies between 0 and 180 degrees, got " + n.Scalar());
-    return v;
-  }
-  Vec3 vector3(const YAML::Node& n, const std::string& key) const {
-    if (!n.IsSequence() || n.size() != 3) fail(n, key, "must be a list of three numbers [x, y, z]");
-    return Vec3(number(n[0], key + "[0]"), number(n[1], key + "[1]"), number(n[2], key + "[2]"));
-  }
-  std::string text(const YAML::Node& n, const std::string& key) const {
-    if (!n.IsScalar()) fail(n, key, "must be a text value");
-    return n.Scalar();
-  }
-  const YAML::Node required(const YAML::Node& map, const char* key, const std::string& where) const {
-    const YAML::Node n = map[key];
-    if (!n) fail(map, join(where, key), "is required");
-    return n;
-  }
-
-  const std::filesystem::path& file() const { return file_; }
-
- private:
-  std::filesystem::path file_;
 };
 
 // One preset from a table, or a message listing the known ones.
@@ -240,73 +150,6 @@ BodySpec readBody(const Reader& r, const SceneDescription& s, const YAML::Node& 
   b.fluid = fluidIndex(r, s, r.required(n, "fluid", where), where + ".fluid");
   if (const auto v = n["velocity"]) b.velocity = r.vector3(v, where + ".velocity");
   return b;
-}
-
-MotionSpec readMotion(const Reader& r, const YAML::Node& n, const std::string& where) {
-  r.requireMap(n, where);
-  MotionSpec m;
-  const std::string type = r.text(r.required(n, "type", where), where + ".type");
-  if (type == "constant_velocity") {
-    r.allowOnly(n, where, {"type", "velocity"});
-    m.kind = MotionSpec::Kind::ConstantVelocity;
-    m.vector = r.vector3(r.required(n, "velocity", where), where + ".velocity");
-  } else if (type == "harmonic") {
-    r.allowOnly(n, where, {"type", "amplitude", "frequency"});
-    m.kind = MotionSpec::Kind::Harmonic;
-    m.vector = r.vector3(r.required(n, "amplitude", where), where + ".amplitude");
-    m.rate = r.positive(r.required(n, "frequency", where), where + ".frequency");
-  } else if (type == "rotation") {
-    r.allowOnly(n, where, {"type", "centre", "axis", "angular_speed"});
-    m.kind = MotionSpec::Kind::Rotation;
-    m.centre = r.vector3(r.required(n, "centre", where), where + ".centre");
-    m.vector = r.vector3(r.required(n, "axis", where), where + ".axis");
-    if (!(m.vector.norm() > 0)) r.fail(n["axis"], where + ".axis", "must not be the zero vector");
-    m.rate = r.number(r.required(n, "angular_speed", where), where + ".angular_speed");
-  } else if (type == "free") {
-    r.allowOnly(n, where, {"type", "density", "velocity", "angular_velocity", "joint"});
-    m.kind = MotionSpec::Kind::Free;
-    m.density = r.positive(r.required(n, "density", where), where + ".density");
-    if (const auto v = n["velocity"]) m.vector = r.vector3(v, where + ".velocity");
-    if (const auto v = n["angular_velocity"]) m.angularVelocity = r.vector3(v, where + ".angular_velocity");
-    if (const auto j = n["joint"]) {
-      const std::string at = where + ".joint";
-      r.requireMap(j, at);
-      const std::string kind = r.text(r.required(j, "type", at), at + ".type");
-      if (kind == "hinge") {
-        r.allowOnly(j, at, {"type", "point", "axis"});
-        m.joint = MotionSpec::Joint::Hinge;
-        m.jointAxis = r.vector3(r.required(j, "axis", at), at + ".axis");
-        if (!(m.jointAxis.norm() > 0)) r.fail(j["axis"], at + ".axis", "must not be the zero vector");
-      } else if (kind == "fixed_point") {
-        r.allowOnly(j, at, {"type", "point"});
-        m.joint = MotionSpec::Joint::FixedPoint;
-      } else {
-        r.fail(j["type"], at + ".type", "unknown joint '" + kind + "' (expected hinge or fixed_point)");
-      }
-      m.jointPoint = r.vector3(r.required(j, "point", at), at + ".point");
-    }
-  } else if (type == "deformable") {
-    r.allowOnly(n, where, {"type", "density", "young_modulus", "poisson_ratio", "damping", "element_size", "clamp"});
-    m.kind = MotionSpec::Kind::Deformable;
-    m.density = r.positive(r.required(n, "density", where), where + ".density");
-    m.youngModulus = r.positive(r.required(n, "young_modulus", where), where + ".young_modulus");
-    if (const auto v = n["poisson_ratio"]) {
-      m.poissonRatio = r.number(v, where + ".poisson_ratio");
-      if (!(m.poissonRatio > -1 && m.poissonRatio < 0.5)) r.fail(v, where + ".poisson_ratio", "must lie in (-1, 0.5)");
-    }
-    if (const auto v = n["damping"]) {
-      m.damping = r.number(v, where + ".damping");
-      if (!(m.damping >= 0)) r.fail(v, where + ".damping", "must not be negative");
-    }
-    if (const auto v = n["element_size"]) m.elementSize = r.positive(v, where + ".element_size");
-    if (const auto v = n["clamp"]) {
-      if (!v.IsSequence()) r.fail(v, where + ".clamp", "must be a list of surface names");
-      for (std::size_t k = 0; k < v.size(); ++k) m.clampSurfaces.push_back(r.text(v[k], where + ".clamp[" + std::to_string(k) + "]"));
-    }
-  } else {
-    r.fail(n["type"], where + ".type", "unknown motion '" + type + "' (expected constant_velocity, harmonic, rotation, free or deformable)");
-  }
-  return m;
 }
 
 WallSpec readWall(const Reader& r, const YAML::Node& n, const std::string& where) {
