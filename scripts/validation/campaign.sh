@@ -24,4 +24,4 @@ $python stability.py --map dt_resolution
 $python stability.py --map speed_layers
 $python stability.py --map density_formulation
 $python stability.py --map strength_cutoff
-$python report.py
+$python report.py --from-campaign ../../out/validation

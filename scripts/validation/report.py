@@ -1,9 +1,19 @@
 #!/usr/bin/python3
-"""Writes docs/validation.md's generated tables from the campaign's CSVs (out/validation/...) and copies
-its figures to docs/validation/. The prose of docs/validation.md lives in docs/validation.in.md; each
-line `@@TABLE name@@` there is replaced by the table of that name, `@@FIGURE file@@` by the figure.
+"""Writes docs/validation.md from docs/validation.in.md and the campaign's summary CSVs committed under
+docs/validation/data/ (the same relative paths as in the campaign's out/validation/). Each line
+`@@TABLE name@@` of the template is replaced by the table of that name, `@@FIGURE file@@` by a link to
+the committed figure docs/validation/FILE (with / in FILE as _).
 
-Usage: scripts/validation/report.py [--out out/validation]
+Usage:
+  scripts/validation/report.py                                  # from the committed data, no campaign needed
+  scripts/validation/report.py --from-campaign [out/validation]  # copy a campaign's results in first
+  scripts/validation/report.py --output PATH                    # write PATH instead of docs/validation.md
+
+With --from-campaign DIR it first draws the crown's speed-against-accuracy chart in DIR, copies each
+summary CSV the template's tables read from DIR to docs/validation/data/ (only the columns the tables
+read) and each figure to docs/validation/, then renders. A file the campaign does not hold keeps its
+committed version (a campaign may rerun one case). Without it nothing is drawn or copied: the report
+links the committed figures.
 """
 import argparse
 import csv
@@ -14,11 +24,78 @@ from common import ROOT, speed_accuracy_chart, write_rows
 from crown import FOOT_THRESHOLDS_REPORTED
 
 
+DATA = os.path.join(ROOT, "docs", "validation", "data")
+FIGURES = os.path.join(ROOT, "docs", "validation")
+
+# The crown's runs: R/dx = 8 and 10 in crown/, 12, 16 and 20 each on their own (campaign.sh).
+CROWN_RUNS = ("crown", "crown_R12", "crown_R16", "crown_R20")
+
+# The columns each summary CSV keeps in docs/validation/data/: those its table reads (and, for the crown's
+# fits, crown_speed_accuracy). Paths are relative to the campaign's directory and to DATA.
+IMPACT_FIT_COLUMNS = ("weber", "theta_deg", "particles_per_radius", "reynolds", "beta_max_wetted", "beta_max_lateral",
+                      "pasandideh_fard", "laan", "clanet", "band_low", "band_high", "in_band", "rebound_ms", "wall_seconds")
+CROWN_FIT_COLUMNS = ("film", "weber", "particles_per_radius", "wall_slip", "C", "n", "n_low", "n_high", "t0", "yarin_weiss_C",
+                     "C_over_yarin_weiss", "wall_seconds", "threads", *(f"n_at_{t:g}H" for t in FOOT_THRESHOLDS_REPORTED))
+AIR_COST_COLUMNS = ("particles_free_surface", "particles_air", "wall_seconds_free_surface", "wall_seconds_air", "cost_ratio",
+                    "air_changes_result")
+CONTACT_ANGLE_COLUMNS = ("particles_per_radius", "cutoff_over_dx", "theta0_deg", "measured_by", "angle_deg", "angle_error_deg",
+                         "equimolar_angle_deg", "base_over_equilibrium", "max_speed_over_capillary", "particles", "end_time_s",
+                         "wall_seconds")
+DROPLET_MAP_COLUMNS = ("class", "laplace_ratio", "spurious_speed", "closest_liquid_pair_dx", "detail", "wall_seconds")
+COLUMNS = {
+    "spreading/spreading_fits.csv": ("theta_deg", "particles_per_radius", "alpha", "C", "fit_points", "r_end_over_R",
+                                     "fluid_particles", "wall_particles", "wall_seconds", "threads"),
+    "spreading_air/spreading_air_comparison.csv": (
+        "theta_deg", "particles_per_radius", "alpha_free_surface", "alpha_sigma_matched", "alpha_air",
+        "alpha_change_vs_sigma_matched", "r_end_free_surface", "r_end_sigma_matched", "r_end_air", "r_t_rms_air_vs_free",
+        "r_t_rms_air_vs_sigma_matched", *AIR_COST_COLUMNS),
+    **{f"impact/impact_fits{tag}.csv": IMPACT_FIT_COLUMNS for tag in ("", "_air", "_full")},
+    "impact/impact_variants.csv": ("variant", "weber", "theta_deg", "particles_per_radius", "beta_max_wetted",
+                                   "relative_error_vs_band_centre", "rebound_ms", "wall_seconds", "outcome"),
+    "impact_air/impact_air_comparison.csv": (
+        "weber", "theta_deg", "particles_per_radius", "end_tau", "beta_max_free_surface", "beta_max_air", "beta_max_change",
+        "t_beta_max_ms_free_surface", "t_beta_max_ms_air", "beta_lateral_free_surface", "beta_lateral_air", *AIR_COST_COLUMNS),
+    **{f"{tag}/crown_fits.csv": CROWN_FIT_COLUMNS for tag in CROWN_RUNS},
+    "crown_air/crown_air_comparison.csv": (
+        "film", "particles_per_radius", "weber", "end_tU_over_D", "fit_from", "fit_to", "n_free_surface", "n_sigma_matched",
+        "n_air", "C_free_surface", "C_sigma_matched", "C_air", "rc_rms_air_vs_free", "rc_rms_air_vs_sigma_matched",
+        *AIR_COST_COLUMNS[:4], "threads", *AIR_COST_COLUMNS[4:]),
+    "static/static_laplace.csv": ("model", "particles_per_radius", "outcome", "sigma_eff_over_sigma", "error", "relative_spread",
+                                  "spurious_speed", "particles", "steps", "wall_seconds"),
+    "static/static_contact_angles.csv": CONTACT_ANGLE_COLUMNS,
+    "static/static_contact_angles_half_radius.csv": CONTACT_ANGLE_COLUMNS,
+    "stability/dt_resolution.csv": ("particles_per_radius", "time_step_factor", "class", "beta_max", "detail", "wall_seconds"),
+    "stability/speed_layers.csv": ("layers", "impact_speed_m_s", "class", "beta_max", "detail", "wall_seconds"),
+    "stability/density_formulation.csv": ("density_ratio", "summation", *DROPLET_MAP_COLUMNS[:4], "worst_gas_density_error",
+                                          *DROPLET_MAP_COLUMNS[4:]),
+    "stability/strength_cutoff.csv": ("strength_factor", "pairwise_cutoff_dx", "cohesion_over_stiffness", *DROPLET_MAP_COLUMNS),
+}
+
+
 def read(path):
     if not os.path.exists(path):
         return None
     with open(path, newline="") as f:
         return list(csv.DictReader(f))
+
+
+def copy_summary(campaign, relative):
+    """Copies CAMPAIGN/RELATIVE to DATA/RELATIVE with only the columns the report reads (those the file has,
+    in COLUMNS' order). Returns whether the campaign held the file."""
+    source = os.path.join(campaign, relative)
+    if not os.path.exists(source):
+        return False
+    with open(source, newline="") as f:
+        reader = csv.DictReader(f)
+        columns = [c for c in COLUMNS[relative] if c in (reader.fieldnames or ())]
+        rows = list(reader)
+    target = os.path.join(DATA, relative)
+    os.makedirs(os.path.dirname(target), exist_ok=True)
+    with open(target, "w", newline="") as f:
+        writer = csv.DictWriter(f, fieldnames=columns, extrasaction="ignore", restval="", lineterminator="\n")
+        writer.writeheader()
+        writer.writerows(rows)
+    return True
 
 
 def markdown_table(rows, columns):
@@ -34,8 +111,8 @@ def markdown_table(rows, columns):
     return "\n".join([head, rule, *body])
 
 
-def spreading_table(out):
-    rows = read(os.path.join(out, "spreading", "spreading_fits.csv"))
+def spreading_table(data):
+    rows = read(os.path.join(data, "spreading", "spreading_fits.csv"))
     if not rows:
         return "(not run yet: scripts/validation/spreading.py)"
     rows.sort(key=lambda r: (float(r["particles_per_radius"]), float(r["theta_deg"])))
@@ -45,8 +122,8 @@ def spreading_table(out):
                                  ("wall time [s]", "wall_seconds"), ("threads", "threads")])
 
 
-def impact_table(out, tag=""):
-    rows = read(os.path.join(out, "impact", f"impact_fits{tag}.csv"))
+def impact_table(data, tag=""):
+    rows = read(os.path.join(data, "impact", f"impact_fits{tag}.csv"))
     if not rows:
         return "(not run yet: scripts/validation/impact.py" + (" --air" if tag else "") + ")"
     rows.sort(key=lambda r: (float(r["particles_per_radius"]), float(r["theta_deg"]), float(r["weber"])))
@@ -58,12 +135,8 @@ def impact_table(out, tag=""):
                                  ("rebound after [ms]", "rebound_ms"), ("wall time [s]", "wall_seconds")])
 
 
-# The crown's runs: R/dx = 8 and 10 in crown/, 12, 16 and 20 each on their own (campaign.sh).
-CROWN_RUNS = ("crown", "crown_R12", "crown_R16", "crown_R20")
-
-
-def crown_rows(out):
-    return [row for tag in CROWN_RUNS for row in read(os.path.join(out, tag, "crown_fits.csv")) or []]
+def crown_rows(directory):
+    return [row for tag in CROWN_RUNS for row in read(os.path.join(directory, tag, "crown_fits.csv")) or []]
 
 
 def crown_speed_accuracy(out):
@@ -100,8 +173,8 @@ def crown_speed_accuracy(out):
     return True
 
 
-def crown_table(out):
-    rows = crown_rows(out)
+def crown_table(data):
+    rows = crown_rows(data)
     if not rows:
         return "(not run yet: scripts/validation/crown.py)"
     rows.sort(key=lambda r: (r.get("wall_slip", "no_slip"), float(r["particles_per_radius"]), float(r["film"])))
@@ -116,8 +189,8 @@ def crown_table(out):
                                  ("wall time [s]", "wall_seconds"), ("threads", "threads")])
 
 
-def static_laplace_table(out):
-    rows = read(os.path.join(out, "static", "static_laplace.csv"))
+def static_laplace_table(data):
+    rows = read(os.path.join(data, "static", "static_laplace.csv"))
     if not rows:
         return "(not run yet: scripts/validation/static.py --case laplace)"
     return markdown_table(rows, [("model", "model"), ("R/dx", "particles_per_radius"), ("outcome", "outcome"),
@@ -126,9 +199,9 @@ def static_laplace_table(out):
                                  ("particles", "particles"), ("steps", "steps"), ("wall time [s]", "wall_seconds")])
 
 
-def static_contact_angles_table(out, suffix=""):
+def static_contact_angles_table(data, suffix=""):
     """The contact-angle campaign's table: the default cutoff, or H_pf = R0/2 with suffix "_half_radius"."""
-    rows = read(os.path.join(out, "static", f"static_contact_angles{suffix}.csv"))
+    rows = read(os.path.join(data, "static", f"static_contact_angles{suffix}.csv"))
     if not rows:
         flag = " --cutoff half-radius" if suffix else ""
         return f"(not run yet: scripts/validation/static.py --case contact_angles{flag})"
@@ -142,8 +215,8 @@ def static_contact_angles_table(out, suffix=""):
                                  ("to t [ms]", lambda r: f"{1000 * float(r['end_time_s']):g}"), ("wall time [s]", "wall_seconds")])
 
 
-def variants_table(out):
-    rows = read(os.path.join(out, "impact", "impact_variants.csv"))
+def variants_table(data):
+    rows = read(os.path.join(data, "impact", "impact_variants.csv"))
     if not rows:
         return "(not run yet: scripts/validation/impact.py --variants)"
     return markdown_table(rows, [("variant", "variant"), ("θ0 [°]", "theta_deg"), ("We", "weber"), ("R/dx", "particles_per_radius"),
@@ -151,20 +224,21 @@ def variants_table(out):
                                  ("rebound after [ms]", "rebound_ms"), ("wall time [s]", "wall_seconds"), ("outcome", "outcome")])
 
 
-def stability_table(out, name, x, y):
-    rows = read(os.path.join(out, "stability", f"{name}.csv"))
+def stability_table(data, name, x, y):
+    """x, y: (header, column) of the map's two axes."""
+    rows = read(os.path.join(data, "stability", f"{name}.csv"))
     if not rows:
         return f"(not run yet: scripts/validation/stability.py --map {name})"
-    return markdown_table(rows, [(x, list(rows[0].keys())[0]), (y, list(rows[0].keys())[1]), ("class", "class"),
-                                 ("β_max", "beta_max"), ("detail", "detail"), ("wall time [s]", "wall_seconds")])
+    return markdown_table(rows, [x, y, ("class", "class"), ("β_max", "beta_max"), ("detail", "detail"),
+                                 ("wall time [s]", "wall_seconds")])
 
 
-def droplet_map_table(out, name, x, y):
-    rows = read(os.path.join(out, "stability", f"{name}.csv"))
+def droplet_map_table(data, name, x, y):
+    """x, y: (header, column) of the map's two axes."""
+    rows = read(os.path.join(data, "stability", f"{name}.csv"))
     if not rows:
         return f"(not run yet: scripts/validation/stability.py --map {name})"
-    keys = list(rows[0].keys())
-    columns = [(x, keys[0]), (y, keys[1])]
+    columns = [x, y]
     if "cohesion_over_stiffness" in rows[0]:
         columns.append(("7.06 σ/H_pf over B", "cohesion_over_stiffness"))
     columns += [("class", "class"), ("Δp / Laplace", "laplace_ratio"), ("spurious speed / √(σ/ρR)", "spurious_speed"),
@@ -183,8 +257,8 @@ def air_cost_columns(verdict, threads=False):
             (verdict, lambda r: "yes" if r["air_changes_result"] == "1" else "no")]
 
 
-def air_table(out):
-    rows = read(os.path.join(out, "impact_air", "impact_air_comparison.csv"))
+def air_table(data):
+    rows = read(os.path.join(data, "impact_air", "impact_air_comparison.csv"))
     if not rows:
         return "(not run yet: scripts/validation/impact.py --air-comparison)"
     return markdown_table(rows, [("θ0 [°]", "theta_deg"), ("We", "weber"), ("R/dx", "particles_per_radius"), ("to t/τ", "end_tau"),
@@ -195,8 +269,8 @@ def air_table(out):
                                  *air_cost_columns("air changes β_max")])
 
 
-def spreading_air_table(out):
-    rows = read(os.path.join(out, "spreading_air", "spreading_air_comparison.csv"))
+def spreading_air_table(data):
+    rows = read(os.path.join(data, "spreading_air", "spreading_air_comparison.csv"))
     if not rows:
         return "(not run yet: scripts/validation/spreading.py --air-comparison)"
     return markdown_table(rows, [("θ0 [°]", "theta_deg"), ("R/dx", "particles_per_radius"),
@@ -207,8 +281,8 @@ def spreading_air_table(out):
                                  *air_cost_columns("air changes the result")])
 
 
-def crown_air_table(out):
-    rows = read(os.path.join(out, "crown_air", "crown_air_comparison.csv"))
+def crown_air_table(data):
+    rows = read(os.path.join(data, "crown_air", "crown_air_comparison.csv"))
     if not rows:
         return "(not run yet: scripts/validation/crown.py --air-comparison)"
     return markdown_table(rows, [("H/D", "film"), ("R/dx", "particles_per_radius"), ("We", "weber"), ("to tU/D", "end_tU_over_D"),
@@ -219,45 +293,95 @@ def crown_air_table(out):
                                  *air_cost_columns("air changes the result", threads=True)])
 
 
+# name -> (the table from a data directory, the summary CSVs it reads, relative to that directory).
+TABLES = {
+    "spreading": (spreading_table, ["spreading/spreading_fits.csv"]),
+    "spreading_air_comparison": (spreading_air_table, ["spreading_air/spreading_air_comparison.csv"]),
+    "impact": (impact_table, ["impact/impact_fits.csv"]),
+    "impact_air": (lambda data: impact_table(data, "_air"), ["impact/impact_fits_air.csv"]),
+    "impact_full": (lambda data: impact_table(data, "_full"), ["impact/impact_fits_full.csv"]),
+    "impact_variants": (variants_table, ["impact/impact_variants.csv"]),
+    "impact_air_comparison": (air_table, ["impact_air/impact_air_comparison.csv"]),
+    "crown": (crown_table, [f"{tag}/crown_fits.csv" for tag in CROWN_RUNS]),
+    "crown_air_comparison": (crown_air_table, ["crown_air/crown_air_comparison.csv"]),
+    "static_laplace": (static_laplace_table, ["static/static_laplace.csv"]),
+    "static_contact_angles": (static_contact_angles_table, ["static/static_contact_angles.csv"]),
+    "static_contact_angles_half_radius": (lambda data: static_contact_angles_table(data, "_half_radius"),
+                                          ["static/static_contact_angles_half_radius.csv"]),
+    "stability_dt_resolution": (lambda data: stability_table(data, "dt_resolution", ("R/dx", "particles_per_radius"),
+                                                             ("Δt factor", "time_step_factor")), ["stability/dt_resolution.csv"]),
+    "stability_speed_layers": (lambda data: stability_table(data, "speed_layers", ("wall layers", "layers"),
+                                                            ("U [m/s]", "impact_speed_m_s")), ["stability/speed_layers.csv"]),
+    "stability_density_formulation": (lambda data: droplet_map_table(data, "density_formulation", ("ρ_l/ρ_g", "density_ratio"),
+                                                                     ("seed eq.", "summation")),
+                                      ["stability/density_formulation.csv"]),
+    "stability_strength_cutoff": (lambda data: droplet_map_table(data, "strength_cutoff", ("s / s_water", "strength_factor"),
+                                                                 ("H_pf / dx", "pairwise_cutoff_dx")),
+                                  ["stability/strength_cutoff.csv"]),
+}
+
+
+def template_markers(template):
+    """The table names and figure files the template asks for, in order."""
+    tables, figures = [], []
+    for line in template:
+        stripped = line.strip()
+        if stripped.startswith("@@TABLE ") and stripped.endswith("@@"):
+            tables.append(stripped[8:-2])
+        elif stripped.startswith("@@FIGURE ") and stripped.endswith("@@"):
+            figures.append(stripped[9:-2])
+    return tables, figures
+
+
+def from_campaign(campaign, tables, figures):
+    """Copies the campaign's summary CSVs (the columns the tables read) to DATA and its figures to FIGURES."""
+    crown_speed_accuracy(campaign)  # a figure over several runs' directories: drawn before it is copied
+    kept = []
+    for relative in sorted({source for name in tables for source in TABLES[name][1]}):
+        if not copy_summary(campaign, relative):
+            kept.append(relative)
+    os.makedirs(FIGURES, exist_ok=True)
+    for figure in figures:
+        source = os.path.join(campaign, figure)
+        if os.path.exists(source):
+            shutil.copyfile(source, os.path.join(FIGURES, figure.replace("/", "_")))
+        else:
+            kept.append(figure)
+    if kept:
+        print(f"not in {campaign}, kept as committed: " + ", ".join(kept))
+
+
 def main():
-    parser = argparse.ArgumentParser(description=__doc__)
-    parser.add_argument("--out", default=os.path.join(ROOT, "out", "validation"))
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--from-campaign", nargs="?", const=os.path.join(ROOT, "out", "validation"), metavar="DIR",
+                        help="copy the campaign's summary CSVs and figures from DIR (default out/validation) first")
+    parser.add_argument("--output", default=os.path.join(ROOT, "docs", "validation.md"), metavar="PATH",
+                        help="the report to write (default docs/validation.md)")
     args = parser.parse_args()
-    tables = {"spreading": spreading_table(args.out), "impact": impact_table(args.out),
-              "impact_air": impact_table(args.out, "_air"), "impact_full": impact_table(args.out, "_full"),
-              "impact_variants": variants_table(args.out), "crown": crown_table(args.out),
-              "static_laplace": static_laplace_table(args.out), "static_contact_angles": static_contact_angles_table(args.out),
-              "static_contact_angles_half_radius": static_contact_angles_table(args.out, "_half_radius"),
-              "stability_dt_resolution": stability_table(args.out, "dt_resolution", "R/dx", "Δt factor"),
-              "stability_speed_layers": stability_table(args.out, "speed_layers", "wall layers", "U [m/s]"),
-              "stability_density_formulation": droplet_map_table(args.out, "density_formulation", "ρ_l/ρ_g", "seed eq."),
-              "stability_strength_cutoff": droplet_map_table(args.out, "strength_cutoff", "s / s_water", "H_pf / dx"),
-              "impact_air_comparison": air_table(args.out), "spreading_air_comparison": spreading_air_table(args.out),
-              "crown_air_comparison": crown_air_table(args.out)}
-    crown_speed_accuracy(args.out)  # a figure over several runs' directories: drawn before it is copied
-    figures = os.path.join(ROOT, "docs", "validation")
-    os.makedirs(figures, exist_ok=True)
-    lines = []
     with open(os.path.join(ROOT, "docs", "validation.in.md")) as f:
-        for line in f:
-            stripped = line.strip()
-            if stripped.startswith("@@TABLE ") and stripped.endswith("@@"):
-                lines.append(tables[stripped[8:-2]] + "\n")
-            elif stripped.startswith("@@FIGURE ") and stripped.endswith("@@"):
-                source = os.path.join(args.out, stripped[9:-2])
-                name = stripped[9:-2].replace("/", "_")
-                if os.path.exists(source):
-                    shutil.copyfile(source, os.path.join(figures, name))
-                    lines.append(f"![{name}](validation/{name})\n")
-                else:
-                    lines.append(f"(figure {stripped[9:-2]} not made yet)\n")
+        template = f.readlines()
+    table_names, figure_files = template_markers(template)
+    if args.from_campaign:
+        from_campaign(args.from_campaign, table_names, figure_files)
+    tables = {name: TABLES[name][0](DATA) for name in table_names}
+    lines = []
+    for line in template:
+        stripped = line.strip()
+        if stripped.startswith("@@TABLE ") and stripped.endswith("@@"):
+            lines.append(tables[stripped[8:-2]] + "\n")
+        elif stripped.startswith("@@FIGURE ") and stripped.endswith("@@"):
+            name = stripped[9:-2].replace("/", "_")
+            if os.path.exists(os.path.join(FIGURES, name)):
+                lines.append(f"![{name}](validation/{name})\n")
             else:
-                lines.append(line)
-    target = os.path.join(ROOT, "docs", "validation.md")
-    with open(target, "w") as f:
-        f.write("<!-- Generated by scripts/validation/report.py from docs/validation.in.md and out/validation: edit those. -->\n")
+                lines.append(f"(figure {stripped[9:-2]} not made yet)\n")
+        else:
+            lines.append(line)
+    with open(args.output, "w") as f:
+        f.write("<!-- Generated by scripts/validation/report.py from docs/validation.in.md and docs/validation/data/: "
+                "edit those. -->\n")
         f.writelines(lines)
-    print(f"wrote {target}")
+    print(f"wrote {args.output}")
 
 
 if __name__ == "__main__":
