@@ -301,6 +301,8 @@ int runBench(const BenchOptions& options) {
     fmt::print(stderr, "pfsph bench: no scene matches; the scenes are:{}\n", all);
     return 2;
   }
+  // One scene runs in this process: its peak is its own, and a heap profiler sees it.
+  if (selected.size() == 1) return runOne(selected.front(), options);
   int failures = 0;
   for (const auto& r : selected) {
     // A child process per scene: its peak resident memory is then that scene's own. The parent has

@@ -48,22 +48,34 @@ inline Vec3 wallPairAcceleration(const FluidState& s, const Kernel& kernel, cons
   return a;
 }
 
-// The entries of w.fluidToWall that the fluid rows 0 .. owned evaluated (a whole row, or its near
-// part where `wholeRow` of the particle's phase is 0) grouped by wall particle, each as (entry, fluid
-// particle), in row order within a group: a counting sort, one pass to count and one to place.
-void groupPairsByWall(WallNeighbourhood& w, Index owned, const FluidState& s, const unsigned char* wholeRow) {
+// The entries of w.fluidToWall that the fluid rows 0 .. owned evaluate (a whole row, or its near part
+// where `wholeRow` of the particle's phase is 0): w.evaluatedOffsets[i] is where row i's values start
+// in w.pairAcceleration, which holds only those. Then the same values grouped by wall particle, each
+// as (value, fluid particle), in row order within a group: a counting sort, one pass to count and one
+// to place.
+void indexEvaluatedPairs(WallNeighbourhood& w, Index owned, const FluidState& s, const unsigned char* wholeRow) {
+  const auto& list = w.fluidToWall;
+  w.evaluatedOffsets.resize(static_cast<std::size_t>(owned) + 1);
+  w.evaluatedOffsets[0] = 0;
+  for (Index i = 0; i < owned; ++i) {
+    const Index length = wholeRow[s.fluid.phase[i]] ? list.offsets[i + 1] - list.offsets[i] : static_cast<Index>(list.near(i).size());
+    w.evaluatedOffsets[static_cast<std::size_t>(i) + 1] = w.evaluatedOffsets[static_cast<std::size_t>(i)] + length;
+  }
+}
+
+void groupPairsByWall(WallNeighbourhood& w, Index owned) {
   const auto& list = w.fluidToWall;
   const Index nw = static_cast<Index>(w.view.size());
-  auto rowEnd = [&](Index i) { return wholeRow[s.fluid.phase[i]] ? list.offsets[i + 1] : list.offsets[i] + static_cast<Index>(list.near(i).size()); };
+  const auto& at = w.evaluatedOffsets;
   w.pairsByWallOffsets.assign(static_cast<std::size_t>(nw) + 1, 0);
   for (Index i = 0; i < owned; ++i)
-    for (Index e = list.offsets[i], end = rowEnd(i); e < end; ++e) ++w.pairsByWallOffsets[static_cast<std::size_t>(list.indices[e]) + 1];
+    for (Index c = at[i], e = list.offsets[i]; c < at[i + 1]; ++c, ++e) ++w.pairsByWallOffsets[static_cast<std::size_t>(list.indices[e]) + 1];
   for (Index k = 0; k < nw; ++k) w.pairsByWallOffsets[k + 1] += w.pairsByWallOffsets[k];
   w.pairsByWall.resize(static_cast<std::size_t>(w.pairsByWallOffsets[nw]));
   std::vector<Index> next(w.pairsByWallOffsets.begin(), w.pairsByWallOffsets.end() - 1);
   for (Index i = 0; i < owned; ++i)
-    for (Index e = list.offsets[i], end = rowEnd(i); e < end; ++e)
-      w.pairsByWall[static_cast<std::size_t>(next[static_cast<std::size_t>(list.indices[e])]++)] = {e, i};
+    for (Index c = at[i], e = list.offsets[i]; c < at[i + 1]; ++c, ++e)
+      w.pairsByWall[static_cast<std::size_t>(next[static_cast<std::size_t>(list.indices[e])]++)] = {c, i};
 }
 
 // What the fluid–fluid rows read of the materials, per pair of phases (a, b) at [a * phases + b], and
@@ -212,7 +224,7 @@ void accelerateFluidRows(FluidState& s, const FluidPairTables& t) {
       // Beyond the near part only the pairwise force reaches: a phase without strength towards any
       // wall surface (a gas under the default table) adds exact zeros there, skipped (wallPairRow).
       const auto wallRow = t.wallPairwise[phi] ? w.fluidToWall.of(i) : w.fluidToWall.near(i);
-      Vec3* const kept = w.pairAcceleration.data() + w.fluidToWall.offsets[static_cast<std::size_t>(i)];
+      Vec3* const kept = w.pairAcceleration.data() + w.evaluatedOffsets[static_cast<std::size_t>(i)];
       if (vectorised) {
         const Material& m = s.materials[phi];
         const simd::WallRowQuery query{xi.data(), ui.data(), pi, rhoi, phi,
@@ -269,9 +281,12 @@ long long computeAccelerations(FluidState& s) {
   volume.resize(static_cast<std::size_t>(f.size()));
 #pragma omp parallel for schedule(static)
   for (Index j = 0; j < f.size(); ++j) volume[j] = f.mass[j] / f.density[j];
-  // Room for every fluid–wall pair of the owned rows (each row writes its own entries).
-  for (auto& w : s.walls)
-    w.pairAcceleration.resize(static_cast<std::size_t>(w.fluidToWall.offsets[std::min(n, w.fluidToWall.queryCount())]));
+  // Room for every fluid–wall pair the owned rows evaluate (each row writes its own entries).
+  for (auto& w : s.walls) {
+    const Index rows = std::min(n, w.fluidToWall.queryCount());
+    indexEvaluatedPairs(w, rows, s, wallPairwise.data());
+    w.pairAcceleration.resize(static_cast<std::size_t>(w.evaluatedOffsets[static_cast<std::size_t>(rows)]));
+  }
   const FluidPairTables tables{phases, harmonicViscosity.data(), alphaSoundH.data(), viscosityOf.data(), strength.data(),
                                pairwiseRow.data(), wallPairwise.data(), volume.data()};
   // One instantiation of the row loop per combination of the switches that change its inner loop
@@ -294,7 +309,7 @@ long long computeAccelerations(FluidState& s) {
   // again from the wall's side (wallToFluid) cost as much as the fluid's side: a quarter of a sessile
   // drop's step.
   for (auto& w : s.walls) {
-    groupPairsByWall(w, std::min(n, w.fluidToWall.queryCount()), s, wallPairwise.data());
+    groupPairsByWall(w, std::min(n, w.fluidToWall.queryCount()));
     const Index nw = static_cast<Index>(w.view.size());
     w.force.resize(static_cast<std::size_t>(nw));
 #pragma omp parallel for schedule(static)

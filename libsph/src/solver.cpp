@@ -104,32 +104,36 @@ void Solver::rememberPositionsAtBuild() {
 void Solver::updateNeighbourhoods() {
   // Verlet lists: pairs within the interaction radius + skin, rebuilt only when some particle has
   // moved more than half the skin (or a wall moved); each term then skips pairs beyond its own range.
+  // The cell grids exist only while lists are built: between builds they would hold a copy of every
+  // position (the coordinates the AVX2 scan reads) while the force pass holds its scratch.
   const Real radius = interactionRadius() + neighbourSkin();
   const int dim = settings_.dimension;
   bool rebuild = fluidMovedBeyondSkin();
   std::vector<WallNeighbourhood*> movedWalls;
   for (auto& w : walls_) {
     const auto view = w.wall->wallParticles();
-    const bool moved = w.wall->consumeMovedFlag() || !w.gridBuilt || w.view.position.data() != view.position.data() ||
+    const bool moved = w.wall->consumeMovedFlag() || !w.listsBuilt || w.view.position.data() != view.position.data() ||
                        w.view.size() != view.size();
     w.view = view;
-    if (moved) {
-      w.grid.build(w.view.position, radius, domain_, dim);
-      w.gridBuilt = true;
-      movedWalls.push_back(&w);
-    }
+    if (moved) movedWalls.push_back(&w);
   }
   const Real nearRadius = interactionRadius() > kernel_.supportRadius() ? kernel_.supportRadius() + neighbourSkin() : 0;
+  std::span<const Vec3> x = fluid_.position;
+  auto buildWallLists = [&](WallNeighbourhood& w) {
+    CellGrid grid;
+    grid.build(w.view.position, radius, domain_, dim);
+    w.fluidToWall.build(grid, w.view.position, x, /*excludeSelf=*/false, nearRadius);
+    w.wallToFluid.transposeNear(w.fluidToWall, static_cast<Index>(w.view.size()));
+    w.listsBuilt = true;
+  };
   if (!rebuild && !movedWalls.empty() && neighbourBuilds_ > 0) {
     // Only walls moved (a prescribed or free wall moves every step): their lists with the fluid are
-    // rebuilt, the fluid's own list and grid stay. The fluid grid bins the particles where they were
-    // at the last build, less than half the skin away, which the list radius covers.
+    // rebuilt, the fluid's own list stays. The fluid particles are less than half the skin from where
+    // they were at the last build, which the list radius covers.
     const double start = omp_get_wtime();
-    std::span<const Vec3> x = fluid_.position;
     long long built = 0;
     for (WallNeighbourhood* w : movedWalls) {
-      w->fluidToWall.build(w->grid, w->view.position, x, /*excludeSelf=*/false, nearRadius);
-      w->wallToFluid.transposeNear(w->fluidToWall, static_cast<Index>(w->view.size()));
+      buildWallLists(*w);
       built += w->fluidToWall.totalPairs() + w->wallToFluid.totalPairs();
     }
     account(Stage::Neighbours, start, built);
@@ -139,15 +143,17 @@ void Solver::updateNeighbourhoods() {
   if (!rebuild) return;
   const double start = omp_get_wtime();
   buildMirrorHalo(radius);
-  std::span<const Vec3> x = fluid_.position;
-  fluidGrid_.build(x, radius, domain_, dim);
-  // With a pairwise-force cutoff beyond the kernel support, each row keeps the pairs within support +
-  // skin first, so that the kernel passes read only those (NeighbourList::near).
-  fluidNeighbours_.build(fluidGrid_, x, x, /*excludeSelf=*/true, nearRadius);
-  for (auto& w : walls_) {
-    w.fluidToWall.build(w.grid, w.view.position, x, /*excludeSelf=*/false, nearRadius);
-    w.wallToFluid.transposeNear(w.fluidToWall, static_cast<Index>(w.view.size()));
+  x = fluid_.position;
+  // The force pass's scratch is rebuilt at the next evaluation: not held while the lists grow.
+  for (auto& w : walls_) w.releaseScratch();
+  {
+    CellGrid fluidGrid;
+    fluidGrid.build(x, radius, domain_, dim);
+    // With a pairwise-force cutoff beyond the kernel support, each row keeps the pairs within support +
+    // skin first, so that the kernel passes read only those (NeighbourList::near).
+    fluidNeighbours_.build(fluidGrid, x, x, /*excludeSelf=*/true, nearRadius);
   }
+  for (auto& w : walls_) buildWallLists(w);
   rememberPositionsAtBuild();
   ++neighbourBuilds_;
   long long built = fluidNeighbours_.totalPairs() + wallSidePairs(false);
@@ -396,8 +402,9 @@ TimeStepChoice Solver::chooseTimeStep() const {
 void Solver::reorder() {
   // Particles that are close in space become close in memory: the neighbour loops then stream
   // through cache instead of jumping across the arrays.
-  fluidGrid_.build(fluid_.position, kernel_.supportRadius(), domain_, settings_.dimension);
-  const auto order = fluidGrid_.pointsInCellOrder();  // the lists are rebuilt right after this
+  CellGrid grid;
+  grid.build(fluid_.position, kernel_.supportRadius(), domain_, settings_.dimension);
+  const auto order = grid.pointsInCellOrder();  // the lists are rebuilt right after this
   std::vector<Index> owned;
   owned.reserve(static_cast<std::size_t>(fluid_.ownedCount()));
   for (const Index i : order)

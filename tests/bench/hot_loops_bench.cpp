@@ -92,8 +92,9 @@ struct Block {
     auto& w = walls[0];
     w.wall = &slab;
     w.view = slab.wallParticles();
-    w.grid.build(w.view.position, radius, domain, 3);
-    w.fluidToWall.build(w.grid, w.view.position, fluid.position, false, nearRadius);
+    CellGrid wallGrid;
+    wallGrid.build(w.view.position, radius, domain, 3);
+    w.fluidToWall.build(wallGrid, w.view.position, fluid.position, false, nearRadius);
     w.wallToFluid.transposeNear(w.fluidToWall, static_cast<Index>(w.view.size()));
   }
 

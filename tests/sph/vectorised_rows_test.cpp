@@ -190,8 +190,9 @@ TEST(VectorisedRows, DensitySumsMatchTheScalarLoop) {
       WallNeighbourhood wall;
       wall.view = WallParticlesView{wallPosition, {}, {}, wallNormal, wallVolume, wallSurface};
       const Real radius = lattice.kernel.supportRadius();
-      wall.grid.build(wallPosition, radius, domain, 3);
-      wall.fluidToWall.build(wall.grid, wallPosition, lattice.fluid.position, false);
+      CellGrid wallGrid;
+      wallGrid.build(wallPosition, radius, domain, 3);
+      wall.fluidToWall.build(wallGrid, wallPosition, lattice.fluid.position, false);
       lattice.walls.push_back(std::move(wall));
 
       FluidState state = lattice.state();
@@ -256,8 +257,9 @@ TEST(VectorisedRows, WallPairsMatchTheScalarLoop) {
           lattice.neighbours.build(lattice.grid, f.position, f.position, true, nearRadius);
           WallNeighbourhood wall;
           wall.view = WallParticlesView{wallPosition, wallVelocity, {}, wallNormal, wallVolume, wallSurface};
-          wall.grid.build(wallPosition, radius, domain, 3);
-          wall.fluidToWall.build(wall.grid, wallPosition, f.position, false, nearRadius);
+          CellGrid wallGrid;
+          wallGrid.build(wallPosition, radius, domain, 3);
+          wall.fluidToWall.build(wallGrid, wallPosition, f.position, false, nearRadius);
           const std::size_t entries = wallPosition.size() * 2;
           for (std::size_t e = 0; e < entries; ++e) {
             wall.pressureForPhase.push_back(150 * unit(rng));

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "sph/lattice.hpp"
+#include "sph/cell_grid.hpp"
 #include "sph/wall_crossing.hpp"
 
 using namespace sph;
@@ -37,8 +38,9 @@ struct Plate {
     fluidVelocity.assign(fluidPosition.size(), Vec3(0.1, 0, -0.5));
     fluidMass.assign(fluidPosition.size(), 1e-3);
     wall.view = WallParticlesView{position, {}, {}, normal, volume, surface, withDepth ? std::span<const Real>(depth) : std::span<const Real>()};
-    wall.grid.build(position, 2 * dx, domain, 3);
-    wall.fluidToWall.build(wall.grid, position, fluidPosition, false, 0);
+    CellGrid grid;
+    grid.build(position, 2 * dx, domain, 3);
+    wall.fluidToWall.build(grid, position, fluidPosition, false, 0);
     wall.force.assign(position.size(), Vec3::Zero());
   }
   long long guard(Real dt = 1e-4) {
@@ -148,8 +150,9 @@ TEST(WallFaceRepulsion, InAConcaveCornerThePushIsAlongTheFaceTheParticleHasGoneI
         plate.surface.push_back(0);
       }
   plate.wall.view = WallParticlesView{plate.position, {}, {}, plate.normal, plate.volume, plate.surface, plate.depth};
-  plate.wall.grid.build(plate.position, 2 * dx, plate.domain, 3);
-  plate.wall.fluidToWall.build(plate.wall.grid, plate.position, plate.fluidPosition, false, 0);
+  CellGrid grid;
+  grid.build(plate.position, 2 * dx, plate.domain, 3);
+  plate.wall.fluidToWall.build(grid, plate.position, plate.fluidPosition, false, 0);
   plate.wall.force.assign(plate.position.size(), Vec3::Zero());
   plate.fluidVelocity[0] = Vec3::Zero();
   const auto row = plate.wall.fluidToWall.near(0);

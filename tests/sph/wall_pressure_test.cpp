@@ -50,8 +50,9 @@ struct FilmOnWall {
     lattice.neighbours.build(lattice.grid, f.position, f.position, true, support);
     WallNeighbourhood wall;
     wall.view = WallParticlesView{wallPosition, {}, {}, wallNormal, wallVolume, wallSurface};
-    wall.grid.build(wallPosition, cutoff, domain, 3);
-    wall.fluidToWall.build(wall.grid, wallPosition, f.position, false, support);
+    CellGrid wallGrid;
+    wallGrid.build(wallPosition, cutoff, domain, 3);
+    wall.fluidToWall.build(wallGrid, wallPosition, f.position, false, support);
     wall.wallToFluid.build(lattice.grid, f.position, wallPosition, false, support);
     lattice.walls.push_back(std::move(wall));
   }

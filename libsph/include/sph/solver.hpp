@@ -250,7 +250,6 @@ class Solver {
   Kernel kernel_;
   std::vector<Real> restDensity_;
   FluidParticles fluid_;
-  CellGrid fluidGrid_;
   NeighbourList fluidNeighbours_;
   std::vector<WallNeighbourhood> walls_;
   PredictorCorrector integrator_;

@@ -4,7 +4,6 @@
 #include <utility>
 #include <vector>
 
-#include "sph/cell_grid.hpp"
 #include "sph/neighbour_list.hpp"
 #include "sph/wall_coupling.hpp"
 
@@ -13,8 +12,7 @@ namespace sph {
 struct WallNeighbourhood {
   WallCoupling* wall = nullptr;
   WallParticlesView view;
-  CellGrid grid;                 //!< bins the wall particles (rebuilt only when they move)
-  bool gridBuilt = false;        //!< a wall without particles reports no move, yet needs its (empty) grid once
+  bool listsBuilt = false;       //!< a wall without particles reports no move, yet needs its (empty) lists once
   NeighbourList fluidToWall;      //!< for each fluid particle, its wall neighbours
   //! For each wall particle, its fluid neighbours within support + skin, in ascending order: the
   //! transpose of fluidToWall's near parts (NeighbourList::transposeNear), read by the wall values.
@@ -34,12 +32,21 @@ struct WallNeighbourhood {
   std::vector<Real> volumeForPhase;
   std::vector<Vec3> force;       //!< force of the fluid on each wall particle [N]
   //! Scratch of the force pass (momentum_equation.cpp): the acceleration of the fluid particle of each
-  //! owned row entry of fluidToWall due to its wall particle, evaluated once, and the same entries
-  //! grouped by wall particle (entry, fluid particle), so that the reaction on a wall particle sums the
+  //! entry of fluidToWall an owned row evaluates (a gas row stops at its near part) due to its wall
+  //! particle, evaluated once, and the same values grouped by wall particle (value, fluid particle), so that the reaction on a wall particle sums the
   //! very numbers the fluid got and fluid and wall balance by construction.
   std::vector<Vec3> pairAcceleration;
+  std::vector<Index> evaluatedOffsets;  //!< where fluid row i's values start in pairAcceleration
   std::vector<Index> pairsByWallOffsets;
   std::vector<std::pair<Index, Index>> pairsByWall;
+
+  //! Frees the force pass's scratch (it is rebuilt at the next evaluation).
+  void releaseScratch() {
+    std::vector<Vec3>().swap(pairAcceleration);
+    std::vector<Index>().swap(evaluatedOffsets);
+    std::vector<Index>().swap(pairsByWallOffsets);
+    std::vector<std::pair<Index, Index>>().swap(pairsByWall);
+  }
 
   //! Each wall particle's pressure as fluid phase `phase` sees it; 0 before the first evaluation.
   //! Outputs show the liquid's (phase 0): the load on the wall.
