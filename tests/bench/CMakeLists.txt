@@ -3,3 +3,7 @@
 add_executable(pfsph_hot_loops hot_loops_bench.cpp)
 target_link_libraries(pfsph_hot_loops PRIVATE pfsph::sph pfsph::wall benchmark::benchmark)
 pfsph_project_options(pfsph_hot_loops)
+
+# The machine's yardstick for scripts/perf_guard.py: a pair loop sharing no code with pfsph.
+add_executable(pfsph_pair_yardstick pair_yardstick.cpp)
+pfsph_project_options(pfsph_pair_yardstick)
