@@ -8,7 +8,7 @@ Case `laplace` (paper Fig. 2): a water drop of R = 1 mm at rest, gravity off, a 
 (velocities damped over the first 4 ms). Error: |sigma_eff / sigma - 1|, sigma_eff from the interior
 mechanical pressure (EOS plus the pair virial) against Laplace 2 sigma / R. Models: the free surface
 with continuity density (the set-up whose lambda_eff the flat slab calibrates), the free surface with
-summation density (what scene files use: its sigma_eff is about 1.18 sigma, docs/ARCHITECTURE.md), and
+summation density (what scene files use: its sigma_eff is about 1.18 sigma without a calibration), and
 in air at density ratio 1000 (the seed's case; the gas's sound speed sets the step, so it is run at
 the coarser resolutions only). Variants at one resolution: the pairwise cutoff H_pf at 3.5 and 5 dx
 (the continuum lambda there, which is what a user choosing that cutoff gets). With `--cutoff
