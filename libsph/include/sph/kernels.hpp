@@ -2,7 +2,7 @@
 //! Smoothing kernels W(r, h) and their gradients, in 2D and 3D.
 //!
 //! Convention used everywhere in pfsph: h is the smoothing length, q = r/h, and both kernels here
-//! have compact support of radius 2h. The default is Wendland C2 with h = 1.3 dx (support 2.6 dx).
+//! have compact support of radius 2h. The default is Wendland C2 with h = 1.4 dx (support 2.8 dx; SolverSettings::smoothingLengthRatio).
 //!
 //! References:
 //!  - Wendland, Adv. Comput. Math. 4 (1995) 389; normalisation as in Dehnen & Aly, MNRAS 425 (2012) 1068.
@@ -83,7 +83,7 @@ class Kernel {
 };
 
 //! Σ_j W(|x_i − x_j|) dx^d over an infinite cubic (square in 2D) lattice of spacing dx, x_i on the
-//! lattice. It is not exactly 1 at small supports (≈1.0095 for Wendland C2 at h = 1.3 dx in 3D), so
+//! lattice. It is not exactly 1 at small supports (1.00454 for Wendland C2 at h = 1.4 dx in 3D, 1.0095 at 1.3 dx), so
 //! the summation density of a particle at rest on the lattice is ρ0 times this sum.
 Real latticeKernelSum(const Kernel& kernel, Real dx);
 
@@ -91,7 +91,7 @@ Real latticeKernelSum(const Kernel& kernel, Real dx);
 //! to the exact ∇p/ρ0 and ν∇²u (with the rest density ρ0 S in V_j = m/ρ_j and 1/ρ_i):
 //!   pressure = −(1/d) Σ_j dx^d r_j W'(r_j) / S²,   viscous = −(1/d) Σ_j dx^d r_j³ W'(r_j)/(r_j² + η²) / S².
 //! Like the kernel sum S for the density, they differ from 1 by a few per cent at small supports
-//! (pressure 0.978, viscous 0.968 for Wendland C2 at h = 1.4 dx in 3D); the momentum equation divides
+//! (pressure 0.9825, viscous 0.9729 for Wendland C2 at h = 1.4 dx in 3D); the momentum equation divides
 //! by them so that both operators are exact on the rest lattice.
 struct LatticeOperatorScales {
   Real pressure = 1;

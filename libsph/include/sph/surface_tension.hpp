@@ -111,7 +111,8 @@ inline constexpr const char* kDefaultSurfaceTensionModel = "pairwise_cosine";
 
 //! The built-in models:
 //!   pairwise_cosine   the seed's cos(3πr/(2H)) (seed eq. 7), calibrated on flat slabs;
-//!   pairwise_quartic  the quartic with its zero at H/3 and a flat end at H (Whebell et al. 2025).
+//!   pairwise_quartic  the quartic with its zero at H/3 and a flat end at H (Whebell et al. 2025);
+//!   csf               the continuum surface force −σκn on colour-gradient normals (free surfaces only).
 SurfaceTensionRegistry builtInSurfaceTensionModels();
 
 }  // namespace sph

@@ -69,7 +69,7 @@ class WallCoupling {
   //! Step 1 above; a fixed wall does nothing.
   virtual void advanceToHalfStep(Real time, Real dt) = 0;
   //! Step 3 above. `force` has one entry per wall particle: the force [N] the fluid exerts on it
-  //! (pressure and viscous), equal and opposite to the reaction the fluid received.
+  //! (pressure, viscous, artificial viscosity and the pairwise force), equal and opposite to the reaction the fluid received.
   virtual void completeStep(Real time, Real dt, std::span<const Vec3> force) = 0;
   //! Forces from an evaluation that is not part of a step (the start-up evaluation at t0).
   virtual void receiveForces(std::span<const Vec3> force) = 0;
