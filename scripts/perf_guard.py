@@ -6,7 +6,8 @@ Speed is compared as a ratio to the machine's yardstick (build/.../tests/bench/p
 a pair loop sharing no code with pfsph), run just before and after each bench run, so that a slower or
 busier machine moves both. Each scene runs ROUNDS times at one thread; the median ratio must not fall
 below the baseline by more than max(15 %, 3 x the baseline's spread), and the median peak resident
-memory per particle must not exceed the baseline by more than 5 % + 8 B. Speed is judged only on the
+memory per particle must not exceed the baseline by more than 10 % + 8 B (the same binary's peak
+has read 7 % apart at different times on this machine). Speed is judged only on the
 processor the baseline was measured on (its name is in the file); memory everywhere. The memory goals
 of the baseline file are printed beside (met or not); they do not fail the guard.
 
@@ -97,7 +98,7 @@ def main():
         base = baseline[scene]
         base_ratio, base_peak = float(base["ratio"]), float(base["peak_bytes_per_particle"])
         allowed_ratio = base_ratio * (1 - max(0.15, 3 * float(base["ratio_spread"])))
-        allowed_peak = base_peak * 1.05 + 8
+        allowed_peak = base_peak * 1.10 + 8
         goal = float(base["memory_goal_bytes_per_particle"])
         verdict = []
         same_cpu = base["cpu"] == cpu_model()
