@@ -20,6 +20,7 @@ option(PFSPH_BUILD_FUZZERS "Build the libFuzzer harnesses in tests/fuzz (clang o
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(PfsphWarnings)
 include(GNUInstallDirs)
+include(PfsphLibrary)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(OpenMP REQUIRED COMPONENTS CXX)

@@ -1,22 +1,15 @@
 # The geometry the fluid and the walls both use: the lattice, the domain, the cell grid and the
 # neighbour lists. libwall needs this and the header-only coupling interface, nothing of the fluid.
-add_library(pfsph_geometry
+pfsph_add_library(geometry
   src/cell_grid.cpp
   src/neighbour_list.cpp
   src/neighbour_scan_avx2.cpp
   src/lattice.cpp
 )
-add_library(pfsph::geometry ALIAS pfsph_geometry)
-set_target_properties(pfsph_geometry PROPERTIES EXPORT_NAME geometry OUTPUT_NAME pfsph_geometry)
-target_include_directories(pfsph_geometry PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_compile_features(pfsph_geometry PUBLIC cxx_std_20)
 target_link_libraries(pfsph_geometry PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
-pfsph_project_options(pfsph_geometry)
 
 # libsph: the fluid. Knows nothing of CGAL or files; talks to walls through sph/wall_coupling.hpp.
-add_library(pfsph_sph
+pfsph_add_library(sph
   src/kernels.cpp
   src/material.cpp
   src/particles.cpp
@@ -41,14 +34,7 @@ add_library(pfsph_sph
   src/pairwise_energy.cpp
   src/droplet_shape.cpp
 )
-add_library(pfsph::sph ALIAS pfsph_sph)
-set_target_properties(pfsph_sph PROPERTIES EXPORT_NAME sph OUTPUT_NAME pfsph_sph)
-target_include_directories(pfsph_sph PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_compile_features(pfsph_sph PUBLIC cxx_std_20)
 target_link_libraries(pfsph_sph PUBLIC pfsph::geometry Eigen3::Eigen OpenMP::OpenMP_CXX)
-pfsph_project_options(pfsph_sph)
 # The force pass's AVX2 row sums: only this file is built for AVX2 + FMA, and the library enters it
 # only on a processor that has both (sph::simd::fluidRowsAvailable), so the build runs on any x86-64.
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|amd64")

@@ -1,6 +1,6 @@
 # libwall: walls as particles, implementing sph::WallCoupling. CGAL (STL repair, distance and inside
 # queries) is private to this library and appears in no public header.
-add_library(pfsph_wall
+pfsph_add_library(wall
   src/particle_wall.cpp
   src/primitives.cpp
   src/stl_file.cpp
@@ -19,14 +19,8 @@ add_library(pfsph_wall
   src/deformable_body_system.cpp
   src/tet_mesher.cpp
 )
-add_library(pfsph::wall ALIAS pfsph_wall)
-set_target_properties(pfsph_wall PROPERTIES EXPORT_NAME wall OUTPUT_NAME pfsph_wall)
-target_include_directories(pfsph_wall PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 # The fluid's geometry and the coupling interface (header-only), not the fluid model.
 target_link_libraries(pfsph_wall PUBLIC pfsph::geometry PRIVATE CGAL::CGAL)
-pfsph_project_options(pfsph_wall)
 
 install(TARGETS pfsph_wall EXPORT pfsphTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
