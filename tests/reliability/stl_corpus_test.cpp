@@ -22,6 +22,8 @@ std::string meshError(const std::string& name) {
   return errorOf<MeshError>([&] { wall::WallMesh::fromFile(corpus::file(name)); });
 }
 std::string named(const std::string& name) { return "STL file '" + corpus::file(name).string() + "'"; }
+// Reading the corpus STL `name` is refused with "STL file 'PATH'" followed by `rest`.
+void expectReadRefused(const std::string& name, const std::string& rest) { expectMentions(readError(name), {named(name) + rest}); }
 
 TEST(StlCorpus, BinaryTruncated) {
   expectMentions(readError("stl_binary_truncated.stl"),
@@ -114,57 +116,49 @@ TEST(StlCorpus, HugePlacementScaleIsCaughtBeforeCgal) {
 }
 
 TEST(StlCorpus, AsciiFacetWithFourVertices) {
-  expectMentions(readError("stl_ascii_four_vertices.stl"), {named("stl_ascii_four_vertices.stl") + ", line 7: a facet with more than three vertices"});
+  expectReadRefused("stl_ascii_four_vertices.stl", ", line 7: a facet with more than three vertices");
 }
 
 TEST(StlCorpus, AsciiFacetWithTwoVertices) {
-  expectMentions(readError("stl_ascii_two_vertices.stl"),
-                 {named("stl_ascii_two_vertices.stl") + ", line 7: the facet that starts on line 2 has 2 vertices, not 3"});
+  expectReadRefused("stl_ascii_two_vertices.stl", ", line 7: the facet that starts on line 2 has 2 vertices, not 3");
 }
 
 TEST(StlCorpus, AsciiMissingEndfacet) {
-  expectMentions(readError("stl_ascii_missing_endfacet.stl"),
-                 {named("stl_ascii_missing_endfacet.stl") + ", line 8: 'facet' inside the facet that starts on line 2"});
+  expectReadRefused("stl_ascii_missing_endfacet.stl", ", line 8: 'facet' inside the facet that starts on line 2");
 }
 
 TEST(StlCorpus, AsciiMissingEndsolid) {
-  expectMentions(readError("stl_ascii_missing_endsolid.stl"),
-                 {named("stl_ascii_missing_endsolid.stl") + ": ends inside solid 'part' (missing 'endsolid')"});
+  expectReadRefused("stl_ascii_missing_endsolid.stl", ": ends inside solid 'part' (missing 'endsolid')");
 }
 
 TEST(StlCorpus, AsciiSolidInsideSolid) {
-  expectMentions(readError("stl_ascii_solid_inside_solid.stl"),
-                 {named("stl_ascii_solid_inside_solid.stl") + ", line 30: 'solid' inside solid 'part' (missing 'endsolid')"});
+  expectReadRefused("stl_ascii_solid_inside_solid.stl", ", line 30: 'solid' inside solid 'part' (missing 'endsolid')");
 }
 
 TEST(StlCorpus, AsciiVertexWithTwoNumbers) {
-  expectMentions(readError("stl_ascii_vertex_two_numbers.stl"), {named("stl_ascii_vertex_two_numbers.stl") + ", line 13: a vertex needs three numbers"});
+  expectReadRefused("stl_ascii_vertex_two_numbers.stl", ", line 13: a vertex needs three numbers");
 }
 
 TEST(StlCorpus, AsciiVertexWithFourNumbers) {
-  expectMentions(readError("stl_ascii_vertex_extra_number.stl"),
-                 {named("stl_ascii_vertex_extra_number.stl") + ", line 13: unexpected '1' after the vertex's three numbers"});
+  expectReadRefused("stl_ascii_vertex_extra_number.stl", ", line 13: unexpected '1' after the vertex's three numbers");
 }
 
 TEST(StlCorpus, AsciiVertexBeyondDoubleRange) {
-  expectMentions(readError("stl_ascii_vertex_overflow.stl"),
-                 {named("stl_ascii_vertex_overflow.stl") + ", line 13: vertex coordinate '1e400' is out of range"});
+  expectReadRefused("stl_ascii_vertex_overflow.stl", ", line 13: vertex coordinate '1e400' is out of range");
 }
 
 TEST(StlCorpus, AsciiVertexWithDecimalComma) {
-  expectMentions(readError("stl_ascii_vertex_decimal_comma.stl"),
-                 {named("stl_ascii_vertex_decimal_comma.stl") + ", line 13: vertex coordinate '1,5' is not a number"});
+  expectReadRefused("stl_ascii_vertex_decimal_comma.stl", ", line 13: vertex coordinate '1,5' is not a number");
 }
 
-TEST(StlCorpus, EmptyFile) { expectMentions(readError("stl_empty.stl"), {named("stl_empty.stl") + ": is empty"}); }
+TEST(StlCorpus, EmptyFile) { expectReadRefused("stl_empty.stl", ": is empty"); }
 
 TEST(StlCorpus, BinaryShorterThanItsHeader) {
-  expectMentions(readError("stl_binary_shorter_than_header.stl"),
-                 {named("stl_binary_shorter_than_header.stl") + ": 40 bytes, shorter than a binary STL header (84) and not ASCII STL"});
+  expectReadRefused("stl_binary_shorter_than_header.stl", ": 40 bytes, shorter than a binary STL header (84) and not ASCII STL");
 }
 
 TEST(StlCorpus, BinaryWithZeroTriangles) {
-  expectMentions(readError("stl_binary_zero_triangles.stl"), {named("stl_binary_zero_triangles.stl") + ": contains no triangles"});
+  expectReadRefused("stl_binary_zero_triangles.stl", ": contains no triangles");
 }
 
 }  // namespace
@@ -172,8 +166,7 @@ TEST(StlCorpus, BinaryWithZeroTriangles) {
 namespace {
 
 TEST(StlCorpus, TextWithoutSolidLineIsNamedAsText) {
-  expectMentions(readError("stl_ascii_without_solid_line.stl"),
-                 {named("stl_ascii_without_solid_line.stl") + ": text, but not ASCII STL: it must begin with 'solid NAME' (it begins with 'facet normal"});
+  expectReadRefused("stl_ascii_without_solid_line.stl", ": text, but not ASCII STL: it must begin with 'solid NAME' (it begins with 'facet normal");
 }
 
 // Read as the tetrahedron they hold, with the solid's name as written.
