@@ -147,7 +147,7 @@ if(PFSPH_BUILD_APPS)
                  LIBS pfsph_io pfsph_run)
   pfsph_add_test(NAME scene_tests LABEL unit SOURCES apps/scene_file_test.cpp apps/particle_clusters_test.cpp LIBS pfsph_scene)
   target_compile_definitions(scene_tests PRIVATE PFSPH_MESH_DIR="${PROJECT_SOURCE_DIR}/meshes")
-  # Whole scenes built from scene text and stepped, checked against the issue's criteria.
+  # Whole scenes built from scene text and stepped, checked against the validation criteria.
   pfsph_add_test(NAME scene_physics_tests LABEL physics SOURCES apps/wall_face_impact_reduced_test.cpp LIBS pfsph_scene)
   target_compile_definitions(scene_physics_tests PRIVATE PFSPH_MESH_DIR="${PROJECT_SOURCE_DIR}/meshes"
                                                          PFSPH_SCENE_DIR="${PROJECT_SOURCE_DIR}/apps/scenes")

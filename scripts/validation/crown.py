@@ -287,9 +287,9 @@ def main():
                         help="with --air-comparison: the start of the compared window, in tU/D")
     parser.add_argument("--check-scaling", type=float, metavar="TOL",
                         help="fail unless every run stands a crown and C(H1)/C(H2) is within TOL of (H1/H2)^(-1/4) "
-                             "(the reduced test in the default suite: R/dx = 8, 0.15; the issue's criterion is 0.10)")
+                             "(the reduced test in the default suite: R/dx = 8, 0.15; the full case's criterion is 0.10)")
     parser.add_argument("--check-exponent", type=float, metavar="TOL",
-                        help="fail unless every film's n is within TOL of 0.5 (the issue's criterion is 0.05)")
+                        help="fail unless every film's n is within TOL of 0.5 (the full case's criterion is 0.05)")
     parser.add_argument("--no-plots", action="store_true", help="CSV only (the test suite's reduced runs)")
     args = parser.parse_args()
     if args.air_comparison:

@@ -91,7 +91,7 @@ inline void expectInFrontOfTheWalls(const FaceImpactResult& r) {
   EXPECT_EQ(r.guardBounces, 0);
 }
 
-//! The criterion: no liquid particle more than 0.25 dx behind the face, and no guard bounce.
+//! The criterion: no liquid particle more than 0.25 dx behind the face, and no guard bounce.
 inline void expectDropStaysInFrontOfThePlate(int particlesPerRadius, double endTime) {
   expectInFrontOfTheWalls(impactOnPlate(particlesPerRadius, endTime));
 }

@@ -1,5 +1,5 @@
 // A box of half the water's density floats at its Archimedes draft (label `validation`:
-// 2 s of a 2D tank, minutes on one core). Tolerance: the 5 % on the draft.
+// 2 s of a 2D tank, minutes on one core). Tolerance: 5 % on the draft.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -97,6 +97,6 @@ TEST(FreeBodyCoupling, BoxOfHalfTheWatersDensityFloatsAtItsArchimedesDraft) {
   std::cout << "floating box: draft " << draft / dx << " dx against Archimedes " << expected / dx << " dx (from the fluid's volume "
             << volumeDraft / dx << " dx), fluid force / weight " << support << ", tilt " << tilt << " deg, heave speed "
             << bodies.body(0).centreVelocity().y() << " m/s\n";
-  EXPECT_NEAR(draft / expected, 1.0, 0.05);  // the 5 %
+  EXPECT_NEAR(draft / expected, 1.0, 0.05);  // the required 5 %
   EXPECT_LT(std::abs(tilt), 2.0);
 }

@@ -1,6 +1,6 @@
 // Static contact angles on a flat wall (validation 2): label `validation`.
 // Quarter drops started as a sphere touching the wall; the sphere fit for θ0 ≥ 60°, volume and base
-// radius for 30° (a spherical cap of the drop's volume). Tolerances are the issue's:
+// radius for 30° (a spherical cap of the drop's volume). Tolerances:
 // - full resolution, R0/dx = 16: |θ − θ0| ≤ 5° at 60°, 90°, 120°, ≤ 8° at 150°, ≤ 4.5° at 30°; base
 //   radius within 5 % of the equilibrium cap. These run with the pairwise cutoff at half the drop's
 //   radius, H_pf = 8 dx (h stays 1.4 dx), one test per angle; see below.

@@ -1,7 +1,7 @@
 // Deformable walls: a soft square plate, clamped along its edges, is the floor of a water
 // column. Settled, its centre deflects as Kirchhoff plate theory says under the column's weight and
 // its own, w = 0.00126 q a⁴ / D (clamped square plate, ν = 0.3; Timoshenko & Woinowsky-Krieger 1959,
-// table 35), within the 15 %. And the solid sub-cycled inside the fluid step moves as it does
+// table 35), within the required 15 %. And the solid sub-cycled inside the fluid step moves as it does
 // when the fluid steps at the solid's own step, within 1 %. Label validation: about 4 + 3 min.
 //
 // Set-up: water 60 × 60 × 60 mm (dx = 5 mm) on a plate 60 × 60 × 3 mm (a/t = 20) of E = 6 MPa,

@@ -1,5 +1,5 @@
 // Static droplet, 3D octant, free surface (validation 1): label `validation`.
-// Tolerance: σ_eff within 10 % of σ at R/dx = 8 (the issue's reduced figure), 5 % at R/dx = 12, for
+// Tolerance: σ_eff within 10 % of σ at R/dx = 8 (the reduced resolution's tolerance), 5 % at R/dx = 12, for
 // the single seed-3 drop; and the same for the mean over five start packings at R/dx = 8, 10, 12, 16.
 // In air at density ratio 1 (s_gg = s_ll): R/dx = 10, 5 %. In air at density ratio 1000 (no pairwise
 // force on the gas): 3D octants at R/dx = 8 (10 %) and 10 (5 %); the 2D quarter at R/dx = 8 runs in
@@ -17,7 +17,7 @@
 #include "static_droplet.hpp"
 
 namespace {
-// One line per run: what the issue asks to report.
+// One line per run: the figures a run reports.
 void report(const std::string& what, const droplet::StaticDropletResult& r) {
   std::cout << "static droplet " << what << " (" << r.particles << " particles): interior mechanical pressure "
             << r.interiorPressure << " Pa, sigma_eff/sigma = " << r.laplaceRatio << ", per-particle spread "
@@ -40,7 +40,7 @@ CurvatureFit fitCurvature(const std::vector<double>& x, const std::vector<double
 }  // namespace
 
 // σ_eff of one run depends on its packing: five jitter seeds of the start lattice at R/dx = 12 read
-// 0.937–1.005, a spread of ±0.03 about a mean of 0.963. Two checks, both at the issue's
+// 0.937–1.005, a spread of ±0.03 about a mean of 0.963. Two checks, both at the required
 // tolerance: the single seed-3 drop (the one the other tests and the report run) at R/dx = 8 and 12,
 // as this test always checked it, and the mean over five packings (seeds 1–5) at 8, 10, 12 and 16.
 // Measured, mean and range: R/dx = 8: 1.004 (0.956–1.067); 10: 0.962 (0.927–0.979);
@@ -71,9 +71,9 @@ TEST(StaticDroplet, FreeSurfaceOctantFollowsLaplace) {
 
 // In air at density ratio 1, the seed's table: the gas has the liquid's density, EOS and cohesion
 // (s_gg = s_ll, s_lg = s_ll/2 from seed eq. 10), summation density, the λ_eff of the same table's
-// slab (1.164, FlatSlab.InCohesiveGasPressureTensorGivesTheInputSurfaceTension). Measured (session
-// 32, 5832 particles, about 3 min on a shared core): 0.996, per-particle spread 0.18, max |u| 0.42
-// √(σ/ρR); with the continuum λ it read 1.215 (1.241 earlier), a miss the slab's factor explains.
+// slab (1.164, FlatSlab.InCohesiveGasPressureTensorGivesTheInputSurfaceTension). Measured (5832
+// particles, about 3 min on a shared core): 0.996, per-particle spread 0.18, max |u| 0.42 √(σ/ρR);
+// with the continuum λ it reads 1.215, a miss the slab's factor explains.
 TEST(StaticDroplet, InAirAtDensityRatio1FollowsLaplace) {
   const double resolution = 10;
   const auto r = droplet::runStaticDroplet(3, resolution, 0.024, droplet::Surroundings::AirAtDensityRatio1);
@@ -108,12 +108,11 @@ TEST(StaticDroplet, InAirAtDensityRatio1000FollowsLaplaceAtTenParticlesPerRadius
 // free-surface octants with the calibrated λ, 12 ms each. A least-squares fit p_in = p0 + 2 σ_s / R
 // separates the curvature term from a curvature-independent offset p0. Two sets of radii, each
 // asserted at 5 %:
-// - R/dx = 8, 10, 12, as the test always ran. Measured (rerun in sessions 31 and 32 with
-//   the same pressures, 153.5, 112.9 and 91.9 Pa): σ_s/σ = 1.279 (1.004 with the continuum λ) and
+// - R/dx = 8, 10, 12. Measured (interior pressures 153.5, 112.9 and 91.9 Pa, the same on a rerun): σ_s/σ = 1.279 (1.004 with the continuum λ) and
 //   p0 = −33.6 Pa, a miss. The R/dx = 8 drop, whose interior r < R − H_pf is one cutoff wide,
-//   reads 5 % high (it is the issue's reduced resolution, 10 %) where the finer drops read 3–5 %
+//   reads 5 % high (the reduced resolution, asserted at 10 %) where the finer drops read 3–5 %
 //   low, and that one point makes both the slope and the offset.
-// - R/dx = 10, 12, 16, the range where the issue asks 5 % of σ_eff. Measured (seed 3):
+// - R/dx = 10, 12, 16, the range where σ_eff is required within 5 %. Measured (seed 3):
 //   p_in 112.9, 91.9 and 70.0 Pa; σ_s/σ = 0.978 (0.768 with the continuum λ, against the slab's
 //   0.785), p0 = −1.75 Pa, 0.2 % of the 7.06 σ/H bulk pressure.
 namespace {
@@ -142,7 +141,7 @@ TEST(StaticDroplet, InteriorPressureAgainstCurvatureFromTenParticlesPerRadius) {
 // The same cross-check in the set-up of the full-resolution contact angles (sessile_drop_test.cpp):
 // H_pf = 8 dx, free-surface summation density (what scene files use) with the slab's factor at 8 dx
 // (1.008, `FlatSlab.FreeSurfaceSummationAtAWideCutoffGivesTheInputSurfaceTension`), R/dx = 12, 16, 20,
-// 24 and 32 at one dx (62.5 µm), 24 ms each. Every drop's σ_eff within the issue's 5 %, and σ_s of the
+// 24 and 32 at one dx (62.5 µm), 24 ms each. Every drop's σ_eff within the required 5 %, and σ_s of the
 // fit p_in = p0 + 2 σ_s / R within 5 % as well. Measured (seed 3, one core): σ_eff/σ =
 // 1.026, 1.007, 1.013, 1.001 and 1.008 (95, 252, 525, 962 and 2,436 s); σ_s/σ = 1.037 and p0 = −2.9 Pa,
 // 0.3 % of the bulk pressure (without R/dx = 12, whose interior r < R − H_pf is 4 dx: 1.010 and −0.25 Pa).

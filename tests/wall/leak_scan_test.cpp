@@ -41,7 +41,7 @@ TEST(WallLeak, ImpactSpeedAtWhichLeakageStartsForOneAndThreeLayers) {
     std::cout << "leakage starts at " << (firstLeak > 0 ? std::to_string(firstLeak) + " m/s" : "none while stable")
               << " with " << layers << " layer(s)" << std::endl;
   }
-  // The 3 m/s and the next speed up are held by the wall alone, with either layer count.
+  // The required 3 m/s and the next speed up are held by the wall alone, with either layer count.
   for (int k = 0; k < 2; ++k) {
     EXPECT_TRUE(stableOf[0][k] && stableOf[1][k]) << speeds[k] << " m/s";
     EXPECT_EQ(bouncesOf[1][k], 0) << "three layers, " << speeds[k] << " m/s";

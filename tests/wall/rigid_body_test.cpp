@@ -149,7 +149,7 @@ TEST(RigidBody, PendulumOnAHingeKeepsItsPeriod) {
   hinge.axis = Vec3::UnitZ();
   const Real exact = exactPendulumPeriod(), measured = pendulumPeriod(hinge);
   std::cout << "hinge pendulum: period " << measured << " s against " << exact << " s\n";
-  EXPECT_NEAR(measured / exact, 1.0, 0.01);  // the 1 %
+  EXPECT_NEAR(measured / exact, 1.0, 0.01);  // the required 1 %
 }
 
 TEST(RigidBody, PendulumOnAFixedPointSwingsInItsPlaneWithTheSamePeriod) {
@@ -195,7 +195,7 @@ TEST(DemContact, SphereDroppedOnAPlateReboundsWithTheSetRestitution) {
     const Real measured = -after / before;
     std::cout << "restitution set " << e << ", measured " << measured << " (" << system.lastSubsteps()
               << " sub-steps per step)\n";
-    EXPECT_NEAR(measured / e, 1.0, 0.05);  // the 5 %
+    EXPECT_NEAR(measured / e, 1.0, 0.05);  // the required 5 %
   }
 }
 
@@ -248,7 +248,7 @@ TEST(DemContact, BodyRestingOnAPlateDoesNotCreep) {
   const Real creep = (s.system->body(0).state().centre - settled).norm();
   std::cout << "resting block: moved " << creep / kDx << " dx over 1000 steps, "
             << s.system->openContacts() << " contacts\n";
-  EXPECT_LT(creep, 0.01 * kDx);  // the 0.01 dx per 1000 steps
+  EXPECT_LT(creep, 0.01 * kDx);  // the required 0.01 dx per 1000 steps
   EXPECT_EQ(s.system->openContacts(), 64u);
 }
 

@@ -1,5 +1,5 @@
 // Wettability on a part, default suite: a liquid ridge on a horizontal tube (R0/dx = 8)
-// meets it at the surface's angle within the 5°, for a 60° and a 120° surface. Measured:
+// meets it at the surface's angle within the required 5°, for a 60° and a 120° surface. Measured:
 // 59.9° and 121.8°.
 #include "part_wettability.hpp"
 

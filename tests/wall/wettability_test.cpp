@@ -1,6 +1,6 @@
 // Wettability on parts, label `validation`: the two-surface plate at R0/dx = 8 (the target's
 // reduced tolerances, 10° and 10 %) and 16 (its full ones, 5° and 5 %), and the ridges at R0/dx = 16
-// (the issue's 5°). The ridges at R0/dx = 8 run in the default suite (wettability_reduced_test.cpp).
+// (the required 5°). The ridges at R0/dx = 8 run in the default suite (wettability_reduced_test.cpp).
 #include "part_wettability.hpp"
 
 namespace {
@@ -13,7 +13,7 @@ using namespace part_wettability;
 // cutoff with the default kernel"). Measured at 8 dx (one core, no guard bounces): the 60° ridge
 // 57.8°, contact 43.8° from the top against 44.2° (2,996 s); the 120° ridge 123.5°, contact 18.1°
 // against 19.9° (2,538 s); the plate 118.9° (base +3.9 %) and 56.3° (+2.2 %) (3,868 s on a shared
-// core), where 4 dx read 122.6° and 63.7°. All four tests passed under ctest (sessions 28 and 29; the
+// core), where 4 dx read 122.6° and 63.7°. All four tests pass under ctest (the
 // 60° ridge in 3,036 s on one core).
 constexpr Supports kHalfRadiusCutoff{8, 1.4};
 

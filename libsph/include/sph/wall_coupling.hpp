@@ -29,7 +29,7 @@ struct WallParticlesView {
   std::span<const Vec3> acceleration;  //!< [m/s²], enters the wall-pressure extrapolation; empty at rest
   std::span<const Vec3> normal;        //!< unit, pointing out of the solid into the fluid
   std::span<const Real> volume;        //!< [m³] (m² in 2D)
-  std::span<const int> surface;        //!< surface id (one wettability per surface, later issues)
+  std::span<const int> surface;        //!< surface id (one wettability per surface)
   //! [m] how deep each particle lies below the wall's surface along its normal, so that the surface
   //! point it stands for is position + depth × normal; empty if the wall does not know (then the fluid
   //! cannot tell when a particle has crossed the surface, and does not check).
