@@ -12,7 +12,7 @@ import statistics
 import sys
 
 sys.path.insert(0, __file__.rsplit("/", 1)[0])
-from plot_series import read_series  # noqa: E402
+from series_csv import read_series  # noqa: E402
 
 
 def main():

@@ -14,6 +14,7 @@ ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 sys.path.insert(0, os.path.join(ROOT, "scripts"))
 
 import csv_figure  # noqa: E402  (sets the Agg backend before pyplot is imported)
+import series_csv  # noqa: E402
 
 WATER = {"density": 998.2, "surface_tension": 0.07274, "viscosity": 1.002e-3}  # preset water_20C
 
@@ -170,9 +171,27 @@ def run_programs(program, jobs, workers):
 
 def read_series(path):
     """The run's NAME_series.csv as columns of floats (the '#' provenance lines skipped)."""
-    with open(path, newline="") as f:
-        rows = list(csv.DictReader(line for line in f if not line.startswith("#")))
-    return {key: [float(row[key]) for row in rows] for key in rows[0]}
+    return series_csv.read_series(path)[1]
+
+
+def impact_speed(weber, diameter, liquid=WATER):
+    """U of a drop of `diameter` at Weber number We = rho U^2 D / sigma."""
+    return math.sqrt(weber * liquid["surface_tension"] / (liquid["density"] * diameter))
+
+
+def interpolate(curve, t):
+    """The value at t on a curve of (t, value) points sorted by t; nan outside it."""
+    for (t0, r0), (t1, r1) in zip(curve, curve[1:]):
+        if t0 <= t <= t1:
+            return r0 + (r1 - r0) * (t - t0) / (t1 - t0) if t1 > t0 else r0
+    return math.nan
+
+
+def rms_relative(pairs):
+    """sqrt(mean(((value - reference) / reference)^2)) over the (value, reference) pairs whose reference
+    is finite and positive; nan if there is none."""
+    squares = [((v - ref) / ref) ** 2 for v, ref in pairs if math.isfinite(ref) and ref > 0]
+    return math.sqrt(sum(squares) / len(squares)) if squares else math.nan
 
 
 def write_rows(path, rows):

@@ -29,15 +29,11 @@ import sys
 
 import matplotlib.pyplot as plt
 
-from common import AIR_MODELS, ROOT, WATER, read_series, run_all, write_rows
+from common import AIR_MODELS, ROOT, impact_speed, interpolate, read_series, rms_relative, run_all, write_rows
 from csv_figure import save
 
 DIAMETER = 2.0e-3
 FIT_WINDOW = (1.0, 4.0)
-
-
-def impact_speed(weber, liquid=WATER):
-    return math.sqrt(weber * liquid["surface_tension"] / (liquid["density"] * DIAMETER))
 
 
 def yarin_weiss(film):
@@ -48,7 +44,7 @@ def yarin_weiss(film):
 def scene(weber, film, per_radius, end_over, snapshots, wall_slip="no_slip", air=False):
     R = 0.5 * DIAMETER
     dx = R / per_radius
-    U = impact_speed(weber)
+    U = impact_speed(weber, DIAMETER)
     H = film * DIAMETER
     # The crown reaches about C sqrt(end) D by the end; a margin of 0.4 D for the film beyond it.
     # A whole number of lattice steps: the film's last column then lies dx/2 from the far mirror plane
@@ -147,7 +143,7 @@ def analyse(record, directory, weber, film, per_radius, wall_slip, window=FIT_WI
 
     R = 0.5 * DIAMETER
     dx = R / per_radius
-    U = impact_speed(weber)
+    U = impact_speed(weber, DIAMETER)
     H = film * DIAMETER
     path = os.path.join(directory, "crown.h5")
     rows = []
@@ -185,20 +181,8 @@ def rms_relative_difference(rows, reference, window):
     snapshot time (the runs' snapshots fall on their own steps), over the window; snapshots where either
     run has no crown are skipped."""
     ref = sorted((r["tU_over_D"], r["rc_over_D"]) for r in reference if math.isfinite(r["rc_over_D"]))
-
-    def at(t):
-        for (t0, r0), (t1, r1) in zip(ref, ref[1:]):
-            if t0 <= t <= t1:
-                return r0 + (r1 - r0) * (t - t0) / (t1 - t0) if t1 > t0 else r0
-        return math.nan
-
-    squares = []
-    for r in rows:
-        if window[0] <= r["tU_over_D"] <= window[1] and math.isfinite(r["rc_over_D"]):
-            expected = at(r["tU_over_D"])
-            if math.isfinite(expected) and expected > 0:
-                squares.append(((r["rc_over_D"] - expected) / expected) ** 2)
-    return math.sqrt(sum(squares) / len(squares)) if squares else math.nan
+    return rms_relative((r["rc_over_D"], interpolate(ref, r["tU_over_D"])) for r in rows
+                        if window[0] <= r["tU_over_D"] <= window[1] and math.isfinite(r["rc_over_D"]))
 
 
 def air_comparison(args):
@@ -396,7 +380,7 @@ def shapes(out, directory, fit, weber):
     import h5py
 
     dx = 0.5 * DIAMETER / fit["particles_per_radius"]
-    U = impact_speed(weber)
+    U = impact_speed(weber, DIAMETER)
     with h5py.File(os.path.join(directory, "crown.h5"), "r") as f:
         steps = sorted(f.keys())
         picks = [steps[k] for k in sorted({0, len(steps) // 4, len(steps) // 2, 3 * len(steps) // 4, len(steps) - 1})]

@@ -26,7 +26,7 @@ import sys
 
 import matplotlib.pyplot as plt
 
-from common import (AIR_MODELS, ROOT, WATER, capillary_time, in_air, read_series, run_all, speed_accuracy_chart,
+from common import (AIR_MODELS, ROOT, WATER, capillary_time, impact_speed, in_air, read_series, run_all, speed_accuracy_chart,
                     write_rows)
 from csv_figure import save
 
@@ -35,13 +35,9 @@ WETTED = "plate/box:spreading_ratio"
 LATERAL = "droplet:lateral_diameter_m"
 
 
-def impact_speed(weber, liquid=WATER):
-    return math.sqrt(weber * liquid["surface_tension"] / (liquid["density"] * DIAMETER))
-
-
 def correlations(weber, theta_deg, liquid=WATER):
     """beta_max of Pasandideh-Fard et al. (1996), Laan et al. (2014) and Clanet et al. (2004)."""
-    U = impact_speed(weber, liquid)
+    U = impact_speed(weber, DIAMETER, liquid)
     re = liquid["density"] * U * DIAMETER / liquid["viscosity"]
     pasandideh = math.sqrt((weber + 12) / (3 * (1 - math.cos(math.radians(theta_deg))) + 4 * weber / math.sqrt(re)))
     p = weber * re ** (-0.4)
@@ -55,7 +51,7 @@ def scene(weber, theta, per_radius, end_time, air, full=False):
     plate (what the quarter saves: "model no more than a scene needs")."""
     R = 0.5 * DIAMETER
     dx = R / per_radius
-    U = impact_speed(weber)
+    U = impact_speed(weber, DIAMETER)
     span = 2.6 * R  # beta_max stays below 2.6 at these We (the correlations give 1.6-2.6)
     depth = max(0.6e-3, 6 * dx)
     s = {

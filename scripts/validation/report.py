@@ -22,6 +22,7 @@ import shutil
 
 from common import ROOT, speed_accuracy_chart, write_rows
 from crown import FOOT_THRESHOLDS_REPORTED
+from report_template import markdown_table, read_csv, render, template_markers
 
 
 DATA = os.path.join(ROOT, "docs", "validation", "data")
@@ -72,13 +73,6 @@ COLUMNS = {
 }
 
 
-def read(path):
-    if not os.path.exists(path):
-        return None
-    with open(path, newline="") as f:
-        return list(csv.DictReader(f))
-
-
 def copy_summary(campaign, relative):
     """Copies CAMPAIGN/RELATIVE to DATA/RELATIVE with only the columns the report reads (those the file has,
     in COLUMNS' order). Returns whether the campaign held the file."""
@@ -98,21 +92,8 @@ def copy_summary(campaign, relative):
     return True
 
 
-def markdown_table(rows, columns):
-    """columns: (header, key or function of the row)."""
-    head = "| " + " | ".join(h for h, _ in columns) + " |"
-    rule = "|" + "|".join("---" for _ in columns) + "|"
-    body = []
-    for row in rows:
-        cells = []
-        for _, key in columns:
-            cells.append(str(key(row) if callable(key) else row.get(key, "")))
-        body.append("| " + " | ".join(cells) + " |")
-    return "\n".join([head, rule, *body])
-
-
 def spreading_table(data):
-    rows = read(os.path.join(data, "spreading", "spreading_fits.csv"))
+    rows = read_csv(os.path.join(data, "spreading", "spreading_fits.csv"))
     if not rows:
         return "(not run yet: scripts/validation/spreading.py)"
     rows.sort(key=lambda r: (float(r["particles_per_radius"]), float(r["theta_deg"])))
@@ -123,7 +104,7 @@ def spreading_table(data):
 
 
 def impact_table(data, tag=""):
-    rows = read(os.path.join(data, "impact", f"impact_fits{tag}.csv"))
+    rows = read_csv(os.path.join(data, "impact", f"impact_fits{tag}.csv"))
     if not rows:
         return "(not run yet: scripts/validation/impact.py" + (" --air" if tag else "") + ")"
     rows.sort(key=lambda r: (float(r["particles_per_radius"]), float(r["theta_deg"]), float(r["weber"])))
@@ -136,7 +117,7 @@ def impact_table(data, tag=""):
 
 
 def crown_rows(directory):
-    return [row for tag in CROWN_RUNS for row in read(os.path.join(directory, tag, "crown_fits.csv")) or []]
+    return [row for tag in CROWN_RUNS for row in read_csv(os.path.join(directory, tag, "crown_fits.csv")) or []]
 
 
 def crown_speed_accuracy(out):
@@ -190,7 +171,7 @@ def crown_table(data):
 
 
 def static_laplace_table(data):
-    rows = read(os.path.join(data, "static", "static_laplace.csv"))
+    rows = read_csv(os.path.join(data, "static", "static_laplace.csv"))
     if not rows:
         return "(not run yet: scripts/validation/static.py --case laplace)"
     return markdown_table(rows, [("model", "model"), ("R/dx", "particles_per_radius"), ("outcome", "outcome"),
@@ -201,7 +182,7 @@ def static_laplace_table(data):
 
 def static_contact_angles_table(data, suffix=""):
     """The contact-angle campaign's table: the default cutoff, or H_pf = R0/2 with suffix "_half_radius"."""
-    rows = read(os.path.join(data, "static", f"static_contact_angles{suffix}.csv"))
+    rows = read_csv(os.path.join(data, "static", f"static_contact_angles{suffix}.csv"))
     if not rows:
         flag = " --cutoff half-radius" if suffix else ""
         return f"(not run yet: scripts/validation/static.py --case contact_angles{flag})"
@@ -216,7 +197,7 @@ def static_contact_angles_table(data, suffix=""):
 
 
 def variants_table(data):
-    rows = read(os.path.join(data, "impact", "impact_variants.csv"))
+    rows = read_csv(os.path.join(data, "impact", "impact_variants.csv"))
     if not rows:
         return "(not run yet: scripts/validation/impact.py --variants)"
     return markdown_table(rows, [("variant", "variant"), ("θ0 [°]", "theta_deg"), ("We", "weber"), ("R/dx", "particles_per_radius"),
@@ -226,7 +207,7 @@ def variants_table(data):
 
 def stability_table(data, name, x, y):
     """x, y: (header, column) of the map's two axes."""
-    rows = read(os.path.join(data, "stability", f"{name}.csv"))
+    rows = read_csv(os.path.join(data, "stability", f"{name}.csv"))
     if not rows:
         return f"(not run yet: scripts/validation/stability.py --map {name})"
     return markdown_table(rows, [x, y, ("class", "class"), ("β_max", "beta_max"), ("detail", "detail"),
@@ -235,7 +216,7 @@ def stability_table(data, name, x, y):
 
 def droplet_map_table(data, name, x, y):
     """x, y: (header, column) of the map's two axes."""
-    rows = read(os.path.join(data, "stability", f"{name}.csv"))
+    rows = read_csv(os.path.join(data, "stability", f"{name}.csv"))
     if not rows:
         return f"(not run yet: scripts/validation/stability.py --map {name})"
     columns = [x, y]
@@ -258,7 +239,7 @@ def air_cost_columns(verdict, threads=False):
 
 
 def air_table(data):
-    rows = read(os.path.join(data, "impact_air", "impact_air_comparison.csv"))
+    rows = read_csv(os.path.join(data, "impact_air", "impact_air_comparison.csv"))
     if not rows:
         return "(not run yet: scripts/validation/impact.py --air-comparison)"
     return markdown_table(rows, [("θ0 [°]", "theta_deg"), ("We", "weber"), ("R/dx", "particles_per_radius"), ("to t/τ", "end_tau"),
@@ -270,7 +251,7 @@ def air_table(data):
 
 
 def spreading_air_table(data):
-    rows = read(os.path.join(data, "spreading_air", "spreading_air_comparison.csv"))
+    rows = read_csv(os.path.join(data, "spreading_air", "spreading_air_comparison.csv"))
     if not rows:
         return "(not run yet: scripts/validation/spreading.py --air-comparison)"
     return markdown_table(rows, [("θ0 [°]", "theta_deg"), ("R/dx", "particles_per_radius"),
@@ -282,7 +263,7 @@ def spreading_air_table(data):
 
 
 def crown_air_table(data):
-    rows = read(os.path.join(data, "crown_air", "crown_air_comparison.csv"))
+    rows = read_csv(os.path.join(data, "crown_air", "crown_air_comparison.csv"))
     if not rows:
         return "(not run yet: scripts/validation/crown.py --air-comparison)"
     return markdown_table(rows, [("H/D", "film"), ("R/dx", "particles_per_radius"), ("We", "weber"), ("to tU/D", "end_tU_over_D"),
@@ -321,18 +302,6 @@ TABLES = {
 }
 
 
-def template_markers(template):
-    """The table names and figure files the template asks for, in order."""
-    tables, figures = [], []
-    for line in template:
-        stripped = line.strip()
-        if stripped.startswith("@@TABLE ") and stripped.endswith("@@"):
-            tables.append(stripped[8:-2])
-        elif stripped.startswith("@@FIGURE ") and stripped.endswith("@@"):
-            figures.append(stripped[9:-2])
-    return tables, figures
-
-
 def from_campaign(campaign, tables, figures):
     """Copies the campaign's summary CSVs (the columns the tables read) to DATA and its figures to FIGURES."""
     crown_speed_accuracy(campaign)  # a figure over several runs' directories: drawn before it is copied
@@ -364,19 +333,14 @@ def main():
     if args.from_campaign:
         from_campaign(args.from_campaign, table_names, figure_files)
     tables = {name: TABLES[name][0](DATA) for name in table_names}
-    lines = []
-    for line in template:
-        stripped = line.strip()
-        if stripped.startswith("@@TABLE ") and stripped.endswith("@@"):
-            lines.append(tables[stripped[8:-2]] + "\n")
-        elif stripped.startswith("@@FIGURE ") and stripped.endswith("@@"):
-            name = stripped[9:-2].replace("/", "_")
-            if os.path.exists(os.path.join(FIGURES, name)):
-                lines.append(f"![{name}](validation/{name})\n")
-            else:
-                lines.append(f"(figure {stripped[9:-2]} not made yet)\n")
-        else:
-            lines.append(line)
+
+    def figure_line(figure):
+        name = figure.replace("/", "_")
+        if os.path.exists(os.path.join(FIGURES, name)):
+            return f"![{name}](validation/{name})"
+        return f"(figure {figure} not made yet)"
+
+    lines = render(template, tables, figure_line)
     with open(args.output, "w") as f:
         f.write("<!-- Generated by scripts/validation/report.py from docs/validation.in.md and docs/validation/data/: "
                 "edit those. -->\n")

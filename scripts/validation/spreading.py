@@ -19,7 +19,7 @@ import os
 
 import matplotlib.pyplot as plt
 
-from common import (AIR_MODELS, ROOT, capillary_time, in_air, power_law_fit, read_series, run_all, speed_accuracy_chart,
+from common import (AIR_MODELS, ROOT, capillary_time, in_air, interpolate, power_law_fit, rms_relative, read_series, run_all, speed_accuracy_chart,
                     write_rows)
 from csv_figure import save
 
@@ -157,27 +157,14 @@ def main():
         raise SystemExit(1)
 
 
-def interpolate(curve, t):
-    """r at t on a curve of (t, r) points sorted by t; nan outside it."""
-    for (t0, r0), (t1, r1) in zip(curve, curve[1:]):
-        if t0 <= t <= t1:
-            return r0 + (r1 - r0) * (t - t0) / (t1 - t0) if t1 > t0 else r0
-    return math.nan
-
-
 def rms_relative_difference(history, reference):
     """The RMS relative difference of r(t) from a reference run's over the fit window, all the angles
     both hold (each history: rows of theta_deg, t_over_tau, r_over_R)."""
     curves = {}
     for h in reference:
         curves.setdefault(h["theta_deg"], []).append((h["t_over_tau"], h["r_over_R"]))
-    squares = []
-    for h in history:
-        if FIT_WINDOW[0] <= h["t_over_tau"] <= FIT_WINDOW[1]:
-            r_ref = interpolate(curves.get(h["theta_deg"], []), h["t_over_tau"])
-            if math.isfinite(r_ref) and r_ref > 0:
-                squares.append(((h["r_over_R"] - r_ref) / r_ref) ** 2)
-    return math.sqrt(sum(squares) / len(squares)) if squares else math.nan
+    return rms_relative((h["r_over_R"], interpolate(curves.get(h["theta_deg"], []), h["t_over_tau"])) for h in history
+                        if FIT_WINDOW[0] <= h["t_over_tau"] <= FIT_WINDOW[1])
 
 
 def air_comparison(args):
