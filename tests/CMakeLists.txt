@@ -117,9 +117,13 @@ target_compile_definitions(validation_tests PRIVATE PFSPH_MESH_DIR="${PROJECT_SO
 add_test(NAME capillary_wave_reference_self_test
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/validation/capillary_wave.py --self-test)
 set_tests_properties(capillary_wave_reference_self_test PROPERTIES LABELS unit TIMEOUT 120)
-# docs/validation.md is what scripts/validation/report.py renders from docs/validation/data/ (no campaign).
-add_test(NAME docs_report_is_current COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/report_is_current.py)
-set_tests_properties(docs_report_is_current PROPERTIES LABELS unit TIMEOUT 60)
+# docs/validation.md and docs/performance.md are what their scripts render from the data committed under
+# docs/validation/data/ and docs/performance/data/ (no campaign, no measurement).
+add_test(NAME docs_report_is_current COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/report_is_current.py
+         scripts/validation/report.py docs/validation.md)
+add_test(NAME docs_performance_report_is_current COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/report_is_current.py
+         scripts/performance_report.py docs/performance.md)
+set_tests_properties(docs_report_is_current docs_performance_report_is_current PROPERTIES LABELS unit TIMEOUT 60)
 # The static-droplet points of the stability maps (scripts/validation/stability.py): one run per call.
 add_executable(static_droplet_scan validation/static_droplet_scan.cpp)
 target_link_libraries(static_droplet_scan PRIVATE pfsph::sph)
